@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.18)
+project(linespace LANGUAGES CXX)
+
+# Release, -O2, and no floating-point contraction anywhere: the OpenCL backend
+# must reproduce the reference to the bit, and an FMA changes the last bit.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(LINESPACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(LINESPACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Each dependency is a Debian 12 package; a missing one stops here and names it.
+macro(linespace_require package debian_package)
+  find_package(${package} ${ARGN} QUIET)
+  if(NOT ${package}_FOUND)
+    message(FATAL_ERROR "${package} not found: install the Debian package '${debian_package}' "
+                        "(apt-get install ${debian_package})")
+  endif()
+endmacro()
+linespace_require(embree libembree-dev 3)
+linespace_require(CGAL libcgal-dev)
+linespace_require(OpenMesh libopenmesh-dev)
+linespace_require(OpenImageIO libopenimageio-dev)
+linespace_require(Catch2 catch2 2)
+linespace_require(OpenCL ocl-icd-opencl-dev)
+linespace_require(nlohmann_json nlohmann-json3-dev)
+linespace_require(CLI11 libcli11-dev)
+linespace_require(fmt libfmt-dev)
+linespace_require(Threads libc6-dev)
+
+# common/: everything every backend shares (scene, lattice, rays, shading, layouts).
+file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
+add_library(linespace_common STATIC ${COMMON_SOURCES})
+target_include_directories(linespace_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(linespace_common PUBLIC OpenMeshCore nlohmann_json::nlohmann_json fmt::fmt
+                      OpenImageIO::OpenImageIO)
+target_compile_definitions(linespace_common PUBLIC
+  LINESPACE_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"
+  LINESPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# reference/: the readable single-threaded implementation (CGAL only where it clips).
+file(GLOB REFERENCE_SOURCES CONFIGURE_DEPENDS reference/*.cpp)
+add_library(linespace_reference STATIC ${REFERENCE_SOURCES})
+target_link_libraries(linespace_reference PUBLIC linespace_common CGAL::CGAL)
+
+# validation/: Embree ground truth and the comparison of results.
+file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
+add_library(linespace_validation STATIC ${VALIDATION_SOURCES})
+target_link_libraries(linespace_validation PUBLIC linespace_common embree)
+
+# The command line tool.
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(linespace ${APP_SOURCES})
+target_link_libraries(linespace PRIVATE linespace_reference linespace_validation CLI11::CLI11)
+
+# Tests: one Catch2 binary, each TEST_CASE registered with ctest.
+enable_testing()
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(linespace_tests ${TEST_SOURCES})
+target_link_libraries(linespace_tests PRIVATE linespace_reference linespace_validation Catch2::Catch2)
+target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>")
+add_dependencies(linespace_tests linespace)
+include(Catch)
+catch_discover_tests(linespace_tests)
