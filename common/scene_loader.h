@@ -20,7 +20,15 @@ namespace ls {
 Scene load_scene(const std::string& scene_argument);
 
 // Load only the triangles (and per-triangle colours) of a mesh file into `scene`.
+// Triangles without a colour of their own (OBJ material Kd, PLY/OFF face colour)
+// get `default_albedo`; the two-argument form uses kDefaultAlbedo.
+// Scene.positions holds only the vertices that some triangle uses.
 void load_mesh(const std::string& path, Scene& scene);
+void load_mesh(const std::string& path, Scene& scene, ls_vec3f default_albedo);
+inline constexpr ls_vec3f kDefaultAlbedo{0.8f, 0.8f, 0.8f};
+
+// True when the path has a mesh file extension (.obj .ply .off .stl, any case).
+bool is_mesh_path(const std::string& path);
 
 // The built-in Cornell box.
 Scene make_cornell_box();

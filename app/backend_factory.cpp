@@ -1,0 +1,69 @@
+// backend_factory.cpp: the reference grid and Embree behind one interface.
+#include "backend_factory.h"
+
+#include <chrono>
+
+#include "common/error.h"
+#include "reference/linespace_build.h"
+#include "reference/trace_grid.h"
+#include "reference/trace_linespace.h"
+#include "reference/voxelize.h"
+#include "validation/embree_tracer.h"
+
+namespace ls {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+double BuiltBackend::total_build_ms() const {
+  double sum = 0;
+  for (const auto& [step, ms] : build_ms) sum += ms;
+  return sum;
+}
+
+BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options) {
+  BuiltBackend built;
+  if (options.backend == "embree") {
+    const auto start = std::chrono::steady_clock::now();
+    built.tracer = std::make_unique<EmbreeTracer>(scene);
+    built.build_ms["embree_bvh"] = ms_since(start);
+    return built;
+  }
+  if (options.backend != "reference")
+    throw Error("unknown backend '" + options.backend + "' (choose reference or embree)");
+  if (options.structure != "grid" && options.structure != "linespace")
+    throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
+
+  const auto start = std::chrono::steady_clock::now();
+  auto grid = std::make_shared<VoxelGridBuffers>(voxelize(scene));
+  built.build_ms["voxel_grid"] = ms_since(start);
+  uint32_t nonempty = 0;
+  for (uint32_t v = 0; v + 1 < grid->offset_VoxelCandList.size(); ++v) nonempty += grid->count(v) > 0;
+  built.counts["nonempty_voxels"] = nonempty;
+  built.counts["voxel_candidates"] = grid->voxelCandList.size();
+  if (options.structure == "grid") {
+    built.tracer = std::make_unique<GridTracer>(scene, *grid);
+    built.buffers = grid;
+    return built;
+  }
+
+  // The line space on top of the grid.
+  const auto ls_start = std::chrono::steady_clock::now();
+  ShaftClipStats clip;
+  auto line_space = std::make_shared<LineSpaceBuffers>(build_line_space(scene, *grid, &clip));
+  built.build_ms["line_space"] = ms_since(ls_start);
+  built.counts["shafts"] = line_space->lineSpaces.size();
+  built.counts["shaft_candidates"] = line_space->lsCandList.size();
+  built.counts["clip_pairs"] = clip.pairs;
+  built.counts["clip_cgal_runs"] = clip.clipped;
+  built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space);
+  built.buffers = std::make_shared<std::pair<std::shared_ptr<VoxelGridBuffers>, std::shared_ptr<LineSpaceBuffers>>>(
+      grid, line_space);
+  return built;
+}
+
+}  // namespace ls

@@ -1,0 +1,14 @@
+// commands.h: each subcommand registers its options and its action with CLI11.
+#ifndef LINESPACE_APP_COMMANDS_H
+#define LINESPACE_APP_COMMANDS_H
+
+#include <CLI/CLI.hpp>
+
+namespace ls {
+
+void add_render_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
+
+}  // namespace ls
+
+#endif

@@ -1,0 +1,33 @@
+// main.cpp: the linespace command line.
+//
+// Subcommands: render (trace one frame), compare (two id maps). Every user error
+// is an ls::Error, caught here: one line on stderr and exit status 1.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"linespace: ray tracing with the Line Space (voxel grid + direction-based shafts)"};
+  app.require_subcommand(1);
+  ls::add_render_command(app);
+  ls::add_compare_command(app);
+  try {
+    app.parse(argc, argv);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const ls::Error& e) {
+    std::fprintf(stderr, "linespace: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "linespace: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "linespace: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,123 @@
+// render_command.cpp: `linespace render SCENE ...`: build, trace one frame, write results.
+#include <cstdio>
+#include <memory>
+#include <regex>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "backend_factory.h"
+#include "commands.h"
+#include "common/camera_rays.h"
+#include "common/error.h"
+#include "common/frame.h"
+#include "common/output_files.h"
+#include "common/scene_loader.h"
+
+namespace ls {
+namespace {
+
+struct RenderArgs {
+  std::string scene = "cornell";
+  RenderOptions options;
+  std::string grid, size, image, ids, json;
+  int patches = 0;
+};
+
+// "--grid 32" or "--grid 32x16x8".
+GridRequest parse_grid(const std::string& text) {
+  std::smatch m;
+  GridRequest g;
+  if (std::regex_match(text, m, std::regex("([0-9]{1,6})"))) {
+    g.longest_axis = std::stoi(m[1]);
+    if (g.longest_axis < 1) throw Error("--grid must be positive, got '" + text + "'");
+  } else if (std::regex_match(text, m, std::regex("([0-9]{1,6})x([0-9]{1,6})x([0-9]{1,6})"))) {
+    for (int k = 0; k < 3; ++k) {
+      g.per_axis[k] = std::stoi(m[k + 1]);
+      if (g.per_axis[k] < 1) throw Error("--grid resolutions must be positive, got '" + text + "'");
+    }
+  } else {
+    throw Error("--grid expects R or RXxRYxRZ (e.g. 32 or 32x16x8), got '" + text + "'");
+  }
+  return g;
+}
+
+void parse_size(const std::string& text, Scene& scene) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})")) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
+    throw Error("--size expects WxH with positive sizes (e.g. 850x850), got '" + text + "'");
+  scene.width = std::stoi(m[1]);
+  scene.height = std::stoi(m[2]);
+}
+
+void run_render(const RenderArgs& args) {
+  // Load the scene and apply the command-line overrides.
+  Scene scene = load_scene(args.scene);
+  if (!args.grid.empty()) scene.grid = parse_grid(args.grid);
+  if (!args.size.empty()) parse_size(args.size, scene);
+  if (args.patches != 0) scene.patches = args.patches;
+
+  // Snap onto the lattice, make the rays, build the structure, trace.
+  const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
+  const std::vector<ls_ray> rays = primary_rays(scene.camera, grid_scene);
+  BuiltBackend built = build_backend(grid_scene, args.options);
+  const Frame frame = render_frame(grid_scene, rays, *built.tracer);
+
+  // Write the outputs, each whole or not at all.
+  const std::string image = args.image.empty() ? scene.name + ".png" : args.image;
+  write_image(image, frame.width, frame.height, frame.rgb);
+  if (!args.ids.empty()) write_ids(args.ids, frame.ids);
+  if (!args.json.empty()) {
+    nlohmann::json j;
+    j["scene"] = scene.name;
+    j["backend"] = args.options.backend;
+    j["structure"] = args.options.backend == "embree" ? "bvh" : args.options.structure;
+    j["triangles"] = grid_scene.triangle_count();
+    j["grid"] = {grid_scene.grid.res[0], grid_scene.grid.res[1], grid_scene.grid.res[2]};
+    j["patches"] = grid_scene.grid.patches;
+    j["size"] = {frame.width, frame.height};
+    j["build_ms"] = built.total_build_ms();
+    for (const auto& [step, ms] : built.build_ms) j["build_ms_by_step"][step] = ms;
+    j["render_ms"] = frame.render_ms;
+    j["rays"] = frame.counters.rays;
+    j["triangle_tests"] = frame.counters.triangle_tests;
+    j["shaft_lookups"] = frame.counters.shaft_lookups;
+    j["shaft_fallbacks"] = frame.counters.shaft_fallbacks;
+    j["triangle_tests_per_ray"] =
+        frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays : 0.0;
+    j["bytes"] = nlohmann::json::object();
+    uint64_t total = 0;
+    for (const auto& [name, bytes] : built.tracer->buffer_bytes()) {
+      j["bytes"][name] = bytes;
+      total += bytes;
+    }
+    j["bytes_total"] = total;
+    for (const auto& [name, value] : built.counts) j[name] = value;
+    write_text(args.json, j.dump(2) + "\n");
+  }
+  std::fprintf(stderr, "%s: %zu triangles, grid %dx%dx%d, build %.1f ms, render %.1f ms, %.2f tests/ray -> %s\n",
+               scene.name.c_str(), grid_scene.triangle_count(), grid_scene.grid.res[0], grid_scene.grid.res[1],
+               grid_scene.grid.res[2], built.total_build_ms(), frame.render_ms,
+               frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays : 0.0,
+               image.c_str());
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Trace one frame of SCENE and write its image");
+  cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
+  cmd->add_option("--backend", args->options.backend, "reference | embree")->capture_default_str();
+  cmd->add_option("--structure", args->options.structure, "grid | linespace")->capture_default_str();
+  cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
+  cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
+  cmd->add_option("--size", args->size, "Image size WxH (default from the scene, 850x850)");
+  cmd->add_option("-o,--output", args->image, "Output image (default SCENE_NAME.png)");
+  cmd->add_option("--ids", args->ids, "Write primary-hit primitive ids (uint32 LE per pixel)");
+  cmd->add_option("--json", args->json, "Write build and render statistics as JSON");
+  cmd->callback([args] { run_render(*args); });
+}
+
+}  // namespace ls

@@ -1,0 +1,61 @@
+// camera_rays.cpp: pinhole camera rays in grid space.
+#include "camera_rays.h"
+
+#include <cmath>
+
+#include "error.h"
+
+namespace ls {
+namespace {
+
+struct Vec3d {
+  double x, y, z;
+};
+Vec3d operator-(Vec3d a, Vec3d b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec3d operator+(Vec3d a, Vec3d b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3d operator*(Vec3d a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+Vec3d cross(Vec3d a, Vec3d b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double length(Vec3d a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
+Vec3d normalized(Vec3d a) { return a * (1.0 / length(a)); }
+Vec3d from(ls_vec3f v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
+  // Camera frame: forward, right and up, with the image plane at distance 1.
+  const Vec3d eye = from(camera.eye);
+  const Vec3d view = from(camera.target) - eye;
+  if (!(length(view) > 0.0)) throw Error("camera eye and target coincide");
+  const Vec3d forward = normalized(view);
+  const Vec3d right_raw = cross(forward, from(camera.up));
+  if (!(length(right_raw) > 0.0)) throw Error("camera up is parallel to the view direction");
+  const Vec3d right = normalized(right_raw);
+  const Vec3d up = cross(right, forward);
+  if (!(camera.fov_y_degrees > 0.0f && camera.fov_y_degrees < 180.0f))
+    throw Error("camera fov_y must be in (0, 180) degrees");
+  const double half_height = std::tan(camera.fov_y_degrees * M_PI / 360.0);
+  const double half_width = half_height * gs.width / gs.height;
+
+  // Eye in grid space, once.
+  const double eye_grid[3] = {(eye.x - gs.world_lo[0]) * gs.units_per_world[0],
+                              (eye.y - gs.world_lo[1]) * gs.units_per_world[1],
+                              (eye.z - gs.world_lo[2]) * gs.units_per_world[2]};
+
+  std::vector<ls_ray> rays(static_cast<size_t>(gs.width) * gs.height);
+  for (int y = 0; y < gs.height; ++y)
+    for (int x = 0; x < gs.width; ++x) {
+      // Direction through the pixel centre, world space, then grid space.
+      const double sx = (2.0 * (x + 0.5) / gs.width - 1.0) * half_width;
+      const double sy = (1.0 - 2.0 * (y + 0.5) / gs.height) * half_height;
+      const Vec3d d = normalized(forward + right * sx + up * sy);
+      ls_ray& r = rays[static_cast<size_t>(y) * gs.width + x];
+      r.o = ls_v3f(static_cast<float>(eye_grid[0]), static_cast<float>(eye_grid[1]), static_cast<float>(eye_grid[2]));
+      r.d = ls_v3f(static_cast<float>(d.x * gs.units_per_world[0]), static_cast<float>(d.y * gs.units_per_world[1]),
+                   static_cast<float>(d.z * gs.units_per_world[2]));
+      r.tmin = 0.0f;
+      r.tmax = LS_FLOAT_INF;
+    }
+  return rays;
+}
+
+}  // namespace ls

@@ -1,0 +1,33 @@
+// frame.h: one rendered frame and the loop that renders it with a host tracer.
+//
+// For each pixel: trace the primary ray (closest hit), shade the hit with one
+// shadow ray per light (shading.h), or take the background colour on a miss.
+// Kept per pixel: the 8-bit colour, the primitive id of the primary hit
+// (LS_NO_HIT for a miss), the hit distance, and which lights are visible.
+#ifndef LINESPACE_FRAME_H
+#define LINESPACE_FRAME_H
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid_scene.h"
+#include "tracer.h"
+
+namespace ls {
+
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;           // 3 bytes per pixel, row-major from the top-left
+  std::vector<uint32_t> ids;          // primitive id of the primary hit per pixel
+  std::vector<float> depth;           // ray parameter of the primary hit (inf on a miss)
+  std::vector<uint32_t> lit_lights;   // bit i set: light i reaches the hit point
+  TraceCounters counters;             // primary and shadow rays together
+  double render_ms = 0.0;
+};
+
+Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& primary_rays, const Tracer& tracer);
+
+}  // namespace ls
+
+#endif

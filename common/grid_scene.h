@@ -1,0 +1,55 @@
+// grid_scene.h: the scene snapped onto the integer lattice of grid space.
+//
+// This is the scene every backend traces (reference, Embree, OpenCL). Grid space
+// maps the scene's bounds onto lattice units (exact_predicates.h explains why):
+//   grid = (world - lo) * units_per_world          (per axis)
+// A voxel is `voxel_units` lattice units wide, voxel_units a multiple of the
+// patch count N, and the grid spans at most 2^20 units along every axis:
+//   voxel_units = floor(2^20 / (R_max * N)) * N,  R_max = most voxels on one axis.
+// Each mesh vertex is rounded once to the nearest lattice point (moving it by at
+// most half a unit, about 5e-7 of the scene size). From then on the integer
+// triangles *are* the scene: the exact predicates decide membership on them, and
+// the tracers intersect the same triangles as floats (integers below 2^24 are
+// exact in float). An affine map keeps the ray parameter t, so a hit distance
+// in grid space is the same t as in world space.
+#ifndef LINESPACE_GRID_SCENE_H
+#define LINESPACE_GRID_SCENE_H
+
+#include <array>
+#include <vector>
+
+#include "grid_layout.h"
+#include "scene.h"
+#include "shading.h"
+
+namespace ls {
+
+struct GridScene {
+  ls_grid grid{};
+  std::array<double, 3> world_lo{0, 0, 0};         // world point mapped to grid origin
+  std::array<double, 3> units_per_world{1, 1, 1};  // lattice units per world unit, per axis
+  std::vector<std::array<int32_t, 3>> lattice_vertices;  // snapped mesh vertices
+  std::vector<std::array<uint32_t, 3>> triangles;        // as in the Scene: index = primitive id
+  std::vector<ls_vec3f> triangle_vertices;               // 3 per triangle, grid space, float (exact)
+  std::vector<ls_vec3f> albedo;                          // per triangle
+  std::vector<ls_light> lights;                          // grid-space positions
+  ls_shading shading{};                                  // parameters of the shade function
+  int width = 0, height = 0;
+
+  size_t triangle_count() const { return triangles.size(); }
+  // The lattice corners of triangle t, as int64 for the exact predicates.
+  void lattice_triangle(size_t t, ls_vec3l& a, ls_vec3l& b, ls_vec3l& c) const;
+  ls_vec3f to_grid(ls_vec3f world) const;
+};
+
+// Resolve the grid resolution (automatic when the request is empty), choose the
+// lattice and snap the scene onto it. Throws ls::Error on impossible requests.
+GridScene snap_to_lattice(const Scene& scene, const GridRequest& grid, int patches);
+
+// The automatic grid resolution for a mesh of `triangle_count` triangles:
+// voxels along the longest axis = clamp(round(2 * cbrt(triangle_count)), 4, 64).
+int automatic_grid_resolution(size_t triangle_count);
+
+}  // namespace ls
+
+#endif

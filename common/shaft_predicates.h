@@ -1,0 +1,302 @@
+// shaft_predicates.h: exact "does the closed triangle intersect the closed shaft?"
+// with int64 separating axes (design: ../shared/design/exactness.md §4).
+//
+// Portable: the common subset of C++17 and OpenCL C 1.2 (see portable.h). All
+// pointers point to private memory (OpenCL's default address space).
+//
+// NO OVERFLOW. Every decision below is a comparison of two int64 dot products
+// axis . p, never a difference of them. Preconditions, met both in absolute
+// grid space (all coordinates in [0, 2^20], LS_LATTICE_MAX_UNITS) and in a
+// voxel-relative frame (triangle translated by -voxel_lo, so its coordinates
+// lie in [-2^20, 2^20], shaft corners in [0, voxel_units]):
+//   (P1) every coordinate of a triangle vertex or shaft point has |x| <= 2^20;
+//   (P2) every difference of two triangle vertices, or of two shaft points,
+//        has components |d| <= 2^20.
+// Then every axis (a cross product of two such differences) has components
+// |a_i| <= 2^20 * 2^20 + 2^20 * 2^20 = 2^41, and every projection
+// |axis . p| <= 3 * 2^41 * 2^20 = 3 * 2^61 < 2^63. Dividing an axis by the gcd of
+// its components (done for the precomputed face normals) only lowers this.
+// test_shaft_membership.cpp checks the bound against CGAL on triangles and
+// shafts at the corners 0 and 2^20 of the lattice.
+//
+// WHY THIS IS EXACT AND CORRECT (proof sketch).
+// (1) The shaft S = conv(p0..p7) and the triangle T = conv(a, b, c) are compact
+//     convex polytopes. They are disjoint iff 0 is not in the Minkowski
+//     difference M = S - T, a convex polytope; then some facet plane of M
+//     separates 0 from M, i.e. along the facet's outward normal m,
+//     max_S(m . x) < min_T(m . x): the projections are strictly disjoint. Each
+//     facet of M is F_S - F_T with faces F_S of S and F_T of T whose dimensions
+//     add up to a spanning 2D face, so m is (i) a facet normal of S (F_T a
+//     vertex), (ii) the normal of T's plane (F_S a vertex, T full 2D), or
+//     (iii) the cross product of an edge direction of S and an edge direction
+//     of T (two non-parallel edges). So if S and T are disjoint, an axis in the
+//     candidate set {facet normals of S, normal of T, edges(T) x edges(S)}
+//     separates strictly. Conversely a strictly separating axis (any nonzero
+//     vector) proves disjointness. A superset of candidates is harmless, so the
+//     simple test uses all 28 segments between shaft points instead of the
+//     edges, and all planes through 3 shaft points having all 8 on one side
+//     (a support plane through 3 non-collinear points of S touches S in a face
+//     containing a triangle: a facet; every facet has 3 non-collinear vertices).
+// (2) Degenerate triangles. If T is a segment (collinear vertices), M's facets
+//     are F_S - F_T with F_T a vertex (normal: a facet normal of S) or F_T the
+//     segment with an edge of S (normal: segment x edge); a segment has no 2D
+//     face. The segment's direction is a nonzero triangle edge, the other
+//     edges are parallel or zero, the triangle normal is zero. If T is a point,
+//     only S's facet normals remain. Zero axes are skipped (they cannot
+//     separate), so the remaining candidates are exactly the needed ones.
+//     Repeated shaft points (a wedge-shaped shaft between patches sharing an
+//     edge) give zero segments and collinear triples, which are skipped too.
+// (3) Exactness: all quantities are int64 sums of products of lattice integers
+//     below the bound above, so every comparison is exact and the same on every
+//     device with 64-bit integers.
+// Early exits that do not change the answer: bounding boxes strictly disjoint
+// along x, y or z (these are separating axes); and, in the precomputed variant,
+// a triangle vertex inside all facet half-spaces of S lies in S (S is the
+// intersection of its facet half-spaces), so the two intersect.
+#ifndef LINESPACE_SHAFT_PREDICATES_H
+#define LINESPACE_SHAFT_PREDICATES_H
+
+#include "portable.h"
+
+LS_FN ls_i64 ls_min3l(ls_i64 a, ls_i64 b, ls_i64 c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
+LS_FN ls_i64 ls_max3l(ls_i64 a, ls_i64 b, ls_i64 c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
+
+// Projection interval of `count` points onto `axis`.
+LS_FN void ls_points_interval(const ls_vec3l* p, int count, ls_vec3l axis, ls_i64* out_min, ls_i64* out_max) {
+  ls_i64 mn = ls_dotl(axis, p[0]), mx = mn;
+  for (int k = 1; k < count; ++k) {
+    ls_i64 d = ls_dotl(axis, p[k]);
+    mn = d < mn ? d : mn;
+    mx = d > mx ? d : mx;
+  }
+  *out_min = mn;
+  *out_max = mx;
+}
+
+// 1 when `axis` (nonzero) strictly separates triangle (a, b, c) from the points.
+LS_FN int ls_axis_separates_triangle_points(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l* p, int count,
+                                            ls_vec3l axis) {
+  ls_i64 pa = ls_dotl(axis, a), pb = ls_dotl(axis, b), pc = ls_dotl(axis, c);
+  ls_i64 tmin = ls_min3l(pa, pb, pc), tmax = ls_max3l(pa, pb, pc);
+  ls_i64 smin, smax;
+  ls_points_interval(p, count, axis, &smin, &smax);
+  return tmax < smin || tmin > smax;
+}
+
+// ---------------------------------------------------------------------------
+// The simple version: everything from the 8 points, nothing precomputed.
+// 1 iff the closed triangle (a, b, c) and conv(shaft[0..7]) share a point.
+LS_FN int ls_triangle_overlaps_shaft(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]) {
+  // Bounding boxes (the x, y, z axes).
+  for (int k = 0; k < 3; ++k) {
+    ls_i64 smin = ls_compl(shaft[0], k), smax = smin;
+    for (int m = 1; m < 8; ++m) {
+      ls_i64 s = ls_compl(shaft[m], k);
+      smin = s < smin ? s : smin;
+      smax = s > smax ? s : smax;
+    }
+    ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
+    if (ls_max3l(pa, pb, pc) < smin || ls_min3l(pa, pb, pc) > smax) return 0;
+  }
+  // Shaft facet normals: planes through 3 of the 8 points with all 8 on one side.
+  for (int i = 0; i < 8; ++i) {
+    for (int j = i + 1; j < 8; ++j) {
+      for (int k = j + 1; k < 8; ++k) {
+        ls_vec3l n = ls_crossl(ls_subl(shaft[j], shaft[i]), ls_subl(shaft[k], shaft[i]));
+        if (ls_is_zerol(n)) continue;
+        ls_i64 smin, smax;
+        ls_points_interval(shaft, 8, n, &smin, &smax);
+        ls_i64 on = ls_dotl(n, shaft[i]);
+        if (on != smin && on != smax) continue;  // not a support plane
+        ls_i64 pa = ls_dotl(n, a), pb = ls_dotl(n, b), pc = ls_dotl(n, c);
+        if (ls_max3l(pa, pb, pc) < smin || ls_min3l(pa, pb, pc) > smax) return 0;
+      }
+    }
+  }
+  // Triangle normal.
+  ls_vec3l e[3];
+  e[0] = ls_subl(b, a);
+  e[1] = ls_subl(c, b);
+  e[2] = ls_subl(a, c);
+  ls_vec3l tn = ls_crossl(e[0], ls_subl(c, a));
+  if (!ls_is_zerol(tn) && ls_axis_separates_triangle_points(a, b, c, shaft, 8, tn)) return 0;
+  // Triangle edges x the 28 segments between shaft points.
+  for (int t = 0; t < 3; ++t) {
+    if (ls_is_zerol(e[t])) continue;
+    for (int i = 0; i < 8; ++i) {
+      for (int j = i + 1; j < 8; ++j) {
+        ls_vec3l axis = ls_crossl(e[t], ls_subl(shaft[j], shaft[i]));
+        if (ls_is_zerol(axis)) continue;
+        if (ls_axis_separates_triangle_points(a, b, c, shaft, 8, axis)) return 0;
+      }
+    }
+  }
+  return 1;
+}
+
+// ---------------------------------------------------------------------------
+// The precomputed version. A hull of 8 points has at most 2*8-4 = 12 facets and
+// 3*8-6 = 18 edges.
+#define LS_SHAFT_MAX_FACES 12
+#define LS_SHAFT_MAX_EDGES 18
+
+typedef struct {
+  ls_vec3l lo, hi;                             // bounding box of the shaft
+  ls_vec3l pts[8];                             // the distinct shaft points
+  ls_vec3l face_n[LS_SHAFT_MAX_FACES];         // outward facet normals, divided by their gcd
+  ls_i64 face_max[LS_SHAFT_MAX_FACES];         // max over the shaft of face_n . x (the facet plane)
+  ls_i64 face_min[LS_SHAFT_MAX_FACES];         // min over the shaft of face_n . x
+  ls_vec3l edge_d[LS_SHAFT_MAX_EDGES];         // edge directions, divided by gcd, sign-normalised, distinct
+  ls_i32 npts, nfaces, nedges;
+} ls_shaft_sat;
+
+// A triangle prepared once for many shafts (same frame as the shafts).
+typedef struct {
+  ls_vec3l v[3];    // a, b, c
+  ls_vec3l e[3];    // b - a, c - b, a - c
+  ls_vec3l n;       // (b - a) x (c - a), zero for a degenerate triangle
+  ls_vec3l lo, hi;  // bounding box
+} ls_tri_sat;
+
+LS_FN ls_i64 ls_absl(ls_i64 x) { return x < 0 ? -x : x; }
+LS_FN ls_i64 ls_gcdl(ls_i64 a, ls_i64 b) {
+  a = ls_absl(a);
+  b = ls_absl(b);
+  while (b != 0) {
+    ls_i64 t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+// v divided by the gcd of its components (v nonzero).
+LS_FN ls_vec3l ls_primitivel(ls_vec3l v) {
+  ls_i64 g = ls_gcdl(ls_gcdl(v.x, v.y), v.z);
+  return ls_v3l(v.x / g, v.y / g, v.z / g);
+}
+LS_FN int ls_equall(ls_vec3l a, ls_vec3l b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+// Fill `out` from the 8 shaft points (any frame meeting (P1), (P2)).
+LS_FN void ls_shaft_sat_init(const ls_vec3l shaft[8], ls_shaft_sat* out) {
+  // Distinct points and bounding box.
+  out->npts = 0;
+  for (int i = 0; i < 8; ++i) {
+    int dup = 0;
+    for (int k = 0; k < out->npts; ++k) dup |= ls_equall(out->pts[k], shaft[i]);
+    if (!dup) out->pts[out->npts++] = shaft[i];
+  }
+  out->lo = shaft[0];
+  out->hi = shaft[0];
+  for (int i = 1; i < 8; ++i) {
+    out->lo.x = shaft[i].x < out->lo.x ? shaft[i].x : out->lo.x;
+    out->lo.y = shaft[i].y < out->lo.y ? shaft[i].y : out->lo.y;
+    out->lo.z = shaft[i].z < out->lo.z ? shaft[i].z : out->lo.z;
+    out->hi.x = shaft[i].x > out->hi.x ? shaft[i].x : out->hi.x;
+    out->hi.y = shaft[i].y > out->hi.y ? shaft[i].y : out->hi.y;
+    out->hi.z = shaft[i].z > out->hi.z ? shaft[i].z : out->hi.z;
+  }
+  const ls_vec3l* p = out->pts;
+  int np = out->npts;
+  // Facets: support planes through 3 points, outward normal, deduplicated
+  // (distinct facets of a convex polytope have distinct outward directions).
+  out->nfaces = 0;
+  for (int i = 0; i < np; ++i) {
+    for (int j = i + 1; j < np; ++j) {
+      for (int k = j + 1; k < np; ++k) {
+        ls_vec3l n = ls_crossl(ls_subl(p[j], p[i]), ls_subl(p[k], p[i]));
+        if (ls_is_zerol(n)) continue;
+        n = ls_primitivel(n);
+        ls_i64 smin, smax;
+        ls_points_interval(p, np, n, &smin, &smax);
+        ls_i64 on = ls_dotl(n, p[i]);
+        if (on != smin && on != smax) continue;
+        if (on == smin) {  // make it outward: the shaft below the plane
+          n = ls_v3l(-n.x, -n.y, -n.z);
+          ls_i64 t = smin;
+          smin = -smax;
+          smax = -t;
+        }
+        int dup = 0;
+        for (int f = 0; f < out->nfaces; ++f) dup |= ls_equall(out->face_n[f], n);
+        if (dup || out->nfaces >= LS_SHAFT_MAX_FACES) continue;
+        out->face_n[out->nfaces] = n;
+        out->face_max[out->nfaces] = smax;
+        out->face_min[out->nfaces] = smin;
+        out->nfaces++;
+      }
+    }
+  }
+  // Edges: segments between two points lying on two different facets; the
+  // direction is kept once (up to sign).
+  out->nedges = 0;
+  for (int i = 0; i < np; ++i) {
+    for (int j = i + 1; j < np; ++j) {
+      int on_faces = 0;
+      for (int f = 0; f < out->nfaces; ++f)
+        on_faces += ls_dotl(out->face_n[f], p[i]) == out->face_max[f] &&
+                    ls_dotl(out->face_n[f], p[j]) == out->face_max[f];
+      if (on_faces < 2) continue;
+      ls_vec3l d = ls_primitivel(ls_subl(p[j], p[i]));
+      if (d.x < 0 || (d.x == 0 && (d.y < 0 || (d.y == 0 && d.z < 0)))) d = ls_v3l(-d.x, -d.y, -d.z);
+      int dup = 0;
+      for (int k = 0; k < out->nedges; ++k) dup |= ls_equall(out->edge_d[k], d);
+      if (dup || out->nedges >= LS_SHAFT_MAX_EDGES) continue;
+      out->edge_d[out->nedges++] = d;
+    }
+  }
+}
+
+LS_FN void ls_tri_sat_init(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_tri_sat* t) {
+  t->v[0] = a;
+  t->v[1] = b;
+  t->v[2] = c;
+  t->e[0] = ls_subl(b, a);
+  t->e[1] = ls_subl(c, b);
+  t->e[2] = ls_subl(a, c);
+  t->n = ls_crossl(t->e[0], ls_subl(c, a));
+  t->lo = ls_v3l(ls_min3l(a.x, b.x, c.x), ls_min3l(a.y, b.y, c.y), ls_min3l(a.z, b.z, c.z));
+  t->hi = ls_v3l(ls_max3l(a.x, b.x, c.x), ls_max3l(a.y, b.y, c.y), ls_max3l(a.z, b.z, c.z));
+}
+
+// 1 iff the closed triangle and the closed shaft share a point (same answer as
+// ls_triangle_overlaps_shaft on the same points).
+LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat* s) {
+  if (t->hi.x < s->lo.x || t->lo.x > s->hi.x || t->hi.y < s->lo.y || t->lo.y > s->hi.y || t->hi.z < s->lo.z ||
+      t->lo.z > s->hi.z)
+    return 0;
+  ls_vec3l a = t->v[0], b = t->v[1], c = t->v[2];
+  int in_a = 1, in_b = 1, in_c = 1;
+  for (int f = 0; f < s->nfaces; ++f) {
+    ls_vec3l n = s->face_n[f];
+    ls_i64 pa = ls_dotl(n, a), pb = ls_dotl(n, b), pc = ls_dotl(n, c);
+    ls_i64 mx = s->face_max[f];
+    if (pa > mx && pb > mx && pc > mx) return 0;
+    ls_i64 mn = s->face_min[f];
+    if (pa < mn && pb < mn && pc < mn) return 0;
+    in_a &= pa <= mx;
+    in_b &= pb <= mx;
+    in_c &= pc <= mx;
+  }
+  if (in_a | in_b | in_c) return 1;  // a vertex inside the shaft
+  const ls_vec3l* p = s->pts;
+  int np = s->npts;
+  if (!ls_is_zerol(t->n) && ls_axis_separates_triangle_points(a, b, c, p, np, t->n)) return 0;
+  for (int e = 0; e < 3; ++e) {
+    ls_vec3l te = t->e[e];
+    if (ls_is_zerol(te)) continue;
+    // The edge's two end points project alike; the third vertex is apart.
+    ls_vec3l v_on = t->v[e], v_off = t->v[(e + 2) % 3];
+    for (int k = 0; k < s->nedges; ++k) {
+      ls_vec3l axis = ls_crossl(te, s->edge_d[k]);
+      if (ls_is_zerol(axis)) continue;
+      ls_i64 p0 = ls_dotl(axis, v_on), p1 = ls_dotl(axis, v_off);
+      ls_i64 tmin = p0 < p1 ? p0 : p1, tmax = p0 < p1 ? p1 : p0;
+      ls_i64 smin, smax;
+      ls_points_interval(p, np, axis, &smin, &smax);
+      if (tmax < smin || tmin > smax) return 0;
+    }
+  }
+  return 1;
+}
+
+#endif

@@ -1,0 +1,30 @@
+// voxel_grid_buffers.h: the buffers of the voxel grid as every backend builds them.
+// Their layout is drawn in grid_layout.h (thesis Fig. 8).
+#ifndef LINESPACE_VOXEL_GRID_BUFFERS_H
+#define LINESPACE_VOXEL_GRID_BUFFERS_H
+
+#include <cstdint>
+#include <vector>
+
+#include "grid_layout.h"
+
+namespace ls {
+
+struct VoxelGridBuffers {
+  ls_grid grid{};
+  std::vector<uint32_t> offset_VoxelCandList;  // V+1 exclusive prefix sums of the candidate counts
+  std::vector<uint32_t> voxelCandList;         // triangle indices, ascending within each voxel
+
+  uint32_t begin(uint32_t voxel) const { return offset_VoxelCandList[voxel]; }
+  uint32_t end(uint32_t voxel) const { return offset_VoxelCandList[voxel + 1]; }
+  uint32_t count(uint32_t voxel) const { return end(voxel) - begin(voxel); }
+};
+
+// Turn counts into exclusive prefix sums in place and return the total; the
+// result has one more entry than the input (the total at the end). Throws
+// ls::Error when the total does not fit into 32 bits.
+uint32_t exclusive_prefix_sum(std::vector<uint32_t>& counts_then_offsets);
+
+}  // namespace ls
+
+#endif

@@ -1,0 +1,109 @@
+// linespace_build.cpp: thesis §3.2.2, the line space of every non-empty voxel.
+//
+// The thesis' passes, in the readable single-threaded order:
+//   1. offset_LS: the non-empty voxels get consecutive line spaces of 15 N^4
+//      shaft entries each (empty voxels get none: the tracer never reads them);
+//   2. count: for each shaft of a line space, how many of the voxel's candidates
+//      intersect it (exact CGAL clipping), into lineSpaces;
+//   3. prefix sums: lineSpaces becomes the prefix sums of the counts within its
+//      line space; offset_LSCandList the prefix sums of whole line spaces;
+//   4. fill: each shaft's candidates, in ascending triangle index.
+// Passes 2-4 run line space by line space; the membership found while counting
+// is kept for that voxel (one bit per candidate and shaft) so the fill need not
+// clip again. The result is the same as with separate global passes.
+#include "linespace_build.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "common/error.h"
+
+namespace ls {
+
+LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers& grid, ShaftClipStats* stats) {
+  const ls_grid& g = scene.grid;
+  const int n = g.patches;
+  const int32_t shafts = ls_shaft_count(n);
+  const uint32_t voxels = static_cast<uint32_t>(ls_voxel_count(g));
+  const ShaftClipper clipper(n, g.voxel_units);
+
+  LineSpaceBuffers ls;
+  ls.grid = g;
+  ls.shafts_per_voxel = shafts;
+
+  // Pass 1: a line space of 15 N^4 entries for each non-empty voxel.
+  ls.offset_LS.assign(voxels, LS_NO_LINESPACE);
+  uint64_t entries = 0;
+  uint32_t nonempty = 0;
+  for (uint32_t v = 0; v < voxels; ++v)
+    if (grid.count(v) > 0) {
+      if (entries + shafts > UINT32_MAX) throw Error("line space exceeds 2^32 shaft entries; use a coarser grid");
+      ls.offset_LS[v] = static_cast<uint32_t>(entries);
+      entries += shafts;
+      ++nonempty;
+    }
+  ls.lineSpaces.assign(entries, 0);
+  ls.offset_LSCandList.assign(voxels + 1, 0);
+
+  const auto start = std::chrono::steady_clock::now();
+  auto last_report = start;
+  uint32_t done = 0;
+  std::vector<uint8_t> member;  // member[c * shafts + s]: candidate c of the voxel intersects shaft s
+  uint64_t list_total = 0;
+  for (uint32_t v = 0; v < voxels; ++v) {
+    ls.offset_LSCandList[v] = static_cast<uint32_t>(list_total);
+    if (!ls.has_line_space(v)) continue;
+    const int32_t x = static_cast<int32_t>(v % g.res[0]);
+    const int32_t y = static_cast<int32_t>((v / g.res[0]) % g.res[1]);
+    const int32_t z = static_cast<int32_t>(v / (static_cast<uint32_t>(g.res[0]) * g.res[1]));
+    const ls_vec3l lo = ls_voxel_lo(g, x, y, z);
+    const uint32_t first = grid.begin(v), count = grid.count(v);
+
+    // Pass 2: count each shaft's candidates by exact clipping.
+    member.assign(static_cast<size_t>(count) * shafts, 0);
+    uint32_t* counts = &ls.lineSpaces[ls.offset_LS[v]];
+    for (uint32_t c = 0; c < count; ++c) {
+      ls_vec3l a, b, t;
+      scene.lattice_triangle(grid.voxelCandList[first + c], a, b, t);
+      a = ls_subl(a, lo);
+      b = ls_subl(b, lo);
+      t = ls_subl(t, lo);
+      for (int32_t s = 0; s < shafts; ++s)
+        if (clipper.intersects_relative(s, a, b, t, stats)) {
+          member[static_cast<size_t>(c) * shafts + s] = 1;
+          ++counts[s];
+        }
+    }
+
+    // Pass 3: prefix sums within the line space, and of whole line spaces.
+    uint32_t running = 0;
+    for (int32_t s = 0; s < shafts; ++s) {
+      const uint32_t k = counts[s];
+      counts[s] = running;
+      running += k;
+    }
+    if (list_total + running > UINT32_MAX) throw Error("shaft candidate list exceeds 2^32 entries; use a coarser grid");
+
+    // Pass 4: fill, shaft by shaft, candidates in ascending triangle index.
+    ls.lsCandList.resize(list_total + running);
+    uint32_t* out = ls.lsCandList.data() + list_total;
+    for (int32_t s = 0; s < shafts; ++s)
+      for (uint32_t c = 0; c < count; ++c)
+        if (member[static_cast<size_t>(c) * shafts + s]) *out++ = grid.voxelCandList[first + c];
+    list_total += running;
+
+    // Progress on long builds, every 5 seconds.
+    ++done;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report > std::chrono::seconds(5)) {
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      std::fprintf(stderr, "line space: %u of %u voxels, %.0f s, about %.0f s left\n", done, nonempty, elapsed,
+                   elapsed / done * (nonempty - done));
+      last_report = now;
+    }
+  }
+  ls.offset_LSCandList[voxels] = static_cast<uint32_t>(list_total);
+  return ls;
+}
+
+}  // namespace ls

@@ -1,0 +1,353 @@
+// shaft_clipping.cpp: exact Sutherland-Hodgman clipping of a triangle by a shaft
+// (see shaft_clipping.h for why the result is exact).
+#include "reference/shaft_clipping.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "common/shaft_index.h"
+
+namespace ls {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using Point = K::Point_3;
+using Plane = K::Plane_3;
+
+// A convex hull of 8 points has at most 2 * 8 - 4 = 12 facets.
+constexpr int kMaxPlanes = 12;
+
+// Lattice integers with |x| <= 2^20 are exact in double.
+Point to_point(ls_vec3l p) {
+  return Point(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(p.z));
+}
+
+// The exact point where segment (p, q) crosses `plane`; p and q lie strictly on
+// opposite sides, so the intersection is one point.
+Point crossing(const Point& p, const Point& q, const Plane& plane) {
+  auto result = CGAL::intersection(K::Segment_3(p, q), plane);
+  if (!result) throw std::logic_error("shaft clipping: segment does not cross its plane");
+#if CGAL_VERSION_NR >= 1060000000
+  const Point* x = std::get_if<Point>(&*result);
+#else
+  const Point* x = boost::get<Point>(&*result);
+#endif
+  if (!x) throw std::logic_error("shaft clipping: segment lies in its plane");
+  return *x;
+}
+
+// One Sutherland-Hodgman step: `in` (a convex polygon as a vertex cycle, possibly
+// degenerate) ∩ the closed positive side of `plane` -> `out`.
+void clip_step(const std::vector<Point>& in, const Plane& plane, std::vector<Point>& out,
+               std::vector<CGAL::Oriented_side>& sides) {
+  out.clear();
+  const size_t n = in.size();
+  sides.resize(n);
+  for (size_t i = 0; i < n; ++i) sides[i] = plane.oriented_side(in[i]);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    if (sides[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(in[i]);
+    if ((sides[i] == CGAL::ON_POSITIVE_SIDE && sides[j] == CGAL::ON_NEGATIVE_SIDE) ||
+        (sides[i] == CGAL::ON_NEGATIVE_SIDE && sides[j] == CGAL::ON_POSITIVE_SIDE))
+      out.push_back(crossing(in[i], in[j], plane));
+  }
+}
+
+// Clip triangle (a, b, c) by the planes (shaft on the positive side); true when
+// anything remains.
+bool clip_triangle(const Point& a, const Point& b, const Point& c, const std::vector<Plane>& planes) {
+  std::vector<Point> poly{a, b, c}, next;
+  std::vector<CGAL::Oriented_side> sides;
+  for (const Plane& plane : planes) {
+    clip_step(poly, plane, next, sides);
+    poly.swap(next);
+    if (poly.empty()) return false;
+  }
+  return true;
+}
+
+// Does the segment p + t (q - p), t in [0, 1], stay inside every plane for some
+// t? dp[i], dq[i] = n_i . (p - p0_i), n_i . (q - p0_i); inside is <= 0. Each
+// plane bounds t by dp / (dp - dq) from below (p outside) or from above (q
+// outside); the bounds are compared as exact fractions with nonnegative
+// numerators and positive denominators below 2^64 (|d| < 2^63), whose products
+// stay below 2^128: unsigned 128-bit arithmetic is exact.
+bool segment_meets(const ls_i64* dp, const ls_i64* dq, int count) {
+  using u128 = unsigned __int128;
+  u128 lo_num = 0, lo_den = 1, hi_num = 1, hi_den = 1;  // t in [lo_num/lo_den, hi_num/hi_den]
+  for (int i = 0; i < count; ++i) {
+    const ls_i64 p = dp[i], q = dq[i];
+    if (p > 0 && q > 0) return false;
+    if (p <= 0 && q <= 0) continue;
+    // The crossing t = |p| / (|p| + |q|), from magnitudes (exact in 128 bits).
+    const u128 ap = p < 0 ? static_cast<u128>(-(p + 1)) + 1 : static_cast<u128>(p);
+    const u128 aq = q < 0 ? static_cast<u128>(-(q + 1)) + 1 : static_cast<u128>(q);
+    const u128 num = ap, den = ap + aq;
+    if (p > 0) {  // entering: t >= num / den
+      if (num * lo_den > lo_num * den) {
+        lo_num = num;
+        lo_den = den;
+      }
+    } else {  // leaving: t <= num / den
+      if (num * hi_den < hi_num * den) {
+        hi_num = num;
+        hi_den = den;
+      }
+    }
+  }
+  return lo_num * hi_den <= hi_num * lo_den;
+}
+
+}  // namespace
+
+bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]) {
+  Point p[8];
+  for (int i = 0; i < 8; ++i) p[i] = to_point(shaft[i]);
+  // Support planes through 3 corners, found with exact CGAL predicates and
+  // oriented so that the shaft is on the positive side; deduplicated.
+  std::vector<Plane> planes;
+  std::vector<int> plane_pts;  // the 3 corner indices of each kept plane
+  for (int i = 0; i < 8; ++i) {
+    for (int j = i + 1; j < 8; ++j) {
+      for (int k = j + 1; k < 8; ++k) {
+        if (CGAL::collinear(p[i], p[j], p[k])) continue;  // includes repeated corners
+        bool pos = false, neg = false;
+        for (int m = 0; m < 8; ++m) {
+          const CGAL::Orientation o = CGAL::orientation(p[i], p[j], p[k], p[m]);
+          pos |= o == CGAL::POSITIVE;
+          neg |= o == CGAL::NEGATIVE;
+        }
+        if (pos && neg) continue;  // corners on both sides: no support plane
+        bool dup = false;
+        for (size_t q = 0; q < planes.size() && !dup; ++q) {
+          const int* t = &plane_pts[3 * q];
+          dup = CGAL::coplanar(p[t[0]], p[t[1]], p[t[2]], p[i]) && CGAL::coplanar(p[t[0]], p[t[1]], p[t[2]], p[j]) &&
+                CGAL::coplanar(p[t[0]], p[t[1]], p[t[2]], p[k]);
+        }
+        if (dup) continue;
+        Plane plane(p[i], p[j], p[k]);
+        // Orient by the plane's own side test, so that orientation conventions cannot mix.
+        bool plane_neg = false;
+        for (int m = 0; m < 8; ++m) plane_neg |= plane.oriented_side(p[m]) == CGAL::ON_NEGATIVE_SIDE;
+        planes.push_back(plane_neg ? plane.opposite() : plane);
+        plane_pts.insert(plane_pts.end(), {i, j, k});
+      }
+    }
+  }
+  return clip_triangle(to_point(a), to_point(b), to_point(c), planes);
+}
+
+ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8]) {
+  Hull h;
+  h.lo = v[0];
+  h.hi = v[0];
+  for (int i = 1; i < 8; ++i) {
+    h.lo = ls_v3l(std::min(h.lo.x, v[i].x), std::min(h.lo.y, v[i].y), std::min(h.lo.z, v[i].z));
+    h.hi = ls_v3l(std::max(h.hi.x, v[i].x), std::max(h.hi.y, v[i].y), std::max(h.hi.z, v[i].z));
+  }
+  // Support planes in int64: normal of 3 corners, all 8 corners on one side.
+  h.begin = static_cast<int>(planes_.size());
+  for (int i = 0; i < 8; ++i) {
+    for (int j = i + 1; j < 8; ++j) {
+      for (int k = j + 1; k < 8; ++k) {
+        ls_vec3l n = ls_crossl(ls_subl(v[j], v[i]), ls_subl(v[k], v[i]));
+        if (ls_is_zerol(n)) continue;
+        bool pos = false, neg = false;
+        for (int m = 0; m < 8; ++m) {
+          const ls_i64 d = ls_dotl(n, ls_subl(v[m], v[i]));
+          pos |= d > 0;
+          neg |= d < 0;
+        }
+        if (pos && neg) continue;
+        if (pos) n = ls_v3l(-n.x, -n.y, -n.z);  // outward: the hull at n . (x - p0) <= 0
+        ls_i64 g = 0;
+        for (ls_i64 x : {n.x, n.y, n.z}) {
+          ls_i64 y = x < 0 ? -x : x;
+          while (y != 0) {
+            const ls_i64 t = g % y;
+            g = y;
+            y = t;
+          }
+        }
+        n = ls_v3l(n.x / g, n.y / g, n.z / g);
+        bool dup = false;
+        for (size_t q = h.begin; q < planes_.size() && !dup; ++q)
+          dup = planes_[q].n.x == n.x && planes_[q].n.y == n.y && planes_[q].n.z == n.z;
+        if (!dup) planes_.push_back(Plane{n, v[i]});
+      }
+    }
+  }
+  h.end = static_cast<int>(planes_.size());
+  if (h.end - h.begin > kMaxPlanes) throw std::logic_error("ShaftClipper: more than 12 facets on a hull");
+  return h;
+}
+
+ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), units_(voxel_units) {
+  if (patches < 1 || voxel_units % patches != 0 || voxel_units > (int64_t{1} << 20))
+    throw std::invalid_argument("ShaftClipper: voxel_units must be a positive multiple of the patch count, <= 2^20");
+  const int count = ls_shaft_count(patches), nn = patches * patches;
+  const ls_vec3l origin = ls_v3l(0, 0, 0);
+  shafts_.reserve(count);
+  for (int s = 0; s < count; ++s) {
+    ls_vec3l v[8];
+    ls_shaft_vertices(s, patches, voxel_units, origin, v);
+    shafts_.push_back(make_hull(v));
+    corners_.insert(corners_.end(), v, v + 8);
+  }
+  // A whole face is the patch of the same face for N = 1.
+  auto face_corners = [&](int face, ls_vec3l* out) { ls_patch_vertices(face, 1, voxel_units, origin, out); };
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
+    ls_i32 fa, fb;
+    ls_face_pair_faces(pair, &fa, &fb);
+    ls_vec3l v[8];
+    face_corners(fa, v);
+    face_corners(fb, v + 4);
+    pairs_.push_back(make_hull(v));
+    for (int local = 0; local < nn; ++local) {
+      ls_patch_vertices(fa * nn + local, patches, voxel_units, origin, v);
+      face_corners(fb, v + 4);
+      rows_.push_back(make_hull(v));
+    }
+    for (int local = 0; local < nn; ++local) {
+      face_corners(fa, v);
+      ls_patch_vertices(fb * nn + local, patches, voxel_units, origin, v + 4);
+      cols_.push_back(make_hull(v));
+    }
+  }
+}
+
+bool ShaftClipper::hull_misses(const Hull& h, ls_vec3l a, ls_vec3l b, ls_vec3l c) const {
+  if (std::max({a.x, b.x, c.x}) < h.lo.x || std::min({a.x, b.x, c.x}) > h.hi.x) return true;
+  if (std::max({a.y, b.y, c.y}) < h.lo.y || std::min({a.y, b.y, c.y}) > h.hi.y) return true;
+  if (std::max({a.z, b.z, c.z}) < h.lo.z || std::min({a.z, b.z, c.z}) > h.hi.z) return true;
+  for (int q = h.begin; q < h.end; ++q) {
+    const Plane& pl = planes_[q];
+    if (ls_dotl(pl.n, ls_subl(a, pl.p0)) > 0 && ls_dotl(pl.n, ls_subl(b, pl.p0)) > 0 &&
+        ls_dotl(pl.n, ls_subl(c, pl.p0)) > 0)
+      return true;
+  }
+  return false;
+}
+
+int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
+                                               ShaftClipStats* stats) const {
+  const int nn = n_ * n_;
+  std::fill(out, out + shaft_count(), uint8_t{0});
+  std::vector<int> rows, cols;
+  rows.reserve(nn);
+  cols.reserve(nn);
+  int hits = 0, tested = 0;
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
+    if (hull_misses(pairs_[pair], a, b, c)) continue;
+    rows.clear();
+    cols.clear();
+    for (int local = 0; local < nn; ++local) {
+      if (!hull_misses(rows_[pair * nn + local], a, b, c)) rows.push_back(local);
+      if (!hull_misses(cols_[pair * nn + local], a, b, c)) cols.push_back(local);
+    }
+    for (const int la : rows)
+      for (const int lb : cols) {
+        const int s = pair * nn * nn + la * nn + lb;
+        const bool hit = intersects_relative(s, a, b, c, stats);
+        out[s] = hit;
+        hits += hit;
+        ++tested;
+      }
+  }
+  if (stats) stats->hull_skips += shaft_count() - tested;
+  return hits;
+}
+
+bool ShaftClipper::intersects(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_vec3l voxel_lo,
+                              ShaftClipStats* stats) const {
+  return intersects_relative(shaft, ls_subl(a, voxel_lo), ls_subl(b, voxel_lo), ls_subl(c, voxel_lo), stats);
+}
+
+bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ShaftClipStats* stats) const {
+  if (stats) stats->pairs++;
+  const Hull& h = shafts_[shaft];
+  const ls_vec3l lo = h.lo, hi = h.hi;
+  for (int k = 0; k < 3; ++k) {
+    const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
+    const ls_i64 tmin = pa < pb ? (pa < pc ? pa : pc) : (pb < pc ? pb : pc);
+    const ls_i64 tmax = pa > pb ? (pa > pc ? pa : pc) : (pb > pc ? pb : pc);
+    if (tmax < ls_compl(lo, k) || tmin > ls_compl(hi, k)) {
+      if (stats) stats->bbox_rejects++;
+      return false;
+    }
+  }
+  // Classify the vertices against every plane (exact int64).
+  const int begin = h.begin, end = h.end;
+  int cutting[kMaxPlanes];
+  ls_i64 dist[3][kMaxPlanes];  // n . (v - p0) of a, b, c for the cutting planes
+  int ncut = 0;
+  bool a_in = true, b_in = true, c_in = true;
+  for (int q = begin; q < end; ++q) {
+    const Plane& pl = planes_[q];
+    const ls_i64 da = ls_dotl(pl.n, ls_subl(a, pl.p0));
+    const ls_i64 db = ls_dotl(pl.n, ls_subl(b, pl.p0));
+    const ls_i64 dc = ls_dotl(pl.n, ls_subl(c, pl.p0));
+    if (da > 0 && db > 0 && dc > 0) {
+      if (stats) stats->plane_rejects++;
+      return false;
+    }
+    a_in &= da <= 0;
+    b_in &= db <= 0;
+    c_in &= dc <= 0;
+    if (da > 0 || db > 0 || dc > 0) {
+      dist[0][ncut] = da;
+      dist[1][ncut] = db;
+      dist[2][ncut] = dc;
+      cutting[ncut++] = q;
+    }
+  }
+  if (a_in || b_in || c_in) {
+    if (stats) stats->vertex_accepts++;
+    return true;
+  }
+  // A triangle edge that meets the shaft: exact 1D clipping of the edge.
+  for (int e = 0; e < 3; ++e)
+    if (segment_meets(dist[e], dist[(e + 1) % 3], ncut)) {
+      if (stats) stats->edge_accepts++;
+      return true;
+    }
+  // The triangle's plane misses the shaft: all corners strictly on one side.
+  {
+    const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
+    if (!ls_is_zerol(tn)) {
+      const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
+      bool pos = false, neg = false;
+      for (int m = 0; m < 8; ++m) {
+        const ls_i64 d = ls_dotl(tn, ls_subl(v[m], a));
+        pos |= d >= 0;
+        neg |= d <= 0;
+      }
+      if (!pos || !neg) {
+        if (stats) stats->triangle_plane_rejects++;
+        return false;
+      }
+    }
+  }
+  // (Exactly one cutting plane never gets here: a vertex on its kept side is
+  // inside every plane, and not all vertices are strictly outside it.)
+  // CGAL: clip by the cutting planes only, the shaft on the positive side.
+  std::vector<K::Plane_3> planes;
+  planes.reserve(ncut);
+  for (int i = 0; i < ncut; ++i) {
+    const Plane& pl = planes_[cutting[i]];
+    planes.emplace_back(to_point(pl.p0), K::Vector_3(static_cast<double>(-pl.n.x), static_cast<double>(-pl.n.y),
+                                                     static_cast<double>(-pl.n.z)));
+  }
+  const bool hit = clip_triangle(to_point(a), to_point(b), to_point(c), planes);
+  if (stats) {
+    stats->clipped++;
+    stats->clipped_hits += hit;
+  }
+  return hit;
+}
+
+}  // namespace ls

@@ -1,0 +1,123 @@
+// shaft_clipping.h: the reference formulation of triangle-vs-shaft membership
+// (thesis §3.2.2): clip the triangle against the shaft's bounding planes with a
+// 3D Sutherland-Hodgman pass, using CGAL's Exact_predicates_exact_constructions_kernel;
+// the triangle belongs to the shaft when anything remains (a polygon, a segment
+// or a single point).
+//
+// WHY THE RESULT IS EXACT. The inputs are lattice integers (|x| <= 2^20), exact
+// in double and so exact as CGAL points; the shaft's planes are built from such
+// points, so their coefficients are exact. With the exact kernel every
+// intersection point of a polygon edge with a plane is an exact rational point
+// and every side test is an exact sign. One Sutherland-Hodgman step therefore
+// computes exactly the vertex cycle of (convex polygon) ∩ (closed half-space):
+// the vertices that lie on the kept side or on the plane, plus the exact point
+// where an edge goes strictly from one side to the other. This holds for
+// degenerate "polygons" too (a segment listed as a back-and-forth cycle, a point,
+// repeated vertices): the kept points and crossing points span exactly the
+// part of the convex hull in the half-space. The shaft is the intersection of
+// the closed half-spaces of its facet planes (the support planes through 3 of
+// its 8 corners), so after all planes the list is empty iff the closed triangle
+// and the closed shaft are disjoint. Points ON a plane are kept: touching counts.
+//
+// CGAL stays out of this header; the implementation is shaft_clipping.cpp.
+#ifndef LINESPACE_REFERENCE_SHAFT_CLIPPING_H
+#define LINESPACE_REFERENCE_SHAFT_CLIPPING_H
+
+#include <cstdint>
+#include <vector>
+
+#include "common/portable.h"
+
+namespace ls {
+
+// Full clipping, nothing precomputed, no shortcuts: the planes are found with
+// CGAL predicates and the triangle is clipped by every one of them. Slow; the
+// definition the fast paths are checked against. Points in any frame with
+// |coordinates| <= 2^20 (exact in double).
+bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]);
+
+// Counters of the decision paths taken (for tuning and tests).
+struct ShaftClipStats {
+  uint64_t pairs = 0;           // pairs decided one by one (intersects*)
+  uint64_t hull_skips = 0;      // pairs skipped by intersecting_shafts_relative's hull culls
+  uint64_t bbox_rejects = 0;    // bounding boxes disjoint
+  uint64_t plane_rejects = 0;   // all 3 vertices strictly outside one plane
+  uint64_t vertex_accepts = 0;  // a vertex inside every plane
+  uint64_t edge_accepts = 0;    // a triangle edge meets the shaft (exact 1D clipping)
+  uint64_t triangle_plane_rejects = 0;  // all shaft corners strictly on one side of the triangle's plane
+  uint64_t clipped = 0;         // CGAL clipping ran (against the cutting planes only)
+  uint64_t clipped_hits = 0;    // ... and something remained
+};
+
+// All 15 N^4 shafts of a voxel, planes precomputed once relative to the voxel's
+// lower corner (the shafts of every voxel are the same up to translation; the
+// triangle is translated instead, exactly, by subtracting voxel_lo).
+//
+// intersects() equals triangle_intersects_shaft_clipped() on the same points
+// always; it decides with exact int64 shortcuts first and runs CGAL
+// constructions only for the planes that actually cut the triangle:
+//   * bounding boxes disjoint -> no;
+//   * all 3 vertices strictly outside one plane -> no;
+//   * planes with all 3 vertices inside (or on) are skipped: clipping by them
+//     is the identity, since the clipped polygon stays inside the triangle;
+//   * a vertex inside (or on) every plane -> yes (it is a common point);
+//     (this covers "exactly one plane cuts the triangle": a vertex on that
+//     plane's kept side exists and is inside every other plane);
+//   * otherwise CGAL clips the triangle by the cutting planes, in order.
+// Plane tests are n . (v - p0) with n and v - p0 below 2^41 and 2^20 in
+// magnitude, so int64 is exact (see shaft_predicates.h for the bound).
+// Thread safety: intersects() is const and shares no CGAL objects between
+// calls, so one ShaftClipper can serve several threads.
+class ShaftClipper {
+ public:
+  ShaftClipper(int patches, int64_t voxel_units);
+
+  int patches() const { return n_; }
+  int64_t voxel_units() const { return units_; }
+  int shaft_count() const { return static_cast<int>(shafts_.size()); }
+  // Number of bounding planes (facets) of a shaft.
+  int plane_count(int shaft) const { return shafts_[shaft].end - shafts_[shaft].begin; }
+
+  // Does the closed triangle (a, b, c), absolute grid space, intersect shaft
+  // `shaft` of the voxel whose lower corner is voxel_lo?
+  bool intersects(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_vec3l voxel_lo,
+                  ShaftClipStats* stats = nullptr) const;
+  // The same with the triangle already relative to the voxel's lower corner.
+  bool intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ShaftClipStats* stats = nullptr) const;
+
+  // All shafts of the voxel at once, for one triangle relative to the voxel's
+  // lower corner: out[s] = intersects_relative(s, a, b, c) for every s in
+  // [0, shaft_count()); returns how many are set. Faster than the loop over s:
+  // a shaft (pa, pb) lies inside conv(face fa ∪ face fb), inside
+  // conv(patch pa ∪ face fb) and inside conv(face fa ∪ patch pb), so when the
+  // triangle's vertices are all strictly outside one facet plane (or the
+  // bounding box) of such a hull, every shaft inside it is skipped as a miss;
+  // the remaining shafts are decided by intersects_relative.
+  int intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
+                                   ShaftClipStats* stats = nullptr) const;
+
+ private:
+  struct Plane {
+    ls_vec3l n;   // outward normal (gcd 1): the hull is where n . (x - p0) <= 0
+    ls_vec3l p0;  // a hull corner on the plane, relative to the voxel corner
+  };
+  struct Hull {
+    int begin, end;   // planes_[begin .. end)
+    ls_vec3l lo, hi;  // bounding box, relative
+  };
+  Hull make_hull(const ls_vec3l v[8]);
+  bool hull_misses(const Hull& h, ls_vec3l a, ls_vec3l b, ls_vec3l c) const;
+
+  int n_;
+  int64_t units_;
+  std::vector<Plane> planes_;
+  std::vector<Hull> shafts_;  // 15 N^4, by shaft id
+  std::vector<ls_vec3l> corners_;  // 8 per shaft (ls_shaft_vertices), relative
+  std::vector<Hull> pairs_;   // 15: conv(face fa ∪ face fb)
+  std::vector<Hull> rows_;    // 15 N^2: [pair * N^2 + local a] = conv(patch a ∪ face fb)
+  std::vector<Hull> cols_;    // 15 N^2: [pair * N^2 + local b] = conv(face fa ∪ patch b)
+};
+
+}  // namespace ls
+
+#endif

@@ -1,0 +1,67 @@
+// voxelize.cpp: thesis §3.2.1, the voxel grid and its candidate lists.
+//
+// The thesis voxelizes by conservative rasterization on the GPU; the reference
+// decides each (triangle, voxel) pair with the exact triangle-box test of
+// common/exact_predicates.h instead, which gives the same set without holes:
+// a triangle belongs to every closed voxel box it touches, even in one point.
+#include "voxelize.h"
+
+#include <algorithm>
+
+#include "common/exact_predicates.h"
+
+namespace ls {
+namespace {
+
+// Range of voxel indices along `axis` whose closed slab touches [lo, hi]. A
+// coordinate on a voxel boundary touches the voxels on both sides of it.
+void voxel_range(const ls_grid& g, int axis, ls_i64 lo, ls_i64 hi, int& first, int& last) {
+  const ls_i64 u = g.voxel_units;
+  first = static_cast<int>(std::max<ls_i64>(0, lo % u == 0 ? lo / u - 1 : lo / u));
+  last = static_cast<int>(std::min<ls_i64>(g.res[axis] - 1, hi / u));
+}
+
+// Call visit(voxel) for every voxel that triangle t overlaps.
+template <class Visit>
+void for_each_overlapped_voxel(const GridScene& scene, size_t t, Visit visit) {
+  const ls_grid& g = scene.grid;
+  ls_vec3l a, b, c;
+  scene.lattice_triangle(t, a, b, c);
+  int first[3], last[3];
+  for (int k = 0; k < 3; ++k) {
+    const ls_i64 lo = std::min({ls_compl(a, k), ls_compl(b, k), ls_compl(c, k)});
+    const ls_i64 hi = std::max({ls_compl(a, k), ls_compl(b, k), ls_compl(c, k)});
+    voxel_range(g, k, lo, hi, first[k], last[k]);
+  }
+  for (int z = first[2]; z <= last[2]; ++z)
+    for (int y = first[1]; y <= last[1]; ++y)
+      for (int x = first[0]; x <= last[0]; ++x)
+        if (ls_triangle_overlaps_box(a, b, c, ls_voxel_lo(g, x, y, z), ls_voxel_hi(g, x, y, z)))
+          visit(static_cast<uint32_t>(ls_voxel_index(g, x, y, z)));
+}
+
+}  // namespace
+
+VoxelGridBuffers voxelize(const GridScene& scene) {
+  VoxelGridBuffers out;
+  out.grid = scene.grid;
+  const size_t voxels = static_cast<size_t>(ls_voxel_count(scene.grid));
+
+  // Pass 1: count the candidates of each voxel.
+  std::vector<uint32_t> offsets(voxels, 0);
+  for (size_t t = 0; t < scene.triangle_count(); ++t)
+    for_each_overlapped_voxel(scene, t, [&](uint32_t v) { ++offsets[v]; });
+
+  // Exclusive prefix sums: the start of each voxel's slice.
+  const uint32_t total = exclusive_prefix_sum(offsets);
+
+  // Pass 2: fill in ascending triangle order, so each slice is sorted.
+  out.voxelCandList.resize(total);
+  std::vector<uint32_t> cursor(offsets.begin(), offsets.end() - 1);
+  for (size_t t = 0; t < scene.triangle_count(); ++t)
+    for_each_overlapped_voxel(scene, t, [&](uint32_t v) { out.voxelCandList[cursor[v]++] = static_cast<uint32_t>(t); });
+  out.offset_VoxelCandList = std::move(offsets);
+  return out;
+}
+
+}  // namespace ls
