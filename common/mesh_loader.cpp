@@ -80,9 +80,13 @@ std::optional<MeshFormat> format_of(const std::string& path) {
   return std::nullopt;
 }
 
-// Every mesh error is one line that starts with the file.
+// Every mesh error is one line that starts with the file. Text quoted from a
+// broken file may hold control characters; they are shown as '?'.
 [[noreturn]] void fail(const std::string& path, const std::string& problem) {
-  throw Error(fmt::format("mesh '{}': {}", path, problem));
+  std::string message = fmt::format("mesh '{}': {}", path, problem);
+  for (char& c : message)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  throw Error(message);
 }
 
 // ---------------------------------------------------------------------------
@@ -497,7 +501,7 @@ Census census_off(const std::string& path, std::string_view text) {
   std::string_view keyword = header[0];
   size_t off_at = keyword.rfind("OFF");
   if (off_at == std::string_view::npos || off_at + 3 != keyword.size())
-    fail(path, fmt::format("not an OFF file (it starts with '{}')", keyword));
+    fail(path, fmt::format("not an OFF file (it starts with '{}')", keyword.substr(0, 20)));
   std::string_view prefix = keyword.substr(0, off_at);
   if (prefix.find('4') != std::string_view::npos || prefix.find('n') != std::string_view::npos)
     fail(path, fmt::format("OFF variant '{}' is not supported (only 3D meshes)", keyword));

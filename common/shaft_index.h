@@ -127,9 +127,9 @@ LS_FN void ls_shaft_patches(ls_i32 shaft, ls_i32 n, ls_i32* pa, ls_i32* pb) {
 // be a multiple of n.
 LS_FN void ls_patch_vertices(ls_i32 patch, ls_i32 n, ls_i64 voxel_units, ls_vec3l voxel_lo, ls_vec3l* out) {
   ls_i32 nn = n * n;
-  ls_i32 face = patch / nn, local = patch % nn;
+  ls_i32 face = patch / nn, cell = patch % nn;
   ls_i32 axis = face >> 1, side = face & 1;
-  ls_i32 i = local % n, j = local / n;
+  ls_i32 i = cell % n, j = cell / n;
   ls_i64 s = voxel_units / n;
   ls_i64 lo[3];
   lo[0] = voxel_lo.x;

@@ -176,7 +176,10 @@ LS_FN ls_vec3l ls_primitivel(ls_vec3l v) {
 }
 LS_FN int ls_equall(ls_vec3l a, ls_vec3l b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
-// Fill `out` from the 8 shaft points (any frame meeting (P1), (P2)).
+// Fill `out` from the 8 shaft points (any frame meeting (P1), (P2)). The points
+// must span 3D, as every shaft does (and every hull of a patch or face with a
+// patch or face of another face of the voxel): the facets found are then
+// complete, which the "vertex inside" accept relies on.
 LS_FN void ls_shaft_sat_init(const ls_vec3l shaft[8], ls_shaft_sat* out) {
   // Distinct points and bounding box.
   out->npts = 0;

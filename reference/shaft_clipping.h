@@ -54,20 +54,28 @@ struct ShaftClipStats {
 // triangle is translated instead, exactly, by subtracting voxel_lo).
 //
 // intersects() equals triangle_intersects_shaft_clipped() on the same points
-// always; it decides with exact int64 shortcuts first and runs CGAL
+// always; it decides with exact integer shortcuts first and runs CGAL
 // constructions only for the planes that actually cut the triangle:
 //   * bounding boxes disjoint -> no;
 //   * all 3 vertices strictly outside one plane -> no;
 //   * planes with all 3 vertices inside (or on) are skipped: clipping by them
 //     is the identity, since the clipped polygon stays inside the triangle;
-//   * a vertex inside (or on) every plane -> yes (it is a common point);
-//     (this covers "exactly one plane cuts the triangle": a vertex on that
-//     plane's kept side exists and is inside every other plane);
-//   * otherwise CGAL clips the triangle by the cutting planes, in order.
+//   * a vertex inside (or on) every plane -> yes (it is a common point); this
+//     covers "exactly one plane cuts the triangle": a vertex on that plane's
+//     kept side exists and is inside every other plane;
+//   * a triangle edge meets the shaft -> yes: the edge is clipped in 1D, exact
+//     (the crossing parameters dp / (dp - dq) are compared as fractions in
+//     unsigned 128-bit integers);
+//   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
+//   * otherwise CGAL clips the triangle by the cutting planes, in order (in
+//     random tests about 1% of the pairs, those where a shaft edge pierces the
+//     triangle or the two are separated only by an edge-edge axis).
 // Plane tests are n . (v - p0) with n and v - p0 below 2^41 and 2^20 in
 // magnitude, so int64 is exact (see shaft_predicates.h for the bound).
-// Thread safety: intersects() is const and shares no CGAL objects between
-// calls, so one ShaftClipper can serve several threads.
+// Thread safety: the member functions are const, keep no mutable state and
+// build their own CGAL objects on every call (none are stored), so one
+// ShaftClipper can serve several threads as far as CGAL's exact kernel itself
+// is thread-safe (CGAL_HAS_THREADS).
 class ShaftClipper {
  public:
   ShaftClipper(int patches, int64_t voxel_units);

@@ -92,17 +92,20 @@ struct Harness {
     std::printf("%s\n", title);
     long total = 0, hits = 0, full = 0;
     for (const auto& kv : kinds) {
-      std::printf("  %-22s %8ld cases %8ld intersecting %8ld with full clipping\n", kv.first.c_str(), kv.second.cases,
+      std::printf("  %-27s %8ld cases %8ld intersecting %8ld with full clipping\n", kv.first.c_str(), kv.second.cases,
                   kv.second.hits, kv.second.full);
       total += kv.second.cases;
       hits += kv.second.hits;
       full += kv.second.full;
     }
-    std::printf("  %-22s %8ld cases %8ld intersecting %8ld with full clipping, %ld mismatches\n", "total", total, hits,
+    std::printf("  %-27s %8ld cases %8ld intersecting %8ld with full clipping, %ld mismatches\n", "total", total, hits,
                 full, mismatches);
-    std::printf("  clipper paths: %lu bbox rejects, %lu plane rejects, %lu vertex accepts, %lu clipped (%lu hits)\n",
-                (unsigned long)stats.bbox_rejects, (unsigned long)stats.plane_rejects,
-                (unsigned long)stats.vertex_accepts, (unsigned long)stats.clipped, (unsigned long)stats.clipped_hits);
+    std::printf(
+        "  ShaftClipper paths: %lu bbox rejects, %lu plane rejects, %lu vertex accepts, %lu edge accepts, "
+        "%lu triangle-plane rejects, %lu CGAL clippings (%lu intersecting)\n",
+        (unsigned long)stats.bbox_rejects, (unsigned long)stats.plane_rejects, (unsigned long)stats.vertex_accepts,
+        (unsigned long)stats.edge_accepts, (unsigned long)stats.triangle_plane_rejects, (unsigned long)stats.clipped,
+        (unsigned long)stats.clipped_hits);
     for (const auto& f : failures) std::printf("  MISMATCH %s\n", f.c_str());
   }
 
@@ -320,19 +323,36 @@ TEST_CASE("shaft membership: int64 separating axes agree with CGAL clipping", "[
   for (const auto& cfg : configs) {
     const ls_i64 L = cfg[1];
     const Voxel vx(cfg[0], L, ls_v3l(2 * L, 3 * L, 5 * L));
-    run_kinds(h, vx, r, 1000);
+    run_kinds(h, vx, r, 3000);
   }
-  // Whole line spaces: triangles of typical size against all 9375 shafts of
-  // N = 5 (full clipping on every 97th pair).
-  {
-    const Voxel vx(5, big, ls_v3l(7 * big, 2 * big, 4 * big));
-    for (int t = 0; t < 40; ++t) {
+  // Whole line spaces: triangles of typical size against all 15 N^4 shafts of
+  // a voxel (full clipping on every 97th pair), and the per-voxel routine
+  // ShaftClipper::intersecting_shafts_relative against the pair-by-pair answers.
+  long routine_mismatches = 0, routine_hits = 0;
+  for (const int n : {5, 2}) {
+    const Voxel vx(n, big, ls_v3l(7 * big, 2 * big, 4 * big));
+    std::vector<uint8_t> out(vx.shafts());
+    for (int t = 0; t < (n == 5 ? 100 : 400); ++t) {
       const ls_vec3l c = add(vx.lo, r.box(-big / 8, big + big / 8));
-      const ls_vec3l a = add(c, r.box(-big / 8, big / 8)), b = add(c, r.box(-big / 8, big / 8)),
-                     d = add(c, r.box(-big / 8, big / 8));
-      for (int sh = 0; sh < vx.shafts(); ++sh) h.check("all shafts of a voxel", vx, sh, a, b, d, sh % 97 == t % 97);
+      ls_vec3l a = add(c, r.box(-big / 8, big / 8)), b = add(c, r.box(-big / 8, big / 8)),
+               d = add(c, r.box(-big / 8, big / 8));
+      if (t % 10 == 1) b = a;  // some degenerate ones
+      if (t % 10 == 2) a = add(vx.lo, mul(r.box(0, n), big / n));  // some on patch corners
+      const int hits = vx.clipper->intersecting_shafts_relative(ls_subl(a, vx.lo), ls_subl(b, vx.lo),
+                                                                ls_subl(d, vx.lo), out.data());
+      int count = 0;
+      for (int sh = 0; sh < vx.shafts(); ++sh) {
+        const bool hit = h.check("all shafts of a voxel", vx, sh, a, b, d, sh % 97 == t % 97);
+        routine_mismatches += hit != (out[sh] != 0);
+        count += out[sh] != 0;
+      }
+      routine_mismatches += count != hits;
+      routine_hits += hits;
     }
   }
+  std::printf("intersecting_shafts_relative: %ld intersecting pairs, %ld mismatches\n", routine_hits,
+              routine_mismatches);
+  CHECK(routine_mismatches == 0);
   h.report("shaft membership, agreement:");
   for (const auto& f : h.failures) FAIL_CHECK(f);
   CHECK(h.mismatches == 0);
