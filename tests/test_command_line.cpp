@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -18,21 +20,22 @@ struct Result {
   std::string err;
 };
 
+// A folder of this test process alone (ctest runs test cases in parallel).
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("linespace_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
 // Run the built linespace binary with `arguments`, capturing stderr.
 Result run_linespace(const std::string& arguments) {
-  const fs::path err_file = fs::temp_directory_path() / "linespace_test_stderr.txt";
+  const fs::path err_file = scratch() / "stderr.txt";
   const std::string command = std::string(LINESPACE_BINARY) + " " + arguments + " 2> " + err_file.string() + " > /dev/null";
   const int raw = std::system(command.c_str());
   std::ifstream in(err_file);
   std::stringstream ss;
   ss << in.rdbuf();
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
-
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / "linespace_cli_test";
-  fs::create_directories(dir);
-  return dir;
 }
 
 void write_file(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }

@@ -417,7 +417,7 @@ TEST_CASE("scene: meshes are searched next to the scene, then LINESPACE_SCENE_PA
   CHECK_THAT(message, Contains("mesh 'elsewhere.obj' not found"));
   CHECK_THAT(message, Contains((scenes.path / "elsewhere.obj").string()));
   CHECK_THAT(message, Contains("/nonexistent/folder/elsewhere.obj"));
-  CHECK_THAT(message, Contains("shared/scenes/elsewhere.obj"));
+  CHECK_THAT(message, Contains((shared_scenes() / "elsewhere.obj").lexically_normal().string()));
 
   // The scene's own folder comes first.
   scenes.write("elsewhere.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
