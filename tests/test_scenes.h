@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "common/grid_scene.h"
+#include "reference/linespace_build.h"
 #include "reference/trace_grid.h"
+#include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
 
 namespace ls {
@@ -18,6 +20,18 @@ struct TestScene {
   GridScene scene;
   std::unique_ptr<VoxelGridBuffers> grid;
   std::unique_ptr<GridTracer> tracer;
+  std::unique_ptr<LineSpaceBuffers> line_space;
+  std::unique_ptr<LineSpaceTracer> ls_tracer;
+
+  // Build the line space on top of the grid (not done by make_test_scene).
+  void build_line_space() {
+    line_space = std::make_unique<LineSpaceBuffers>(ls::build_line_space(scene, *grid));
+    ls_tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space);
+  }
+  Hit trace_line_space(const ls_ray& r, TraceCounters* counters = nullptr) const {
+    TraceCounters c;
+    return ls_tracer->closest_hit(r, counters ? *counters : c);
+  }
 
   Hit trace_grid(const ls_ray& r) const {
     TraceCounters c;
