@@ -17,7 +17,6 @@
 #include <cstdio>
 
 #include "common/error.h"
-#include "shaft_culling.h"
 
 namespace ls {
 
@@ -27,7 +26,6 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
   const int32_t shafts = ls_shaft_count(n);
   const uint32_t voxels = static_cast<uint32_t>(ls_voxel_count(g));
   const ShaftClipper clipper(n, g.voxel_units);
-  const ShaftCulling culling(n, g.voxel_units);
 
   LineSpaceBuffers ls;
   ls.grid = g;
@@ -61,8 +59,8 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
     const ls_vec3l lo = ls_voxel_lo(g, x, y, z);
     const uint32_t first = grid.begin(v), count = grid.count(v);
 
-    // Pass 2: count each shaft's candidates by exact clipping (only the shafts
-    // the exact culling cannot rule out are clipped).
+    // Pass 2: count each shaft's candidates by exact clipping (shaft_clipping.h:
+    // exact shortcuts first, CGAL for the pairs they leave open).
     member.assign(static_cast<size_t>(count) * shafts, 0);
     uint32_t* counts = &ls.lineSpaces[ls.offset_LS[v]];
     for (uint32_t c = 0; c < count; ++c) {
@@ -71,12 +69,9 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
       a = ls_subl(a, lo);
       b = ls_subl(b, lo);
       t = ls_subl(t, lo);
-      culling.for_each_candidate_shaft(a, b, t, [&](int32_t s) {
-        if (clipper.intersects_relative(s, a, b, t, stats)) {
-          member[static_cast<size_t>(c) * shafts + s] = 1;
-          ++counts[s];
-        }
-      });
+      uint8_t* row = &member[static_cast<size_t>(c) * shafts];
+      clipper.intersecting_shafts_relative(a, b, t, row, stats);
+      for (int32_t s = 0; s < shafts; ++s) counts[s] += row[s];
     }
 
     // Pass 3: prefix sums within the line space, and of whole line spaces.

@@ -102,6 +102,25 @@ bool segment_meets(const ls_i64* dp, const ls_i64* dq, int count) {
   return lo_num * hi_den <= hi_num * lo_den;
 }
 
+
+// Sign of the orientation of (p, q, x, y): which side of the plane through the
+// line pq and x the point y lies on. Differences below 2^20: exact in int64.
+int orientation(ls_vec3l p, ls_vec3l q, ls_vec3l x, ls_vec3l y) {
+  const ls_i64 d = ls_dotl(ls_subl(q, p), ls_crossl(ls_subl(x, p), ls_subl(y, p)));
+  return (d > 0) - (d < 0);
+}
+
+// Does the line through p and q meet the closed triangle (a, b, c)? (The caller
+// ensures p and q lie on different sides of, or one on, the triangle's plane,
+// so the meeting point lies on the segment.) The line meets the triangle iff it
+// passes on the same side of all three edges, zeros allowed; all three zero
+// means the line lies in the plane, which is not decided here.
+bool segment_crosses_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b, ls_vec3l c) {
+  const int s0 = orientation(p, q, a, b), s1 = orientation(p, q, b, c), s2 = orientation(p, q, c, a);
+  if (s0 == 0 && s1 == 0 && s2 == 0) return false;
+  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+}
+
 }  // namespace
 
 bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]) {
@@ -315,21 +334,34 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
       if (stats) stats->edge_accepts++;
       return true;
     }
-  // The triangle's plane misses the shaft: all corners strictly on one side.
+  // The triangle's plane against the shaft's corners: all strictly on one side
+  // means no; a segment between two corners (inside the shaft, which is convex)
+  // that crosses the plane inside the closed triangle means yes. Products of
+  // lattice differences (below 2^20) stay below 3 * 2^61: exact in int64.
   {
     const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
     if (!ls_is_zerol(tn)) {
       const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
+      ls_i64 side[8];
       bool pos = false, neg = false;
       for (int m = 0; m < 8; ++m) {
-        const ls_i64 d = ls_dotl(tn, ls_subl(v[m], a));
-        pos |= d >= 0;
-        neg |= d <= 0;
+        side[m] = ls_dotl(tn, ls_subl(v[m], a));
+        pos |= side[m] >= 0;
+        neg |= side[m] <= 0;
       }
       if (!pos || !neg) {
         if (stats) stats->triangle_plane_rejects++;
         return false;
       }
+      for (int m1 = 0; m1 < 8; ++m1)
+        for (int m2 = m1 + 1; m2 < 8; ++m2) {
+          if ((side[m1] > 0 && side[m2] > 0) || (side[m1] < 0 && side[m2] < 0)) continue;
+          if (side[m1] == 0 && side[m2] == 0) continue;  // segment in the plane: undecided here
+          if (segment_crosses_triangle(v[m1], v[m2], a, b, c)) {
+            if (stats) stats->shaft_segment_accepts++;
+            return true;
+          }
+        }
     }
   }
   // (Exactly one cutting plane never gets here: a vertex on its kept side is

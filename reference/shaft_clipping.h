@@ -45,6 +45,7 @@ struct ShaftClipStats {
   uint64_t vertex_accepts = 0;  // a vertex inside every plane
   uint64_t edge_accepts = 0;    // a triangle edge meets the shaft (exact 1D clipping)
   uint64_t triangle_plane_rejects = 0;  // all shaft corners strictly on one side of the triangle's plane
+  uint64_t shaft_segment_accepts = 0;   // a segment between shaft corners crosses the triangle
   uint64_t clipped = 0;         // CGAL clipping ran (against the cutting planes only)
   uint64_t clipped_hits = 0;    // ... and something remained
 };

@@ -1,0 +1,87 @@
+// Whole images: the exact line space tracer against the reference grid (every
+// pixel's id and shadow state equal) and against Embree (99.99%).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "render_comparison.h"
+
+using namespace ls;
+
+namespace {
+
+// A closed sphere (subdivided octahedron) resting on a floor quad: a small mesh
+// made in code, with rays crossing shared edges and vertices everywhere.
+Scene sphere_on_floor(int subdivisions) {
+  Scene s;
+  s.name = "sphere_on_floor";
+  std::vector<std::array<ls_vec3f, 3>> faces;
+  const ls_vec3f X = ls_v3f(1, 0, 0), Y = ls_v3f(0, 1, 0), Z = ls_v3f(0, 0, 1);
+  const ls_vec3f nx = ls_v3f(-1, 0, 0), ny = ls_v3f(0, -1, 0), nz = ls_v3f(0, 0, -1);
+  const ls_vec3f octa[8][3] = {{X, Y, Z}, {Y, nx, Z}, {nx, ny, Z}, {ny, X, Z},
+                               {Y, X, nz}, {nx, Y, nz}, {ny, nx, nz}, {X, ny, nz}};
+  for (const auto& f : octa) faces.push_back({f[0], f[1], f[2]});
+  for (int level = 0; level < subdivisions; ++level) {
+    std::vector<std::array<ls_vec3f, 3>> finer;
+    for (const auto& f : faces) {
+      const ls_vec3f m01 = ls_normalize(ls_add(f[0], f[1])), m12 = ls_normalize(ls_add(f[1], f[2])),
+                     m20 = ls_normalize(ls_add(f[2], f[0]));
+      finer.push_back({f[0], m01, m20});
+      finer.push_back({m01, f[1], m12});
+      finer.push_back({m20, m12, f[2]});
+      finer.push_back({m01, m12, m20});
+    }
+    faces = finer;
+  }
+  faces.push_back({ls_v3f(-3, -1, -3), ls_v3f(-3, -1, 3), ls_v3f(3, -1, 3)});
+  faces.push_back({ls_v3f(-3, -1, -3), ls_v3f(3, -1, 3), ls_v3f(3, -1, -3)});
+  for (const auto& f : faces) {
+    const uint32_t base = static_cast<uint32_t>(s.positions.size());
+    for (const ls_vec3f& p : f) s.positions.push_back(p);
+    s.triangles.push_back({base, base + 1, base + 2});
+    s.albedo.push_back(ls_v3f(0.8f, 0.7f, 0.6f));
+  }
+  s.camera.eye = ls_v3f(2.5f, 1.5f, 4.0f);
+  s.camera.target = ls_v3f(0, -0.3f, 0);
+  s.camera.fov_y_degrees = 40.0f;
+  s.lights.push_back(PointLight{ls_v3f(3, 4, 2), ls_v3f(1, 1, 1)});
+  s.grid.longest_axis = 6;
+  s.patches = 3;
+  s.width = s.height = 200;
+  return s;
+}
+
+Comparison render_and_compare(const Scene& scene, const RenderOptions& first, const RenderOptions& second) {
+  const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
+  const auto rays = primary_rays(scene.camera, gs);
+  BuiltBackend a = build_backend(gs, first);
+  BuiltBackend b = build_backend(gs, second);
+  return compare_frames(gs, rays, render_frame(gs, rays, *a.tracer), render_frame(gs, rays, *b.tracer));
+}
+
+void check_equal_to_grid(const Scene& scene) {
+  const Comparison c = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"reference", "grid"});
+  WARN(scene.name << ": line space vs grid: " << c.id_differs << " ids, " << c.shadow_differs << " shadow states, "
+                  << c.rgb_differs << " colours differ of " << c.pixels << " pixels;" << c.non_ties);
+  CHECK(c.id_differs == 0);
+  CHECK(c.shadow_differs == 0);
+  CHECK(c.rgb_differs == 0);
+  const Comparison e = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"embree", "grid"});
+  WARN(scene.name << ": line space vs Embree: " << e.id_differs << " ids (" << e.explained
+                  << " at edges or vertices or proven Embree errors), " << e.shadow_differs << " shadow states differ");
+  CHECK(e.agreement() >= 0.9999);
+  CHECK(e.explained == e.id_differs);
+  CHECK(e.first_wrong == 0);
+}
+
+}  // namespace
+
+TEST_CASE("line space image equals the grid image on a small closed mesh", "[linespace][image]") {
+  check_equal_to_grid(sphere_on_floor(3));
+}
+
+TEST_CASE("line space image equals the grid image on the Cornell box", "[linespace][image]") {
+  Scene scene = load_scene("cornell");
+  scene.width = scene.height = 425;
+  check_equal_to_grid(scene);
+}
