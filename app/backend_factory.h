@@ -16,7 +16,7 @@ namespace ls {
 
 struct RenderOptions {
   std::string backend = "reference";   // reference | embree
-  std::string structure = "grid";      // grid
+  std::string structure = "linespace";  // grid | linespace
 };
 
 struct BuiltBackend {

@@ -21,7 +21,7 @@ namespace {
 struct RenderArgs {
   std::string scene = "cornell";
   RenderOptions options;
-  std::string grid, size, image, ids, json;
+  std::string grid, size, image, ids, lit, json;
   int patches = 0;
 };
 
@@ -68,6 +68,7 @@ void run_render(const RenderArgs& args) {
   const std::string image = args.image.empty() ? scene.name + ".png" : args.image;
   write_image(image, frame.width, frame.height, frame.rgb);
   if (!args.ids.empty()) write_ids(args.ids, frame.ids);
+  if (!args.lit.empty()) write_ids(args.lit, frame.lit_lights);
   if (!args.json.empty()) {
     nlohmann::json j;
     j["scene"] = scene.name;
@@ -110,12 +111,13 @@ void add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Trace one frame of SCENE and write its image");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
   cmd->add_option("--backend", args->options.backend, "reference | embree")->capture_default_str();
-  cmd->add_option("--structure", args->options.structure, "grid | linespace")->capture_default_str();
+  cmd->add_option("--structure", args->options.structure, "grid | linespace (the exact line space)")->capture_default_str();
   cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
   cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
   cmd->add_option("--size", args->size, "Image size WxH (default from the scene, 850x850)");
   cmd->add_option("-o,--output", args->image, "Output image (default SCENE_NAME.png)");
   cmd->add_option("--ids", args->ids, "Write primary-hit primitive ids (uint32 LE per pixel)");
+  cmd->add_option("--lit", args->lit, "Write which lights reach each primary hit (uint32 LE bit mask per pixel)");
   cmd->add_option("--json", args->json, "Write build and render statistics as JSON");
   cmd->callback([args] { run_render(*args); });
 }

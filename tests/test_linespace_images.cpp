@@ -85,3 +85,14 @@ TEST_CASE("line space image equals the grid image on the Cornell box", "[linespa
   scene.width = scene.height = 425;
   check_equal_to_grid(scene);
 }
+
+TEST_CASE("line space image equals the grid image on the teapot", "[linespace][image]") {
+  const std::string path = checkout_scene("teapot", "teapot.obj");
+  if (path.empty()) {
+    WARN("teapot.obj not found under ../shared/scenes: skipped");
+    return;
+  }
+  Scene scene = load_scene(path);
+  scene.width = scene.height = 300;
+  check_equal_to_grid(scene);
+}

@@ -1,0 +1,169 @@
+// opencl_context.h: the OpenCL device, its queue and the embedded kernel programs.
+//
+// One place for everything that talks to the OpenCL runtime:
+//   * device choice (`--device NAME|INDEX`): INDEX counts the devices of all
+//     platforms in the order `linespace devices` lists them; NAME picks the
+//     first device whose name (or platform name) contains it, ignoring case;
+//     the default is the first GPU, else the first CPU device (PoCL), else the
+//     first device of any kind;
+//   * every OpenCL call's status goes through cl_check, which throws ls::Error
+//     naming the call and the error (CL_OUT_OF_RESOURCES, ...);
+//   * programs are built from the embedded sources (embedded_sources.h) with
+//     their `#include "x.h"` lines resolved from the same table, with options
+//     that keep the arithmetic exact; a build failure throws with the build log;
+//   * buffers are checked against CL_DEVICE_MAX_MEM_ALLOC_SIZE and the
+//     device's global memory before they are made, naming the bytes needed.
+#ifndef LINESPACE_GPU_OPENCL_CONTEXT_H
+#define LINESPACE_GPU_OPENCL_CONTEXT_H
+
+#define CL_TARGET_OPENCL_VERSION 120
+#include <CL/cl.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace ls {
+
+// The OpenCL name of a status code ("CL_OUT_OF_RESOURCES"), or "OpenCL error N".
+std::string opencl_error_name(cl_int status);
+
+// Throws ls::Error("OpenCL: <what> failed: <error name>") unless status is CL_SUCCESS.
+void cl_check(cl_int status, const std::string& what);
+
+struct OpenClDeviceInfo {
+  int index = 0;  // position among all devices of all platforms
+  cl_platform_id platform = nullptr;
+  cl_device_id device = nullptr;
+  std::string platform_name, name, type, version, driver;
+  uint64_t global_memory = 0;  // CL_DEVICE_GLOBAL_MEM_SIZE
+  uint64_t max_alloc = 0;      // CL_DEVICE_MAX_MEM_ALLOC_SIZE
+  uint32_t compute_units = 0;
+  bool fp64 = false;                     // cl_khr_fp64 (ray_triangle.h's fallback is double)
+  bool correctly_rounded_sqrt = false;   // CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT for float
+};
+
+// All devices of all platforms; empty when there is no OpenCL platform at all.
+std::vector<OpenClDeviceInfo> list_opencl_devices();
+
+// Owns one cl_mem.
+class OpenClBuffer {
+ public:
+  OpenClBuffer() = default;
+  OpenClBuffer(cl_mem mem, size_t bytes) : mem_(mem), bytes_(bytes) {}
+  OpenClBuffer(OpenClBuffer&& other) noexcept { *this = std::move(other); }
+  OpenClBuffer& operator=(OpenClBuffer&& other) noexcept;
+  OpenClBuffer(const OpenClBuffer&) = delete;
+  OpenClBuffer& operator=(const OpenClBuffer&) = delete;
+  ~OpenClBuffer();
+  cl_mem get() const { return mem_; }
+  size_t bytes() const { return bytes_; }
+
+ private:
+  cl_mem mem_ = nullptr;
+  size_t bytes_ = 0;
+};
+
+// Owns one cl_kernel; arguments are set in order with args(...).
+class OpenClKernel {
+ public:
+  OpenClKernel() = default;
+  OpenClKernel(cl_kernel kernel, std::string name) : kernel_(kernel), name_(std::move(name)) {}
+  OpenClKernel(OpenClKernel&& other) noexcept { *this = std::move(other); }
+  OpenClKernel& operator=(OpenClKernel&& other) noexcept;
+  OpenClKernel(const OpenClKernel&) = delete;
+  OpenClKernel& operator=(const OpenClKernel&) = delete;
+  ~OpenClKernel();
+  cl_kernel get() const { return kernel_; }
+  const std::string& name() const { return name_; }
+
+  // Buffers, scalars (by value, their exact host type) and LocalBytes.
+  template <class... Args>
+  OpenClKernel& args(const Args&... a) {
+    cl_uint i = 0;
+    (set(i++, a), ...);
+    return *this;
+  }
+  struct LocalBytes {
+    size_t bytes;
+  };
+
+ private:
+  void set_raw(cl_uint index, size_t size, const void* value);
+  void set(cl_uint index, const OpenClBuffer& b) {
+    cl_mem m = b.get();
+    set_raw(index, sizeof(cl_mem), &m);
+  }
+  void set(cl_uint index, const LocalBytes& l) { set_raw(index, l.bytes, nullptr); }
+  template <class T, class = std::enable_if_t<std::is_arithmetic_v<T>>>
+  void set(cl_uint index, const T& value) {
+    set_raw(index, sizeof(T), &value);
+  }
+  cl_kernel kernel_ = nullptr;
+  std::string name_;
+};
+
+class OpenClContext {
+ public:
+  // `device_choice`: "" for the default device, an index or a name (see top).
+  explicit OpenClContext(const std::string& device_choice = "");
+  ~OpenClContext();
+  OpenClContext(const OpenClContext&) = delete;
+  OpenClContext& operator=(const OpenClContext&) = delete;
+
+  const OpenClDeviceInfo& device() const { return info_; }
+  cl_context context() const { return context_; }
+  cl_command_queue queue() const { return queue_; }
+
+  // Kernel `name` of the embedded program file `file` ("trace.cl"); the program
+  // is built on first use and kept. Throws with the build log on failure.
+  OpenClKernel kernel(const std::string& file, const std::string& name);
+  // Milliseconds spent building programs so far (kernel compilation).
+  double compile_ms() const { return compile_ms_; }
+
+  // A device buffer of `bytes` (at least 1), `what` naming it in errors; with
+  // `host` the buffer is initialised from it. Throws ls::Error before
+  // allocating when it exceeds the device's limits.
+  OpenClBuffer buffer(size_t bytes, const std::string& what, const void* host = nullptr);
+  template <class T>
+  OpenClBuffer buffer_from(const std::vector<T>& data, const std::string& what) {
+    return buffer(data.size() * sizeof(T), what, data.empty() ? nullptr : data.data());
+  }
+  // Throws ls::Error when `bytes` in all would not fit the device's global
+  // memory, or `largest` bytes in one buffer exceed its max allocation.
+  void require_memory(uint64_t bytes, uint64_t largest, const std::string& what) const;
+
+  void write(const OpenClBuffer& b, const void* data, size_t bytes, size_t offset = 0);
+  void read(const OpenClBuffer& b, void* data, size_t bytes, size_t offset = 0);
+  template <class T>
+  std::vector<T> read_vector(const OpenClBuffer& b, size_t count, size_t offset_elements = 0) {
+    std::vector<T> out(count);
+    if (count) read(b, out.data(), count * sizeof(T), offset_elements * sizeof(T));
+    return out;
+  }
+  void fill_zero(const OpenClBuffer& b);
+
+  // Enqueue a 1D range of `global` work-items (local size chosen by the
+  // runtime when `local` is 0; otherwise `global` is rounded up to a multiple).
+  void run(const OpenClKernel& k, size_t global, size_t local = 0);
+  void finish();
+
+ private:
+  cl_program program(const std::string& file);
+  OpenClDeviceInfo info_;
+  cl_context context_ = nullptr;
+  cl_command_queue queue_ = nullptr;
+  std::map<std::string, cl_program> programs_;
+  double compile_ms_ = 0.0;
+};
+
+// The kernel source of `file` with its `#include "x.h"` lines replaced by the
+// embedded files (each at most once, the headers having include guards), with
+// #line directives so build logs name the original files.
+std::string expand_embedded_source(const std::string& file);
+
+}  // namespace ls
+
+#endif
