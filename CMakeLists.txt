@@ -67,11 +67,29 @@ file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_library(linespace_validation STATIC ${VALIDATION_SOURCES})
 target_link_libraries(linespace_validation PUBLIC linespace_common embree)
 
+# gpu/: the OpenCL backend. The kernels and the portable common/ headers they
+# include are embedded into a generated source, so the binary runs anywhere.
+file(GLOB GPU_KERNELS CONFIGURE_DEPENDS gpu/kernels/*.cl)
+set(GPU_EMBEDDED ${GPU_KERNELS})
+foreach(_header portable grid_layout exact_predicates shaft_index shaft_predicates linespace_layout dda ray_triangle shading)
+  list(APPEND GPU_EMBEDDED ${CMAKE_SOURCE_DIR}/common/${_header}.h)
+endforeach()
+string(REPLACE ";" "|" _gpu_embedded_arg "${GPU_EMBEDDED}")
+set(GPU_EMBEDDED_CPP ${CMAKE_BINARY_DIR}/generated/gpu_embedded_sources.cpp)
+add_custom_command(OUTPUT ${GPU_EMBEDDED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${GPU_EMBEDDED_CPP} -DSOURCES=${_gpu_embedded_arg}
+          -P ${CMAKE_SOURCE_DIR}/gpu/embed_sources.cmake
+  DEPENDS ${GPU_EMBEDDED} ${CMAKE_SOURCE_DIR}/gpu/embed_sources.cmake
+  COMMENT "Embedding the OpenCL kernels and common/ headers" VERBATIM)
+file(GLOB GPU_SOURCES CONFIGURE_DEPENDS gpu/*.cpp)
+add_library(linespace_gpu STATIC ${GPU_SOURCES} ${GPU_EMBEDDED_CPP})
+target_link_libraries(linespace_gpu PUBLIC linespace_common OpenCL::OpenCL)
+
 # app/: the commands of the command line tool (a library, so tests can call them).
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
 add_library(linespace_app STATIC ${APP_SOURCES})
-target_link_libraries(linespace_app PUBLIC linespace_reference linespace_validation CLI11::CLI11)
+target_link_libraries(linespace_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
 add_executable(linespace app/main.cpp)
 target_link_libraries(linespace PRIVATE linespace_app)
 

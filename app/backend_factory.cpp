@@ -4,6 +4,8 @@
 #include <chrono>
 
 #include "common/error.h"
+#include "gpu/opencl_build.h"
+#include "gpu/opencl_tracer.h"
 #include "reference/linespace_build.h"
 #include "reference/trace_grid.h"
 #include "reference/trace_linespace.h"
@@ -15,6 +17,41 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The OpenCL backend: build on the device (gpu/opencl_build.h), trace whole
+// frames on it (gpu/opencl_tracer.h).
+BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
+  BuiltBackend built;
+  auto start = std::chrono::steady_clock::now();
+  auto ctx = std::make_shared<OpenClContext>(options.device);
+  opencl_prepare_build(*ctx);
+  ctx->kernel("trace.cl", "render_pixels");
+  built.build_ms["opencl_setup"] = ms_since(start);  // context and kernel compilation
+  start = std::chrono::steady_clock::now();
+  auto grid = std::make_shared<VoxelGridBuffers>(opencl_voxelize(*ctx, scene));
+  built.build_ms["voxel_grid"] = ms_since(start);
+  uint32_t nonempty = 0;
+  for (uint32_t v = 0; v + 1 < grid->offset_VoxelCandList.size(); ++v) nonempty += grid->count(v) > 0;
+  built.counts["nonempty_voxels"] = nonempty;
+  built.counts["voxel_candidates"] = grid->voxelCandList.size();
+  std::shared_ptr<LineSpaceBuffers> line_space;
+  if (options.structure == "linespace") {
+    start = std::chrono::steady_clock::now();
+    line_space = std::make_shared<LineSpaceBuffers>(opencl_build_line_space(*ctx, scene, *grid));
+    built.build_ms["line_space"] = ms_since(start);
+    built.counts["shafts"] = line_space->lineSpaces.size();
+    built.counts["shaft_candidates"] = line_space->lsCandList.size();
+  }
+  start = std::chrono::steady_clock::now();
+  auto tracer = std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get());
+  built.build_ms["opencl_upload"] = ms_since(start);
+  const OpenClTracer* device_tracer = tracer.get();
+  built.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
+  built.tracer = std::move(tracer);
+  built.buffers = std::make_shared<std::pair<std::shared_ptr<VoxelGridBuffers>, std::shared_ptr<LineSpaceBuffers>>>(
+      grid, line_space);
+  return built;
 }
 
 }  // namespace
@@ -33,10 +70,11 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     built.build_ms["embree_bvh"] = ms_since(start);
     return built;
   }
-  if (options.backend != "reference")
-    throw Error("unknown backend '" + options.backend + "' (choose reference or embree)");
+  if (options.backend != "reference" && options.backend != "opencl")
+    throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
   if (options.structure != "grid" && options.structure != "linespace")
     throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
+  if (options.backend == "opencl") return build_opencl_backend(scene, options);
 
   const auto start = std::chrono::steady_clock::now();
   auto grid = std::make_shared<VoxelGridBuffers>(voxelize(scene));

@@ -62,7 +62,8 @@ void run_render(const RenderArgs& args) {
   const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, grid_scene);
   BuiltBackend built = build_backend(grid_scene, args.options);
-  const Frame frame = render_frame(grid_scene, rays, *built.tracer);
+  const Frame frame =
+      built.frame_renderer ? built.frame_renderer(rays) : render_frame(grid_scene, rays, *built.tracer);
 
   // Write the outputs, each whole or not at all.
   const std::string image = args.image.empty() ? scene.name + ".png" : args.image;
@@ -110,7 +111,8 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Trace one frame of SCENE and write its image");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
-  cmd->add_option("--backend", args->options.backend, "reference | embree")->capture_default_str();
+  cmd->add_option("--backend", args->options.backend, "reference | embree | opencl")->capture_default_str();
+  cmd->add_option("--device", args->options.device, "OpenCL device: index or name (see 'linespace devices')");
   cmd->add_option("--structure", args->options.structure, "grid | linespace (the exact line space)")->capture_default_str();
   cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
   cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");

@@ -244,8 +244,7 @@ std::string expand_embedded_source(const std::string& file) {
   return out.str();
 }
 
-OpenClContext::OpenClContext(const std::string& choice) {
-  const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+const OpenClDeviceInfo& choose_opencl_device(const std::vector<OpenClDeviceInfo>& devices, const std::string& choice) {
   if (devices.empty())
     throw Error("no OpenCL platform or device found (install an OpenCL driver, e.g. the Debian package pocl-opencl-icd)");
   const OpenClDeviceInfo* pick = nullptr;
@@ -255,7 +254,7 @@ OpenClContext::OpenClContext(const std::string& choice) {
     for (const auto& d : devices)
       if (!pick && d.type == "CPU") pick = &d;
     if (!pick) pick = &devices.front();
-  } else if (std::all_of(choice.begin(), choice.end(), [](unsigned char c) { return std::isdigit(c); })) {
+  } else if (choice.size() < 9 && std::all_of(choice.begin(), choice.end(), [](unsigned char c) { return std::isdigit(c); })) {
     const size_t index = std::stoul(choice);
     if (index >= devices.size())
       throw Error(fmt::format("--device {}: there are only {} OpenCL devices (see 'linespace devices')", choice,
@@ -268,6 +267,12 @@ OpenClContext::OpenClContext(const std::string& choice) {
         pick = &d;
     if (!pick) throw Error("--device '" + choice + "': no OpenCL device has that name (see 'linespace devices')");
   }
+  return *pick;
+}
+
+OpenClContext::OpenClContext(const std::string& choice) {
+  const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+  const OpenClDeviceInfo* pick = &choose_opencl_device(devices, choice);
   info_ = *pick;
   cl_int status = CL_SUCCESS;
   const cl_context_properties properties[] = {CL_CONTEXT_PLATFORM,
@@ -332,7 +337,7 @@ void OpenClContext::require_memory(uint64_t bytes, uint64_t largest, const std::
 }
 
 OpenClBuffer OpenClContext::buffer(size_t bytes, const std::string& what, const void* host) {
-  const size_t size = std::max<size_t>(bytes, 4);
+  const size_t size = (std::max<size_t>(bytes, 8) + 7) / 8 * 8;  // whole words for fill_zero
   require_memory(size, size, "buffer " + what);
   cl_int status = CL_SUCCESS;
   const cl_mem_flags flags = CL_MEM_READ_WRITE | (host && bytes ? CL_MEM_COPY_HOST_PTR : 0);

@@ -16,7 +16,9 @@
 #ifndef LINESPACE_GPU_OPENCL_CONTEXT_H
 #define LINESPACE_GPU_OPENCL_CONTEXT_H
 
+#ifndef CL_TARGET_OPENCL_VERSION
 #define CL_TARGET_OPENCL_VERSION 120
+#endif
 #include <CL/cl.h>
 
 #include <cstdint>
@@ -47,6 +49,10 @@ struct OpenClDeviceInfo {
 
 // All devices of all platforms; empty when there is no OpenCL platform at all.
 std::vector<OpenClDeviceInfo> list_opencl_devices();
+
+// The device `choice` picks among `devices` ("" for the default; see top);
+// throws ls::Error when there is none or the choice matches none.
+const OpenClDeviceInfo& choose_opencl_device(const std::vector<OpenClDeviceInfo>& devices, const std::string& choice);
 
 // Owns one cl_mem.
 class OpenClBuffer {

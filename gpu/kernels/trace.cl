@@ -1,0 +1,254 @@
+#pragma OPENCL FP_CONTRACT OFF
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+// trace.cl: thesis §3.3.1, tracing the voxel grid and the line space, one
+// work-item per pixel (or per ray); mirrors common/frame.cpp (primary ray,
+// shading, one shadow ray per light facing the surface, 8-bit output) with
+// reference/trace_grid.cpp and reference/trace_linespace.cpp as the tracers.
+// Everything a pixel computes is a common/ portable function, called in the
+// same order with the same float operations as on the host: the DDA
+// (dda.h), the shaft choice (linespace_layout.h), the watertight
+// ray-triangle test (ray_triangle.h; its double fallback needs cl_khr_fp64),
+// the tie rule (the lower primitive id wins at equal t, common/tracer.h) and
+// shading (shading.h). The primary rays are made on the host
+// (common/camera_rays.cpp) and uploaded.
+//
+// Buffers: rays 8 floats each (o, d, tmin, tmax, as ls_ray); triangles 9
+// floats each (grid space); albedo 3 floats per triangle; lights 6 floats each
+// (grid-space position, colour). `structure` is 0 for the grid, 1 for the line
+// space (whose buffers the grid ignores).
+#include "dda.h"
+#include "linespace_layout.h"
+#include "ray_triangle.h"
+#include "shading.h"
+
+typedef struct {
+  float t;
+  uint primitive;
+} ls_hit;
+
+// Per-ray counters as common/tracer.h's TraceCounters (summed on the host).
+typedef struct {
+  uint rays, triangle_tests, shaft_lookups, shaft_fallbacks;
+} ls_counts;
+
+typedef struct {
+  ls_grid g;
+  int structure;
+  __global const uint* offset_VoxelCandList;
+  __global const uint* voxelCandList;
+  __global const uint* offset_LS;
+  __global const uint* lineSpaces;
+  __global const uint* offset_LSCandList;
+  __global const uint* lsCandList;
+  int shafts;
+  __global const float* triangles;
+} ls_structure;
+
+// common/tracer.h: closer()
+int ls_closer(float t, uint primitive, ls_hit best) {
+  return t < best.t || (t == best.t && primitive < best.primitive);
+}
+
+// The candidate range the ray tests in the walk's current voxel; 0 when the
+// voxel is skipped (line space: a voxel without line space).
+// (reference/trace_linespace.cpp: LineSpaceTracer::candidates)
+int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, __global const uint** list,
+                        uint* begin, uint* end, ls_counts* c) {
+  const uint v = (uint)ls_dda_voxel(S->g, walk);
+  if (S->structure == 0) {
+    *list = S->voxelCandList;
+    *begin = S->offset_VoxelCandList[v];
+    *end = S->offset_VoxelCandList[v + 1];
+    return 1;
+  }
+  if (S->offset_LS[v] == LS_NO_LINESPACE) return 0;
+  ++c->shaft_lookups;
+  ls_shaft_choice choice = ls_choose_shaft(S->g, ray, walk->cell[0], walk->cell[1], walk->cell[2]);
+  if (choice.shaft < 0) {
+    ++c->shaft_fallbacks;
+    *list = S->voxelCandList;
+    *begin = S->offset_VoxelCandList[v];
+    *end = S->offset_VoxelCandList[v + 1];
+    return 1;
+  }
+  *list = S->lsCandList;
+  ls_shaft_range(S->offset_LS, S->lineSpaces, S->offset_LSCandList, v, choice.shaft, S->shafts, begin, end);
+  return 1;
+}
+
+ls_vec3f ls_load_vec3f(__global const float* p) { return ls_v3f(p[0], p[1], p[2]); }
+
+// Closest hit (reference/trace_grid.cpp and trace_linespace.cpp: closest_hit).
+ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
+  ++c->rays;
+  ls_hit best;
+  best.t = LS_FLOAT_INF;
+  best.primitive = LS_NO_HIT;
+  ls_dda walk;
+  if (!ls_dda_begin(S->g, ray, &walk)) return best;
+  const ls_ray_shear shear = ls_make_shear(ray.d);
+  do {
+    __global const uint* list;
+    uint begin, end;
+    if (!ls_voxel_candidates(S, ray, &walk, &list, &begin, &end, c)) continue;
+    for (uint i = begin; i < end; ++i) {
+      const uint tri = list[i];
+      __global const float* p = S->triangles + 9 * (size_t)tri;
+      float t;
+      ++c->triangle_tests;
+      if (ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), &t) &&
+          ls_closer(t, tri, best)) {
+        best.t = t;
+        best.primitive = tri;
+      }
+    }
+    // A hit inside this voxel's interval cannot be beaten by a later voxel.
+    if (best.t <= walk.t_exit) break;
+  } while (ls_dda_next(S->g, ray, &walk));
+  return best;
+}
+
+// Any hit (reference/trace_grid.cpp and trace_linespace.cpp: occluded).
+int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
+  ++c->rays;
+  ls_dda walk;
+  if (!ls_dda_begin(S->g, ray, &walk)) return 0;
+  const ls_ray_shear shear = ls_make_shear(ray.d);
+  do {
+    __global const uint* list;
+    uint begin, end;
+    if (!ls_voxel_candidates(S, ray, &walk, &list, &begin, &end, c)) continue;
+    for (uint i = begin; i < end; ++i) {
+      __global const float* p = S->triangles + 9 * (size_t)list[i];
+      float t;
+      ++c->triangle_tests;
+      if (ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), &t))
+        return 1;
+    }
+  } while (ls_dda_next(S->g, ray, &walk));
+  return 0;
+}
+
+ls_ray ls_load_ray(__global const float* r) {
+  ls_ray ray;
+  ray.o = ls_v3f(r[0], r[1], r[2]);
+  ray.d = ls_v3f(r[3], r[4], r[5]);
+  ray.tmin = r[6];
+  ray.tmax = r[7];
+  return ray;
+}
+
+#define LS_STRUCTURE_ARGS                                                                                    \
+  int rx, int ry, int rz, int voxel_units, int patches, int structure,                                       \
+      __global const uint *offset_VoxelCandList, __global const uint *voxelCandList,                         \
+      __global const uint *offset_LS, __global const uint *lineSpaces, __global const uint *offset_LSCandList, \
+      __global const uint *lsCandList, int shafts, __global const float *triangles
+
+ls_structure ls_make_structure(int rx, int ry, int rz, int voxel_units, int patches, int structure,
+                               __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
+                               __global const uint* offset_LS, __global const uint* lineSpaces,
+                               __global const uint* offset_LSCandList, __global const uint* lsCandList, int shafts,
+                               __global const float* triangles) {
+  ls_structure S;
+  S.g.res[0] = rx;
+  S.g.res[1] = ry;
+  S.g.res[2] = rz;
+  S.g.voxel_units = voxel_units;
+  S.g.patches = patches;
+  S.structure = structure;
+  S.offset_VoxelCandList = offset_VoxelCandList;
+  S.voxelCandList = voxelCandList;
+  S.offset_LS = offset_LS;
+  S.lineSpaces = lineSpaces;
+  S.offset_LSCandList = offset_LSCandList;
+  S.lsCandList = lsCandList;
+  S.shafts = shafts;
+  S.triangles = triangles;
+  return S;
+}
+
+#define LS_MAKE_STRUCTURE()                                                                                    \
+  ls_make_structure(rx, ry, rz, voxel_units, patches, structure, offset_VoxelCandList, voxelCandList, offset_LS, \
+                    lineSpaces, offset_LSCandList, lsCandList, shafts, triangles)
+
+// One pixel of the frame (common/frame.cpp: render_frame's loop body).
+__kernel void render_pixels(LS_STRUCTURE_ARGS, uint pixel_count, __global const float* rays,
+                            __global const float* albedo, __global const float* lights, uint light_count,
+                            __constant ls_shading* shading, __global uchar* rgb, __global uint* ids,
+                            __global float* depth, __global uint* lit_lights, __global uint* counters) {
+  const uint p = (uint)get_global_id(0);
+  if (p >= pixel_count) return;
+  const ls_structure S = LS_MAKE_STRUCTURE();
+  ls_counts c;
+  c.rays = c.triangle_tests = c.shaft_lookups = c.shaft_fallbacks = 0;
+
+  // Trace the primary ray.
+  const ls_ray ray = ls_load_ray(rays + 8 * (size_t)p);
+  const ls_hit hit = ls_trace_closest(&S, ray, &c);
+  ls_vec3f color = shading->background;
+  uint id = LS_NO_HIT, lit = 0;
+  float t_hit = LS_FLOAT_INF;
+  if (hit.primitive != LS_NO_HIT) {
+    // Shade: one shadow ray per light that faces the surface.
+    __global const float* v = triangles + 9 * (size_t)hit.primitive;
+    const ls_surface surface =
+        ls_surface_at(ls_load_vec3f(v), ls_load_vec3f(v + 3), ls_load_vec3f(v + 6), ray.o, ray.d, hit.t, shading);
+    ls_vec3f light_sum = ls_v3f(0, 0, 0);
+    for (uint i = 0; i < light_count; ++i) {
+      ls_light light;
+      light.position = ls_load_vec3f(lights + 6 * i);
+      light.color = ls_load_vec3f(lights + 6 * i + 3);
+      ls_ray shadow;
+      const float factor = ls_light_factor(surface, light, shading, &shadow.o, &shadow.d);
+      if (factor == 0.0f) continue;
+      shadow.tmin = 0.0f;
+      shadow.tmax = 1.0f;
+      if (ls_trace_occluded(&S, shadow, &c)) continue;
+      lit |= 1u << i;
+      light_sum = ls_add(light_sum, ls_scale(light.color, factor));
+    }
+    color = ls_shade_color(ls_load_vec3f(albedo + 3 * (size_t)hit.primitive), light_sum, shading);
+    id = hit.primitive;
+    t_hit = hit.t;
+  }
+  rgb[3 * (size_t)p + 0] = (uchar)ls_to_8bit(color.x);
+  rgb[3 * (size_t)p + 1] = (uchar)ls_to_8bit(color.y);
+  rgb[3 * (size_t)p + 2] = (uchar)ls_to_8bit(color.z);
+  ids[p] = id;
+  depth[p] = t_hit;
+  lit_lights[p] = lit;
+  counters[4 * (size_t)p + 0] = c.rays;
+  counters[4 * (size_t)p + 1] = c.triangle_tests;
+  counters[4 * (size_t)p + 2] = c.shaft_lookups;
+  counters[4 * (size_t)p + 3] = c.shaft_fallbacks;
+}
+
+// Single rays (the Tracer interface): occluded == 0 the closest hit (t and
+// primitive), occluded == 1 whether anything blocks the ray (primitive 1 or 0).
+__kernel void trace_rays(LS_STRUCTURE_ARGS, uint ray_count, __global const float* rays, int occluded,
+                         __global float* t_out, __global uint* primitive_out, __global uint* counters) {
+  const uint r = (uint)get_global_id(0);
+  if (r >= ray_count) return;
+  const ls_structure S = LS_MAKE_STRUCTURE();
+  ls_counts c;
+  c.rays = c.triangle_tests = c.shaft_lookups = c.shaft_fallbacks = 0;
+  const ls_ray ray = ls_load_ray(rays + 8 * (size_t)r);
+  if (occluded) {
+    primitive_out[r] = (uint)ls_trace_occluded(&S, ray, &c);
+    t_out[r] = 0.0f;
+  } else {
+    const ls_hit hit = ls_trace_closest(&S, ray, &c);
+    primitive_out[r] = hit.primitive;
+    t_out[r] = hit.t;
+  }
+  counters[4 * (size_t)r + 0] = c.rays;
+  counters[4 * (size_t)r + 1] = c.triangle_tests;
+  counters[4 * (size_t)r + 2] = c.shaft_lookups;
+  counters[4 * (size_t)r + 3] = c.shaft_fallbacks;
+}
+
+// Layout check: the host uploads ls_shading as bytes and ls_ray as 8 floats.
+__kernel void layout_sizes(__global uint* out) {
+  out[0] = (uint)sizeof(ls_shading);
+  out[1] = (uint)sizeof(ls_ray);
+}

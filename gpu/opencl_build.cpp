@@ -1,0 +1,305 @@
+// opencl_build.cpp: host side of the parallel build (kernels in gpu/kernels/
+// voxelize.cl, linespace_build.cl, prefix_sum.cl).
+#include "opencl_build.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "common/error.h"
+
+namespace ls {
+namespace {
+
+// Work-group size for the scan kernels: a power of two up to 256 that the
+// kernel and the device allow.
+size_t scan_group_size(const OpenClContext& ctx, const OpenClKernel& k) {
+  size_t allowed = 0;
+  cl_check(clGetKernelWorkGroupInfo(k.get(), ctx.device().device, CL_KERNEL_WORK_GROUP_SIZE, sizeof(allowed),
+                                    &allowed, nullptr),
+           "clGetKernelWorkGroupInfo(" + k.name() + ")");
+  size_t size = 1;
+  while (size * 2 <= std::min<size_t>(allowed, 256)) size *= 2;
+  return size;
+}
+
+// The scans of prefix_sum.cl.
+class DeviceScan {
+ public:
+  explicit DeviceScan(OpenClContext& ctx)
+      : ctx_(ctx),
+        segments_(ctx.kernel("prefix_sum.cl", "scan_segments")),
+        totals_(ctx.kernel("prefix_sum.cl", "scan_totals")),
+        add_(ctx.kernel("prefix_sum.cl", "add_segment_base")) {
+    group_ = std::min(scan_group_size(ctx, segments_), scan_group_size(ctx, totals_));
+  }
+
+  // Exclusive prefix sums of each segment of seg_len of the n uint32 values of
+  // `data`, in place; totals[s] (uint64) = the sum of segment s.
+  void segmented(const OpenClBuffer& data, uint64_t n, uint64_t seg_len, const OpenClBuffer& totals) {
+    if (n == 0) return;
+    const uint64_t segments = (n + seg_len - 1) / seg_len;
+    const cl_ulong n_arg = n, len_arg = seg_len;
+    segments_.args(data, n_arg, len_arg, totals, OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
+    ctx_.run(segments_, segments * group_, group_);
+  }
+
+  // Exclusive prefix sums of `count` uint64 values in place; returns their sum.
+  uint64_t totals(const OpenClBuffer& totals, uint64_t count) {
+    const OpenClBuffer grand = ctx_.buffer(sizeof(cl_ulong), "scan total");
+    const cl_ulong count_arg = count;
+    totals_.args(totals, count_arg, grand, OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
+    ctx_.run(totals_, group_, group_);
+    cl_ulong sum = 0;
+    ctx_.read(grand, &sum, sizeof(sum));
+    return sum;
+  }
+
+  // Exclusive prefix sums of the n uint32 values of `data` in place; returns
+  // the total (which may exceed 2^32: then the values are not meaningful).
+  uint64_t exclusive(const OpenClBuffer& data, uint64_t n) {
+    if (n == 0) return 0;
+    const uint64_t seg_len = 16 * group_;
+    const uint64_t segments = (n + seg_len - 1) / seg_len;
+    const OpenClBuffer bases = ctx_.buffer(segments * sizeof(cl_ulong), "scan segment totals");
+    segmented(data, n, seg_len, bases);
+    const uint64_t total = totals(bases, segments);
+    const cl_ulong n_arg = n, len_arg = seg_len;
+    add_.args(data, n_arg, len_arg, bases);
+    ctx_.run(add_, n);
+    return total;
+  }
+
+ private:
+  OpenClContext& ctx_;
+  OpenClKernel segments_, totals_, add_;
+  size_t group_ = 1;
+};
+
+// 9 lattice integers per triangle, absolute grid space.
+std::vector<int32_t> lattice_triangles(const GridScene& scene) {
+  std::vector<int32_t> out(9 * scene.triangle_count());
+  for (size_t t = 0; t < scene.triangle_count(); ++t) {
+    ls_vec3l v[3];
+    scene.lattice_triangle(t, v[0], v[1], v[2]);
+    for (int i = 0; i < 3; ++i) {
+      out[9 * t + 3 * i + 0] = static_cast<int32_t>(v[i].x);
+      out[9 * t + 3 * i + 1] = static_cast<int32_t>(v[i].y);
+      out[9 * t + 3 * i + 2] = static_cast<int32_t>(v[i].z);
+    }
+  }
+  return out;
+}
+
+cl_uint checked_u32(uint64_t value, const char* what) {
+  if (value > UINT32_MAX) throw Error(fmt::format("{} exceeds 2^32", what));
+  return static_cast<cl_uint>(value);
+}
+
+}  // namespace
+
+void opencl_prepare_build(OpenClContext& ctx) {
+  ctx.kernel("prefix_sum.cl", "scan_segments");
+  ctx.kernel("voxelize.cl", "count_voxels");
+  ctx.kernel("linespace_build.cl", "count_shafts");
+}
+
+VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
+  const ls_grid& g = scene.grid;
+  const uint64_t voxels = static_cast<uint64_t>(g.res[0]) * g.res[1] * g.res[2];
+  if (voxels >= UINT32_MAX) throw Error("grid has too many voxels for 32-bit voxel ids");
+  const cl_uint V = static_cast<cl_uint>(voxels);
+  const cl_uint T = checked_u32(scene.triangle_count(), "triangle count");
+  const std::vector<int32_t> tri_host = lattice_triangles(scene);
+  ctx.require_memory(tri_host.size() * 4 + 3 * (voxels + 1) * 4, std::max<uint64_t>(tri_host.size() * 4, (V + 1) * 4),
+                     "the voxel grid build");
+
+  OpenClKernel count = ctx.kernel("voxelize.cl", "count_voxels");
+  OpenClKernel fill = ctx.kernel("voxelize.cl", "fill_voxels");
+  OpenClKernel sort = ctx.kernel("voxelize.cl", "sort_voxel_slices");
+  DeviceScan scan(ctx);
+
+  const OpenClBuffer tri = ctx.buffer_from(tri_host, "lattice triangles");
+  const OpenClBuffer offsets = ctx.buffer((static_cast<size_t>(V) + 1) * 4, "offset_VoxelCandList");
+  ctx.fill_zero(offsets);
+  const cl_int rx = g.res[0], ry = g.res[1], rz = g.res[2], units = g.voxel_units, n = g.patches;
+
+  // Pass 1: count, one work-item per triangle.
+  count.args(tri, T, rx, ry, rz, units, n, offsets);
+  ctx.run(count, T);
+
+  // Exclusive prefix sums on the device: the start of each voxel's slice.
+  const uint64_t total = scan.exclusive(offsets, V);
+  if (total > UINT32_MAX)
+    throw Error(fmt::format("candidate list exceeds 2^32 entries; use a coarser grid or fewer patches"));
+  const cl_uint total32 = static_cast<cl_uint>(total);
+  ctx.write(offsets, &total32, 4, static_cast<size_t>(V) * 4);
+
+  // Pass 2: fill through atomic cursors, then sort each slice.
+  const OpenClBuffer cursor = ctx.buffer(static_cast<size_t>(V) * 4, "voxel cursors");
+  cl_check(clEnqueueCopyBuffer(ctx.queue(), offsets.get(), cursor.get(), 0, 0, static_cast<size_t>(V) * 4, 0, nullptr,
+                               nullptr),
+           "clEnqueueCopyBuffer");
+  const OpenClBuffer list = ctx.buffer(static_cast<size_t>(total) * 4, "voxelCandList");
+  fill.args(tri, T, rx, ry, rz, units, n, cursor, list);
+  ctx.run(fill, T);
+  sort.args(offsets, V, list);
+  ctx.run(sort, V);
+
+  VoxelGridBuffers out;
+  out.grid = g;
+  out.offset_VoxelCandList = ctx.read_vector<uint32_t>(offsets, static_cast<size_t>(V) + 1);
+  out.voxelCandList = ctx.read_vector<uint32_t>(list, total);
+  return out;
+}
+
+LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& scene, const VoxelGridBuffers& grid,
+                                         const OpenClBuildOptions& options, OpenClLineSpaceStats* stats) {
+  const ls_grid& g = scene.grid;
+  const int n = g.patches;
+  const cl_uint S = static_cast<cl_uint>(ls_shaft_count(n));
+  const cl_uint V = static_cast<cl_uint>(ls_voxel_count(g));
+  if (grid.offset_VoxelCandList.size() != static_cast<size_t>(V) + 1)
+    throw Error("OpenCL line space build: the voxel grid does not belong to the scene");
+  const cl_int rx = g.res[0], ry = g.res[1], units = g.voxel_units, patches = n;
+
+  OpenClKernel mark = ctx.kernel("linespace_build.cl", "mark_nonempty");
+  OpenClKernel assign = ctx.kernel("linespace_build.cl", "assign_line_spaces");
+  OpenClKernel sat_size = ctx.kernel("linespace_build.cl", "shaft_sat_size");
+  OpenClKernel init_table = ctx.kernel("linespace_build.cl", "init_shaft_table");
+  OpenClKernel count = ctx.kernel("linespace_build.cl", "count_shafts");
+  OpenClKernel fill = ctx.kernel("linespace_build.cl", "fill_shafts");
+  OpenClKernel scatter = ctx.kernel("linespace_build.cl", "scatter_totals");
+  DeviceScan scan(ctx);
+
+  // The non-empty voxels, in ascending id (host copy for planning the chunks).
+  std::vector<uint32_t> nonempty_host;
+  uint32_t largest_count = 0;
+  for (uint32_t v = 0; v < V; ++v)
+    if (grid.count(v) > 0) {
+      nonempty_host.push_back(v);
+      largest_count = std::max(largest_count, grid.count(v));
+    }
+  const uint64_t nonempty = nonempty_host.size();
+  if (nonempty * S > UINT32_MAX) throw Error("line space exceeds 2^32 shaft entries; use a coarser grid");
+
+  // Size of the shaft table entries on this device.
+  cl_uint sat_bytes = 0;
+  {
+    const OpenClBuffer out = ctx.buffer(4, "ls_shaft_sat size");
+    sat_size.args(out);
+    ctx.run(sat_size, 1);
+    ctx.read(out, &sat_bytes, 4);
+  }
+
+  // Memory that stays on the device for the whole build, and the least a chunk
+  // of one voxel needs: checked before any work starts.
+  const std::vector<int32_t> tri_host = lattice_triangles(scene);
+  const uint64_t resident = tri_host.size() * 4 + (static_cast<uint64_t>(V) + 1) * 4 * 5 +
+                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S) * sat_bytes + (1u << 16);
+  const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + (largest_count + 31) / 32 * static_cast<uint64_t>(S) * 4;
+  ctx.require_memory(resident + one_voxel, std::max<uint64_t>(one_voxel, static_cast<uint64_t>(S) * sat_bytes),
+                     "the line space build");
+  const uint64_t free_bytes = ctx.device().global_memory - resident;
+  uint64_t budget = std::min<uint64_t>(ctx.device().max_alloc, free_bytes / 2);
+  if (options.chunk_bytes) budget = std::min<uint64_t>(budget, options.chunk_bytes);
+
+  const OpenClBuffer tri = ctx.buffer_from(tri_host, "lattice triangles");
+  const OpenClBuffer offV = ctx.buffer_from(grid.offset_VoxelCandList, "offset_VoxelCandList");
+  const OpenClBuffer cand = ctx.buffer_from(grid.voxelCandList, "voxelCandList");
+
+  // Pass 1: offset_LS from the prefix sums of the non-empty flags.
+  const OpenClBuffer index = ctx.buffer(static_cast<size_t>(V) * 4, "non-empty flags");
+  mark.args(offV, V, index);
+  ctx.run(mark, V);
+  const uint64_t counted = scan.exclusive(index, V);
+  if (counted != nonempty) throw Error("OpenCL line space build: non-empty voxel count differs from the host's");
+  const OpenClBuffer offset_LS = ctx.buffer(static_cast<size_t>(V) * 4, "offset_LS");
+  const OpenClBuffer nonempty_voxels = ctx.buffer(std::max<size_t>(nonempty, 1) * 4, "non-empty voxel ids");
+  assign.args(offV, index, V, S, offset_LS, nonempty_voxels);
+  ctx.run(assign, V);
+
+  // The shafts relative to a voxel's corner, prepared once.
+  const OpenClBuffer table = ctx.buffer(static_cast<size_t>(S) * sat_bytes, "shaft table");
+  init_table.args(patches, units, table);
+  ctx.run(init_table, S);
+
+  LineSpaceBuffers out;
+  out.grid = g;
+  out.shafts_per_voxel = static_cast<int32_t>(S);
+  out.offset_LS = ctx.read_vector<uint32_t>(offset_LS, V);
+  out.lineSpaces.assign(nonempty * S, 0);
+  const OpenClBuffer voxel_totals = ctx.buffer((static_cast<size_t>(V) + 1) * 4, "offset_LSCandList");
+  ctx.fill_zero(voxel_totals);
+
+  // Passes 2-4 over chunks of consecutive non-empty voxels.
+  uint64_t list_total = 0;
+  OpenClLineSpaceStats local_stats;
+  for (uint64_t k0 = 0; k0 < nonempty;) {
+    // The chunk: as many voxels as fit the budget (at least one).
+    std::vector<cl_ulong> bit_base;
+    uint64_t bytes = 0, words = 0, k1 = k0;
+    while (k1 < nonempty) {
+      const uint64_t w = (grid.count(nonempty_host[k1]) + 31) / 32 * static_cast<uint64_t>(S);
+      const uint64_t need = static_cast<uint64_t>(S) * 4 + w * 4;
+      if (k1 > k0 && (bytes + need > budget || (words + w) * 4 > ctx.device().max_alloc ||
+                      (k1 - k0 + 1) * S * 4 > ctx.device().max_alloc))
+        break;
+      bit_base.push_back(words);
+      words += w;
+      bytes += need;
+      ++k1;
+    }
+    const cl_uint chunk_first = static_cast<cl_uint>(k0), chunk_voxels = static_cast<cl_uint>(k1 - k0);
+    ++local_stats.chunks;
+
+    // Pass 2: count each shaft's candidates, one work-item per (voxel, shaft).
+    const OpenClBuffer bases = ctx.buffer_from(bit_base, "membership bit offsets");
+    const OpenClBuffer bits = ctx.buffer(words * 4, "membership bits");
+    const OpenClBuffer counts = ctx.buffer(static_cast<size_t>(chunk_voxels) * S * 4, "lineSpaces (chunk)");
+    count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, S, table, bases, bits,
+               counts);
+    ctx.run(count, static_cast<size_t>(chunk_voxels) * S);
+
+    // Pass 3: prefix sums within each line space, then of the line spaces.
+    const OpenClBuffer totals = ctx.buffer((static_cast<size_t>(chunk_voxels) + 1) * 8, "line space totals");
+    scan.segmented(counts, static_cast<uint64_t>(chunk_voxels) * S, S, totals);
+    scatter.args(chunk_first, chunk_voxels, nonempty_voxels, totals, voxel_totals);
+    ctx.run(scatter, chunk_voxels);
+    const uint64_t chunk_total = scan.totals(totals, chunk_voxels);
+    if (list_total + chunk_total > UINT32_MAX)
+      throw Error("shaft candidate list exceeds 2^32 entries; use a coarser grid");
+    std::vector<cl_ulong> list_base = ctx.read_vector<cl_ulong>(totals, chunk_voxels);
+    list_base.push_back(chunk_total);
+    ctx.read(counts, out.lineSpaces.data() + k0 * S, static_cast<size_t>(chunk_voxels) * S * 4);
+
+    // Pass 4: fill, in pieces whose part of lsCandList fits the budget.
+    out.lsCandList.resize(list_total + chunk_total);
+    for (uint64_t a = 0; a < chunk_voxels;) {
+      uint64_t b = a + 1;
+      while (b < chunk_voxels && (list_base[b + 1] - list_base[a]) * 4 <= std::min(budget, ctx.device().max_alloc)) ++b;
+      const uint64_t piece = list_base[b] - list_base[a];
+      const OpenClBuffer part = ctx.buffer(piece * 4, "lsCandList (chunk)");
+      fill.args(chunk_first, static_cast<cl_uint>(a), static_cast<cl_uint>(b), nonempty_voxels, offV, cand, S, bases,
+                bits, counts, totals, part);
+      ctx.run(fill, static_cast<size_t>(b - a) * S);
+      ctx.read(part, out.lsCandList.data() + list_total + list_base[a], piece * 4);
+      ++local_stats.fill_chunks;
+      a = b;
+    }
+    list_total += chunk_total;
+    k0 = k1;
+  }
+
+  // The prefix sums of the line spaces' totals: offset_LSCandList, V+1 entries.
+  const uint64_t total = scan.exclusive(voxel_totals, V);
+  if (total != list_total) throw Error("OpenCL line space build: list totals disagree (internal error)");
+  const cl_uint total32 = static_cast<cl_uint>(total);
+  ctx.write(voxel_totals, &total32, 4, static_cast<size_t>(V) * 4);
+  out.offset_LSCandList = ctx.read_vector<uint32_t>(voxel_totals, static_cast<size_t>(V) + 1);
+  if (stats) *stats = local_stats;
+  return out;
+}
+
+}  // namespace ls

@@ -1,0 +1,209 @@
+// opencl_tracer.cpp: host side of gpu/kernels/trace.cl.
+#include "opencl_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "common/error.h"
+
+namespace ls {
+namespace {
+
+static_assert(sizeof(ls_ray) == 8 * sizeof(float) && std::is_trivially_copyable_v<ls_ray>,
+              "trace.cl reads a ray as 8 floats: o, d, tmin, tmax");
+static_assert(sizeof(ls_vec3f) == 3 * sizeof(float), "trace.cl reads vectors as 3 floats");
+static_assert(std::is_trivially_copyable_v<ls_shading>, "ls_shading is uploaded as bytes");
+
+std::vector<float> floats_of(const std::vector<ls_vec3f>& v) {
+  std::vector<float> out(3 * v.size());
+  for (size_t i = 0; i < v.size(); ++i) {
+    out[3 * i + 0] = v[i].x;
+    out[3 * i + 1] = v[i].y;
+    out[3 * i + 2] = v[i].z;
+  }
+  return out;
+}
+
+std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
+  std::vector<float> out(8 * rays.size());
+  if (!rays.empty()) std::memcpy(out.data(), rays.data(), out.size() * sizeof(float));
+  return out;
+}
+
+}  // namespace
+
+OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
+                           const LineSpaceBuffers* line_space)
+    : ctx_(std::move(ctx)), scene_(scene), grid_(grid), ls_(line_space) {
+  const OpenClDeviceInfo& d = ctx_->device();
+  if (!d.fp64)
+    throw Error("OpenCL device " + d.name +
+                " does not support double precision (cl_khr_fp64), which the watertight ray-triangle test "
+                "(common/ray_triangle.h) needs for its exact fallback; choose another --device");
+  if (!d.correctly_rounded_sqrt)
+    throw Error("OpenCL device " + d.name +
+                " has no correctly rounded float division and sqrt (CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT), so its "
+                "images could not match the reference; choose another --device");
+
+  // The device's layout of what the host uploads as bytes.
+  {
+    OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
+    const OpenClBuffer out = ctx_->buffer(8, "layout sizes");
+    sizes.args(out);
+    ctx_->run(sizes, 1);
+    uint32_t got[2] = {0, 0};
+    ctx_->read(out, got, sizeof(got));
+    if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray))
+      throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
+                              "ls_ray {} vs {} bytes)",
+                              d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray)));
+  }
+
+  const std::vector<float> triangles = floats_of(scene.triangle_vertices);
+  const std::vector<float> albedo = floats_of(scene.albedo);
+  std::vector<float> lights;
+  for (const ls_light& l : scene.lights)
+    for (float f : {l.position.x, l.position.y, l.position.z, l.color.x, l.color.y, l.color.z}) lights.push_back(f);
+  uint64_t bytes = (triangles.size() + albedo.size() + lights.size()) * 4 +
+                   (grid.offset_VoxelCandList.size() + grid.voxelCandList.size()) * 4;
+  uint64_t largest = std::max<uint64_t>(triangles.size() * 4, grid.voxelCandList.size() * 4);
+  if (ls_) {
+    bytes += (ls_->offset_LS.size() + ls_->lineSpaces.size() + ls_->offset_LSCandList.size() + ls_->lsCandList.size()) * 4;
+    largest = std::max<uint64_t>({largest, uint64_t{ls_->lineSpaces.size() * 4}, uint64_t{ls_->lsCandList.size() * 4}});
+  }
+  ctx_->require_memory(bytes, largest, "tracing this structure");
+
+  offV_ = ctx_->buffer_from(grid.offset_VoxelCandList, "offset_VoxelCandList");
+  cand_ = ctx_->buffer_from(grid.voxelCandList, "voxelCandList");
+  if (ls_) {
+    offLS_ = ctx_->buffer_from(ls_->offset_LS, "offset_LS");
+    lineSpaces_ = ctx_->buffer_from(ls_->lineSpaces, "lineSpaces");
+    offLSCand_ = ctx_->buffer_from(ls_->offset_LSCandList, "offset_LSCandList");
+    lsCand_ = ctx_->buffer_from(ls_->lsCandList, "lsCandList");
+  } else {  // unused by the grid kernels, but every argument needs a buffer
+    offLS_ = ctx_->buffer(8, "offset_LS (unused)");
+    lineSpaces_ = ctx_->buffer(8, "lineSpaces (unused)");
+    offLSCand_ = ctx_->buffer(8, "offset_LSCandList (unused)");
+    lsCand_ = ctx_->buffer(8, "lsCandList (unused)");
+  }
+  triangles_ = ctx_->buffer_from(triangles, "triangles");
+  albedo_ = ctx_->buffer_from(albedo, "albedo");
+  lights_ = ctx_->buffer_from(lights, "lights");
+  shading_ = ctx_->buffer(sizeof(ls_shading), "shading", &scene.shading);
+}
+
+OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
+  OpenClKernel k = ctx_->kernel("trace.cl", name);
+  const ls_grid& g = scene_.grid;
+  const cl_int structure = ls_ ? 1 : 0;
+  const cl_int shafts = ls_ ? ls_->shafts_per_voxel : 0;
+  k.args(cl_int{g.res[0]}, cl_int{g.res[1]}, cl_int{g.res[2]}, cl_int{g.voxel_units}, cl_int{g.patches}, structure,
+         offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, shafts, triangles_);
+  return k;
+}
+
+// Kernel arguments after the 14 of the structure.
+constexpr cl_uint kStructureArgs = 14;
+
+Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
+  Frame frame;
+  frame.width = scene_.width;
+  frame.height = scene_.height;
+  const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
+  if (rays.size() != pixels)
+    throw Error(fmt::format("OpenCL render: {} rays for {} pixels", rays.size(), pixels));
+  if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
+  ctx_->require_memory(pixels * (32 + 3 + 4 + 4 + 4 + 16), pixels * 32, "rendering this frame");
+
+  OpenClKernel k = kernel_with_structure("render_pixels");
+  const auto start = std::chrono::steady_clock::now();
+  const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "primary rays");
+  const OpenClBuffer rgb = ctx_->buffer(3 * pixels, "rgb");
+  const OpenClBuffer ids = ctx_->buffer(4 * pixels, "ids");
+  const OpenClBuffer depth = ctx_->buffer(4 * pixels, "depth");
+  const OpenClBuffer lit = ctx_->buffer(4 * pixels, "lit lights");
+  const OpenClBuffer counters = ctx_->buffer(16 * pixels, "counters");
+  const cl_uint pixel_count = static_cast<cl_uint>(pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
+  // Arguments after the structure's (set one by one: OpenClKernel::args starts at 0).
+  const cl_mem mems_before[] = {ray_buffer.get(), albedo_.get(), lights_.get()};
+  cl_uint i = kStructureArgs;
+  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &pixel_count), "clSetKernelArg(render_pixels)");
+  for (cl_mem m : mems_before) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(render_pixels)");
+  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &light_count), "clSetKernelArg(render_pixels)");
+  const cl_mem mems_after[] = {shading_.get(), rgb.get(), ids.get(), depth.get(), lit.get(), counters.get()};
+  for (cl_mem m : mems_after) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(render_pixels)");
+  ctx_->run(k, pixels);
+
+  frame.rgb = ctx_->read_vector<uint8_t>(rgb, 3 * pixels);
+  frame.ids = ctx_->read_vector<uint32_t>(ids, pixels);
+  frame.depth = ctx_->read_vector<float>(depth, pixels);
+  frame.lit_lights = ctx_->read_vector<uint32_t>(lit, pixels);
+  const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(counters, 4 * pixels);
+  frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  for (size_t p = 0; p < pixels; ++p) {
+    frame.counters.rays += c[4 * p + 0];
+    frame.counters.triangle_tests += c[4 * p + 1];
+    frame.counters.shaft_lookups += c[4 * p + 2];
+    frame.counters.shaft_fallbacks += c[4 * p + 3];
+  }
+  return frame;
+}
+
+void OpenClTracer::trace_one(const ls_ray& ray, int occluded, float& t, uint32_t& primitive,
+                             TraceCounters& counters) const {
+  OpenClKernel k = kernel_with_structure("trace_rays");
+  const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(std::vector<ls_ray>{ray}), "ray");
+  const OpenClBuffer t_out = ctx_->buffer(4, "t");
+  const OpenClBuffer p_out = ctx_->buffer(4, "primitive");
+  const OpenClBuffer c_out = ctx_->buffer(16, "counters");
+  const cl_uint one = 1;
+  const cl_int mode = occluded;
+  cl_uint i = kStructureArgs;
+  const cl_mem rb = ray_buffer.get(), tb = t_out.get(), pb = p_out.get(), cb = c_out.get();
+  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &one), "clSetKernelArg(trace_rays)");
+  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &rb), "clSetKernelArg(trace_rays)");
+  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_int), &mode), "clSetKernelArg(trace_rays)");
+  for (cl_mem m : {tb, pb, cb}) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(trace_rays)");
+  ctx_->run(k, 1);
+  ctx_->read(t_out, &t, 4);
+  ctx_->read(p_out, &primitive, 4);
+  uint32_t c[4];
+  ctx_->read(c_out, c, sizeof(c));
+  counters.rays += c[0];
+  counters.triangle_tests += c[1];
+  counters.shaft_lookups += c[2];
+  counters.shaft_fallbacks += c[3];
+}
+
+Hit OpenClTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) const {
+  Hit hit;
+  trace_one(ray, 0, hit.t, hit.primitive, counters);
+  return hit;
+}
+
+bool OpenClTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
+  float t;
+  uint32_t blocked = 0;
+  trace_one(ray, 1, t, blocked, counters);
+  return blocked != 0;
+}
+
+std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
+  std::map<std::string, uint64_t> out = {
+      {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
+      {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
+      {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
+  if (ls_) {
+    out["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
+    out["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);
+    out["offset_LSCandList"] = ls_->offset_LSCandList.size() * sizeof(uint32_t);
+    out["lsCandList"] = ls_->lsCandList.size() * sizeof(uint32_t);
+  }
+  return out;
+}
+
+}  // namespace ls

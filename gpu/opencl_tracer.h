@@ -1,0 +1,54 @@
+// opencl_tracer.h: tracing the voxel grid or the line space on an OpenCL device
+// (thesis §3.3.1), a whole frame at once: the same pixels, ids, depths and lit
+// masks as common/frame.cpp with reference/trace_grid.cpp or
+// reference/trace_linespace.cpp (kernels in gpu/kernels/trace.cl).
+#ifndef LINESPACE_GPU_OPENCL_TRACER_H
+#define LINESPACE_GPU_OPENCL_TRACER_H
+
+#include <memory>
+#include <vector>
+
+#include "common/frame.h"
+#include "common/grid_scene.h"
+#include "common/linespace_buffers.h"
+#include "common/tracer.h"
+#include "common/voxel_grid_buffers.h"
+#include "gpu/opencl_context.h"
+
+namespace ls {
+
+class OpenClTracer : public Tracer {
+ public:
+  // Uploads the scene and the structure: the grid alone when `line_space` is
+  // null, else the line space (with the grid it falls back to). The scene and
+  // buffers must outlive the tracer. Throws ls::Error when the device lacks
+  // cl_khr_fp64 or correctly rounded float division and sqrt, or memory.
+  OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
+               const LineSpaceBuffers* line_space);
+
+  // The whole frame of `rays` (one per pixel, row-major, as primary_rays
+  // makes them), one work-item per pixel; render_ms covers uploading the rays,
+  // the kernel and reading the results back.
+  Frame render(const std::vector<ls_ray>& rays) const;
+
+  // One ray per kernel launch: correct but slow; render() is the fast path.
+  Hit closest_hit(const ls_ray& ray, TraceCounters& counters) const override;
+  bool occluded(const ls_ray& ray, TraceCounters& counters) const override;
+  std::map<std::string, uint64_t> buffer_bytes() const override;
+
+  OpenClContext& context() const { return *ctx_; }
+
+ private:
+  OpenClKernel kernel_with_structure(const char* name) const;
+  void trace_one(const ls_ray& ray, int occluded, float& t, uint32_t& primitive, TraceCounters& counters) const;
+
+  std::shared_ptr<OpenClContext> ctx_;
+  const GridScene& scene_;
+  const VoxelGridBuffers& grid_;
+  const LineSpaceBuffers* ls_;
+  OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, triangles_, albedo_, lights_, shading_;
+};
+
+}  // namespace ls
+
+#endif
