@@ -7,6 +7,7 @@
 #include "gpu/opencl_build.h"
 #include "gpu/opencl_tracer.h"
 #include "reference/linespace_build.h"
+#include "reference/sort_candidates.h"
 #include "reference/trace_grid.h"
 #include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
@@ -62,6 +63,20 @@ double BuiltBackend::total_build_ms() const {
   return sum;
 }
 
+ls_trace_method parse_trace_method(const RenderOptions& o) {
+  ls_trace_method m{LS_TRACE_CLOSEST, o.k, o.min_candidates, o.plane ? 1 : 0};
+  if (o.trace == "closest") m.method = LS_TRACE_CLOSEST;
+  else if (o.trace == "first-candidate") m.method = LS_TRACE_FIRST_CANDIDATE;
+  else if (o.trace == "first-nk") m.method = LS_TRACE_FIRST_NK;
+  else if (o.trace == "first-hit") m.method = LS_TRACE_FIRST_HIT;
+  else throw Error("unknown trace method '" + o.trace + "' (choose closest, first-candidate, first-nk or first-hit)");
+  if (o.k < 1) throw Error("--k must be at least 1");
+  if (o.min_candidates < 1) throw Error("--min-candidates must be at least 1");
+  if (o.plane && m.method != LS_TRACE_FIRST_CANDIDATE && m.method != LS_TRACE_FIRST_NK)
+    throw Error("--plane applies to first-candidate and first-nk only");
+  return m;
+}
+
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options) {
   BuiltBackend built;
   if (options.backend == "embree") {
@@ -83,6 +98,10 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   for (uint32_t v = 0; v + 1 < grid->offset_VoxelCandList.size(); ++v) nonempty += grid->count(v) > 0;
   built.counts["nonempty_voxels"] = nonempty;
   built.counts["voxel_candidates"] = grid->voxelCandList.size();
+  const ls_trace_method method = parse_trace_method(options);
+  const SortMethod sort = parse_sort_method(options.sort);
+  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
+    throw Error("--sort and --trace need --structure linespace");
   if (options.structure == "grid") {
     built.tracer = std::make_unique<GridTracer>(scene, *grid);
     built.buffers = grid;
@@ -98,9 +117,19 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   built.counts["shaft_candidates"] = line_space->lsCandList.size();
   built.counts["clip_pairs"] = clip.pairs;
   built.counts["clip_cgal_runs"] = clip.clipped;
-  built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space);
-  built.buffers = std::make_shared<std::pair<std::shared_ptr<VoxelGridBuffers>, std::shared_ptr<LineSpaceBuffers>>>(
-      grid, line_space);
+  std::shared_ptr<SortedLineSpace> sorted;
+  if (sort != SortMethod::none) {
+    const auto sort_start = std::chrono::steady_clock::now();
+    sorted = std::make_shared<SortedLineSpace>(sort_line_space(scene, *line_space, sort));
+    built.build_ms["sort"] = ms_since(sort_start);
+  }
+  built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space, sorted.get(), method);
+  struct Keep {
+    std::shared_ptr<VoxelGridBuffers> grid;
+    std::shared_ptr<LineSpaceBuffers> line_space;
+    std::shared_ptr<SortedLineSpace> sorted;
+  };
+  built.buffers = std::make_shared<Keep>(Keep{grid, line_space, sorted});
   return built;
 }
 

@@ -13,6 +13,7 @@
 
 #include "common/frame.h"
 #include "common/grid_scene.h"
+#include "common/trace_methods.h"
 #include "common/tracer.h"
 
 namespace ls {
@@ -21,7 +22,15 @@ struct RenderOptions {
   std::string backend = "reference";   // reference | embree | opencl
   std::string structure = "linespace";  // grid | linespace
   std::string device;                   // opencl: --device NAME|INDEX ("" = default)
+  std::string sort = "none";            // none | intersection | projection | mean-projection
+  std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit
+  int k = 2;                            // first-nk
+  int min_candidates = 1;               // first-nk
+  bool plane = false;                   // plane variant of first-candidate and first-nk
 };
+
+// The trace method named by the options; throws ls::Error for unknown names.
+ls_trace_method parse_trace_method(const RenderOptions& options);
 
 struct BuiltBackend {
   std::unique_ptr<Tracer> tracer;

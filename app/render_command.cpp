@@ -75,6 +75,11 @@ void run_render(const RenderArgs& args) {
     j["scene"] = scene.name;
     j["backend"] = args.options.backend;
     j["structure"] = args.options.backend == "embree" ? "bvh" : args.options.structure;
+    j["sort"] = args.options.sort;
+    j["trace"] = args.options.trace;
+    j["k"] = args.options.k;
+    j["min_candidates"] = args.options.min_candidates;
+    j["plane"] = args.options.plane;
     j["triangles"] = grid_scene.triangle_count();
     j["grid"] = {grid_scene.grid.res[0], grid_scene.grid.res[1], grid_scene.grid.res[2]};
     j["patches"] = grid_scene.grid.patches;
@@ -114,6 +119,14 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--backend", args->options.backend, "reference | embree | opencl")->capture_default_str();
   cmd->add_option("--device", args->options.device, "OpenCL device: index or name (see 'linespace devices')");
   cmd->add_option("--structure", args->options.structure, "grid | linespace (the exact line space)")->capture_default_str();
+  cmd->add_option("--sort", args->options.sort, "none | intersection | projection | mean-projection")
+      ->capture_default_str();
+  cmd->add_option("--trace", args->options.trace, "closest | first-candidate | first-nk | first-hit")
+      ->capture_default_str();
+  cmd->add_option("--k", args->options.k, "first-nk: test the first n/k candidates")->capture_default_str();
+  cmd->add_option("--min-candidates", args->options.min_candidates, "first-nk: test at least this many")
+      ->capture_default_str();
+  cmd->add_flag("--plane", args->options.plane, "Intersect candidate planes (first-candidate, first-nk)");
   cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
   cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
   cmd->add_option("--size", args->size, "Image size WxH (default from the scene, 850x850)");

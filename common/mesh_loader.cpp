@@ -376,24 +376,55 @@ class PlyBodyReader {
 };
 
 Census census_ply(const std::string& path, std::string_view text) {
-  // Header: lines up to "end_header".
-  size_t header_end = text.find("end_header");
-  if (text.substr(0, 3) != "ply" || header_end == std::string_view::npos)
-    fail(path, "not a PLY file (no 'ply' ... 'end_header' header)");
-  size_t body_start = text.find('\n', header_end);
-  if (body_start == std::string_view::npos) fail(path, "the file ends right after its header");
-  ++body_start;
-
+  // Header: the lines up to the line "end_header". OpenMesh's header parser
+  // loops forever on a number it cannot read, so every number is checked here.
   std::string format;
   std::vector<PlyElement> elements;
-  for_each_line(text.substr(0, header_end), [&](size_t line_number, std::string_view line) {
+  size_t pos = 0, line_number = 0;
+  size_t body_start = std::string_view::npos;
+  // Where OpenMesh thinks the binary body starts: it remembers the stream
+  // position after the token before "end_header" (after the whole line for a
+  // comment) and skips 12 bytes ("\nend_header\n", 14 with CR LF) from there.
+  size_t openmesh_mark = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    size_t line_start = pos;
+    pos = end + 1;
+    ++line_number;
+    if (line_number == 1) {
+      if (trim(line) != "ply" && trim(line) != "PLY") fail(path, "not a PLY file (the first line is not 'ply')");
+      openmesh_mark = line_start + line.size() - (line.size() - trim(line).size());
+      continue;
+    }
     std::vector<std::string_view> t = tokens_of(line);
-    if (t.empty() || t[0] == "ply" || t[0] == "comment" || t[0] == "obj_info") return;
-    if (t[0] == "format" && t.size() >= 2) {
+    if (line_number == 2 && (t.empty() || t[0] != "format"))
+      fail(path, "the second line of a PLY file must be its 'format' line");
+    if (!t.empty() && t[0] == "end_header") {
+      if (t.size() != 1) fail(path, fmt::format("header line {}: text after 'end_header'", line_number));
+      body_start = std::min(pos, text.size());
+      break;
+    }
+    if (t.empty()) continue;
+    if (t[0] == "comment") {
+      openmesh_mark = std::min(pos, text.size());
+      continue;
+    }
+    // After any other line OpenMesh stands after the line's last token.
+    openmesh_mark = static_cast<size_t>(t.back().data() + t.back().size() - text.data());
+    if (t[0] == "obj_info") {
+      // OpenMesh reads obj_info words as keywords; one of them could start an element.
+      for (std::string_view w : t)
+        if (w == "element" || w == "property" || w == "format")
+          fail(path, fmt::format("header line {}: obj_info holds '{}', which OpenMesh would misread", line_number, w));
+    } else if (t[0] == "format" && t.size() == 3) {
       format = std::string(t[1]);
+      if (!parse_coordinate(t[2])) fail(path, fmt::format("header line {}: bad PLY version '{}'", line_number, t[2]));
     } else if (t[0] == "element" && t.size() == 3) {
       std::optional<long long> count = parse_integer(t[2]);
-      if (!count || *count < 0) fail(path, fmt::format("header line {}: bad element count '{}'", line_number, t[2]));
+      if (!count || *count < 0 || *count > static_cast<long long>(UINT32_MAX))
+        fail(path, fmt::format("header line {}: bad element count '{}'", line_number, t[2]));
       elements.push_back(PlyElement{std::string(t[1]), static_cast<size_t>(*count), {}});
     } else if (t[0] == "property" && !elements.empty()) {
       PlyProperty p;
@@ -415,10 +446,17 @@ Census census_ply(const std::string& path, std::string_view text) {
     } else {
       fail(path, fmt::format("header line {}: unexpected '{}'", line_number, trim(line)));
     }
-  });
+  }
+  if (body_start == std::string_view::npos) fail(path, "the PLY header has no 'end_header' line");
   bool ascii = format == "ascii";
   if (!ascii && format != "binary_little_endian" && format != "binary_big_endian")
     fail(path, fmt::format("unknown PLY format '{}'", format));
+  if (!ascii) {
+    bool crlf = openmesh_mark + 1 < text.size() && text[openmesh_mark] == '\r' && text[openmesh_mark + 1] == '\n';
+    if (openmesh_mark + (crlf ? 14 : 12) != body_start)
+      fail(path, "the binary body does not start where OpenMesh expects it: 'end_header' must follow the "
+                 "last header line directly (no comment, blank line or trailing space before it)");
+  }
 
   Census census;
   PlyBodyReader reader(path, text.substr(body_start), ascii, format == "binary_big_endian");

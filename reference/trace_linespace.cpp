@@ -1,32 +1,46 @@
-// trace_linespace.cpp: walk the grid with 3D-DDA and test, in each voxel, only
-// the candidates of the shaft the ray passes through.
+// trace_linespace.cpp: thesis §3.3.1 and §3.3.2: walk the grid with 3D-DDA and
+// test, in each voxel, the candidates of the shaft the ray passes through.
 //
 // In each non-empty voxel the ray's entry and exit points give the entry and
 // exit patches, hence the shaft and the direction it is walked in
 // (ls_choose_shaft in common/linespace_layout.h). Every triangle that the ray
 // hits inside the voxel meets the ray's segment there, and that segment lies
-// in the shaft, so the shaft's list holds it: the method is exact. Where the
-// float entry or exit point lies within its rounding margin of a patch border,
-// the neighbouring shaft could be the true one; there the voxel's whole list
-// (a superset of every shaft's) is tested instead, and counted as a fallback.
-// Closest hit and termination follow the grid tracer (trace_grid.cpp).
+// in the shaft, so the shaft's list holds it: the closest-hit method is exact.
+// Where the float entry or exit point lies within its rounding margin of a
+// patch border, the neighbouring shaft could be the true one; there the
+// voxel's whole list (a superset of every shaft's) is tested instead, and
+// counted as a fallback. Closest hit and termination follow the grid tracer
+// (trace_grid.cpp). The approximate methods of §3.3.2 (common/trace_methods.h)
+// test only part of a sorted shaft list, or stop at the first hit.
 #include "trace_linespace.h"
 
 namespace ls {
 
-void LineSpaceTracer::candidates(const ls_ray& ray, const ls_dda& walk, uint32_t voxel, const uint32_t*& list,
-                                 uint32_t& begin, uint32_t& end, TraceCounters& counters) const {
+LineSpaceTracer::Selection LineSpaceTracer::select(const ls_ray& ray, const ls_dda& walk, uint32_t voxel,
+                                                   TraceCounters& counters) const {
   ++counters.shaft_lookups;
   const ls_shaft_choice choice = ls_choose_shaft(scene_.grid, ray, walk.cell[0], walk.cell[1], walk.cell[2]);
   if (choice.shaft < 0) {
+    // Near a patch border: the voxel's whole list, exactly.
     ++counters.shaft_fallbacks;
-    list = grid_.voxelCandList.data();
-    begin = grid_.begin(voxel);
-    end = grid_.end(voxel);
-    return;
+    return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
   }
-  list = ls_.lsCandList.data();
+  uint32_t begin, end;
   ls_.shaft_range(voxel, choice.shaft, begin, end);
+  const uint32_t count = ls_candidates_to_test(method_, end - begin);
+  if (!sorted_) return {ls_.lsCandList.data(), begin, 1, count, method_.method == LS_TRACE_CLOSEST};
+  // Walked from the front: the sorted list forwards. From the back: the
+  // projection sort's back list forwards, or the sorted list backwards.
+  if (choice.front_to_back) return {sorted_->lsCandList.data(), begin, 1, count, false};
+  if (!sorted_->lsCandListBack.empty()) return {sorted_->lsCandListBack.data(), begin, 1, count, false};
+  return {sorted_->lsCandList.data(), static_cast<int64_t>(end) - 1, -1, count, false};
+}
+
+bool LineSpaceTracer::hit_candidate(const ls_ray& ray, const ls_ray_shear& shear, const ls_dda& walk,
+                                    const Selection& sel, uint32_t triangle, float& t) const {
+  const ls_vec3f* p = &scene_.triangle_vertices[3 * static_cast<size_t>(triangle)];
+  if (!sel.exact && ls_uses_planes(method_)) return ls_intersect_plane(ray, p[0], p[1], p[2], walk.t_enter, &t);
+  return ls_intersect_triangle(ray, shear, p[0], p[1], p[2], &t);
 }
 
 Hit LineSpaceTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) const {
@@ -35,19 +49,19 @@ Hit LineSpaceTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) con
   ls_dda walk;
   if (!ls_dda_begin(scene_.grid, ray, &walk)) return best;
   const ls_ray_shear shear = ls_make_shear(ray.d);
+  const bool stop_at_first_hit = method_.method == LS_TRACE_FIRST_HIT;
   do {
     const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
     if (!ls_.has_line_space(v)) continue;
-    // Test the candidates of the ray's shaft in this voxel.
-    const uint32_t* list;
-    uint32_t begin, end;
-    candidates(ray, walk, v, list, begin, end, counters);
-    for (uint32_t i = begin; i < end; ++i) {
-      const uint32_t tri = list[i];
-      const ls_vec3f* p = &scene_.triangle_vertices[3 * static_cast<size_t>(tri)];
+    // Test the selected candidates of the ray's shaft in this voxel.
+    const Selection sel = select(ray, walk, v, counters);
+    for (uint32_t i = 0; i < sel.count; ++i) {
+      const uint32_t tri = sel.list[sel.first + sel.step * static_cast<int64_t>(i)];
       float t;
       ++counters.triangle_tests;
-      if (ls_intersect_triangle(ray, shear, p[0], p[1], p[2], &t) && closer(t, tri, best)) {
+      if (!hit_candidate(ray, shear, walk, sel, tri, t)) continue;
+      if (stop_at_first_hit && !sel.exact) return Hit{t, tri};
+      if (closer(t, tri, best)) {
         best.t = t;
         best.primitive = tri;
       }
@@ -65,27 +79,31 @@ bool LineSpaceTracer::occluded(const ls_ray& ray, TraceCounters& counters) const
   do {
     const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
     if (!ls_.has_line_space(v)) continue;
-    const uint32_t* list;
-    uint32_t begin, end;
-    candidates(ray, walk, v, list, begin, end, counters);
-    for (uint32_t i = begin; i < end; ++i) {
-      const ls_vec3f* p = &scene_.triangle_vertices[3 * static_cast<size_t>(list[i])];
+    const Selection sel = select(ray, walk, v, counters);
+    for (uint32_t i = 0; i < sel.count; ++i) {
       float t;
       ++counters.triangle_tests;
-      if (ls_intersect_triangle(ray, shear, p[0], p[1], p[2], &t)) return true;
+      if (hit_candidate(ray, shear, walk, sel, sel.list[sel.first + sel.step * static_cast<int64_t>(i)], t)) return true;
     }
   } while (ls_dda_next(scene_.grid, ray, &walk));
   return false;
 }
 
 std::map<std::string, uint64_t> LineSpaceTracer::buffer_bytes() const {
-  return {{"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
-          {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
-          {"offset_LS", ls_.offset_LS.size() * sizeof(uint32_t)},
-          {"lineSpaces", ls_.lineSpaces.size() * sizeof(uint32_t)},
-          {"offset_LSCandList", ls_.offset_LSCandList.size() * sizeof(uint32_t)},
-          {"lsCandList", ls_.lsCandList.size() * sizeof(uint32_t)},
-          {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
+  std::map<std::string, uint64_t> bytes = {
+      {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
+      {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
+      {"offset_LS", ls_.offset_LS.size() * sizeof(uint32_t)},
+      {"lineSpaces", ls_.lineSpaces.size() * sizeof(uint32_t)},
+      {"offset_LSCandList", ls_.offset_LSCandList.size() * sizeof(uint32_t)},
+      {"lsCandList", ls_.lsCandList.size() * sizeof(uint32_t)},
+      {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
+  // A sorted list replaces the unsorted one (same size); its distance buffers
+  // and the projection sort's second pair come on top.
+  if (sorted_)
+    for (const auto& [name, b] : sorted_->buffer_bytes())
+      if (name != "lsCandList") bytes[name] = b;
+  return bytes;
 }
 
 }  // namespace ls

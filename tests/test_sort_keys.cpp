@@ -11,10 +11,14 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <random>
+#include <string>
 
 #include "common/error.h"
+#include "common/scene_loader.h"
 #include "common/sort_keys.h"
 #include "reference/sort_candidates.h"
 #include "test_scenes.h"
@@ -416,4 +420,31 @@ TEST_CASE("sort method names", "[sort]") {
   CHECK_THROWS_AS(parse_sort_method(""), ls::Error);
   for (SortMethod m : {SortMethod::none, SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection})
     CHECK(parse_sort_method(sort_method_name(m)) == m);
+}
+
+// Hidden (not run by ctest): sort time and memory of each method on the teapot,
+// for thesis Tables 2-4. Run with: linespace_tests "[sort-timing]"
+TEST_CASE("sort time and memory on the teapot", "[.][sort-timing]") {
+  const Scene scene = load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/teapot.json");
+  const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
+  const VoxelGridBuffers grid = voxelize(grid_scene);
+  std::clock_t cpu = std::clock();
+  const LineSpaceBuffers L = build_line_space(grid_scene, grid);
+  const double build_cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+  const uint64_t unsorted_bytes =
+      4 * (L.offset_LS.size() + L.lineSpaces.size() + L.offset_LSCandList.size() + L.lsCandList.size());
+  WARN("teapot: " << L.lsCandList.size() << " shaft entries, unsorted line space " << unsorted_bytes
+                  << " bytes, build " << build_cpu_ms << " ms CPU");
+  for (SortMethod method : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection}) {
+    const auto wall = std::chrono::steady_clock::now();
+    cpu = std::clock();
+    const SortedLineSpace sorted = sort_line_space(grid_scene, L, method);
+    const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall).count();
+    uint64_t bytes = unsorted_bytes - 4 * L.lsCandList.size();
+    for (const auto& entry : sorted.buffer_bytes()) bytes += entry.second;
+    WARN(sort_method_name(method) << ": sort " << cpu_ms << " ms CPU (" << wall_ms << " ms wall), line space "
+                                  << bytes << " bytes (+" << 100.0 * (static_cast<double>(bytes) / unsorted_bytes - 1)
+                                  << "% against unsorted)");
+  }
 }

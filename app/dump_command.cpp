@@ -1,0 +1,127 @@
+// dump_command.cpp: `linespace dump SCENE --backend reference|opencl -o DIR`:
+// every buffer of the structure as a raw little-endian file named after it,
+// plus DIR/index.json with the element type and count of each, so that two
+// backends' builds can be compared with `cmp` (or `diff -r`: index.json names
+// no backend and no timings, so it is the same for equal builds).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <regex>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "common/error.h"
+#include "common/grid_scene.h"
+#include "common/output_files.h"
+#include "common/scene_loader.h"
+#include "gpu/opencl_build.h"
+#include "reference/linespace_build.h"
+#include "reference/voxelize.h"
+
+namespace ls {
+namespace {
+
+struct DumpArgs {
+  std::string scene = "cornell";
+  std::string backend = "reference";
+  std::string structure = "linespace";
+  std::string device;
+  std::string grid;
+  std::string folder;
+  int patches = 0;
+};
+
+// "--grid 32" or "--grid 32x16x8" (as render).
+GridRequest dump_grid(const std::string& text) {
+  std::smatch m;
+  GridRequest g;
+  if (std::regex_match(text, m, std::regex("([0-9]{1,6})")) && std::stoi(m[1]) > 0) {
+    g.longest_axis = std::stoi(m[1]);
+  } else if (std::regex_match(text, m, std::regex("([0-9]{1,6})x([0-9]{1,6})x([0-9]{1,6})")) &&
+             std::stoi(m[1]) > 0 && std::stoi(m[2]) > 0 && std::stoi(m[3]) > 0) {
+    for (int k = 0; k < 3; ++k) g.per_axis[k] = std::stoi(m[k + 1]);
+  } else {
+    throw Error("--grid expects a positive R or RXxRYxRZ (e.g. 32 or 32x16x8), got '" + text + "'");
+  }
+  return g;
+}
+
+void run_dump(const DumpArgs& args) {
+  if (args.backend != "reference" && args.backend != "opencl")
+    throw Error("unknown backend '" + args.backend + "' for dump (choose reference or opencl)");
+  if (args.structure != "grid" && args.structure != "linespace")
+    throw Error("unknown structure '" + args.structure + "' (choose grid or linespace)");
+  if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
+  Scene scene = load_scene(args.scene);
+  if (!args.grid.empty()) scene.grid = dump_grid(args.grid);
+  if (args.patches != 0) scene.patches = args.patches;
+  const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
+
+  // Build with the chosen backend.
+  const auto start = std::chrono::steady_clock::now();
+  VoxelGridBuffers grid;
+  LineSpaceBuffers line_space;
+  const bool with_line_space = args.structure == "linespace";
+  if (args.backend == "reference") {
+    grid = voxelize(gs);
+    if (with_line_space) line_space = build_line_space(gs, grid);
+  } else {
+    OpenClContext ctx(args.device);
+    grid = opencl_voxelize(ctx, gs);
+    if (with_line_space) line_space = opencl_build_line_space(ctx, gs, grid);
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  // Write the buffers, then the index.
+  std::error_code ec;
+  std::filesystem::create_directories(args.folder, ec);
+  if (!std::filesystem::is_directory(args.folder))
+    throw Error("cannot create output folder '" + args.folder + "'" + (ec ? ": " + ec.message() : ""));
+  std::vector<std::pair<std::string, const std::vector<uint32_t>*>> buffers = {
+      {"offset_VoxelCandList", &grid.offset_VoxelCandList}, {"voxelCandList", &grid.voxelCandList}};
+  if (with_line_space) {
+    buffers.push_back({"offset_LS", &line_space.offset_LS});
+    buffers.push_back({"lineSpaces", &line_space.lineSpaces});
+    buffers.push_back({"offset_LSCandList", &line_space.offset_LSCandList});
+    buffers.push_back({"lsCandList", &line_space.lsCandList});
+  }
+  nlohmann::json index;
+  index["scene"] = scene.name;
+  index["triangles"] = gs.triangle_count();
+  index["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
+  index["voxel_units"] = gs.grid.voxel_units;
+  index["patches"] = gs.grid.patches;
+  index["structure"] = args.structure;
+  if (with_line_space) index["shafts_per_voxel"] = line_space.shafts_per_voxel;
+  index["buffers"] = nlohmann::json::array();
+  const std::filesystem::path folder(args.folder);
+  for (const auto& [name, data] : buffers) {
+    write_ids((folder / (name + ".bin")).string(), *data);  // one little-endian uint32 per element
+    index["buffers"].push_back(
+        {{"name", name}, {"file", name + ".bin"}, {"type", "uint32"}, {"byte_order", "little"}, {"count", data->size()}});
+  }
+  write_text((folder / "index.json").string(), index.dump(2) + "\n");
+  std::fprintf(stderr, "%s: %s build of %s in %.1f ms, %zu buffers -> %s\n", scene.name.c_str(), args.backend.c_str(),
+               args.structure.c_str(), ms, buffers.size(), args.folder.c_str());
+}
+
+}  // namespace
+
+void add_dump_command(CLI::App& app) {
+  auto args = std::make_shared<DumpArgs>();
+  CLI::App* cmd = app.add_subcommand("dump", "Build SCENE's buffers and write each as a raw little-endian file");
+  cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "reference | opencl")->capture_default_str();
+  cmd->add_option("--structure", args->structure, "grid | linespace (the grid's buffers, or all)")
+      ->capture_default_str();
+  cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
+  cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
+  cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
+  cmd->add_option("-o,--output", args->folder, "Output folder (created if missing)")->required();
+  cmd->callback([args] { run_dump(*args); });
+}
+
+}  // namespace ls

@@ -1,0 +1,288 @@
+// The OpenCL backend against the reference: every buffer of the voxel grid and
+// the line space byte for byte, and frames (rgb, ids, depth bits, lit masks,
+// counters) pixel for pixel, on the Cornell box, the teapot, random triangle
+// soups with degenerate and axis-aligned triangles, and extreme lattice
+// coordinates. Without any OpenCL platform the tests warn and pass.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "common/camera_rays.h"
+#include "common/frame.h"
+#include "common/scene_loader.h"
+#include "gpu/opencl_build.h"
+#include "gpu/opencl_tracer.h"
+#include "render_comparison.h"
+#include "test_scenes.h"
+
+using namespace ls;
+
+namespace {
+
+// One context per test process (the kernels are compiled once); null when
+// there is no OpenCL device at all.
+std::shared_ptr<OpenClContext> device() {
+  static std::shared_ptr<OpenClContext> ctx;
+  static bool tried = false;
+  if (!tried) {
+    tried = true;
+    if (!list_opencl_devices().empty()) ctx = std::make_shared<OpenClContext>();
+  }
+  return ctx;
+}
+
+#define REQUIRE_OPENCL_OR_SKIP()                                              \
+  const std::shared_ptr<OpenClContext> ctx = device();                        \
+  if (!ctx) {                                                                 \
+    WARN("no OpenCL platform or device: OpenCL equivalence test skipped");    \
+    return;                                                                   \
+  }
+
+// Equal buffers, or a failure naming the buffer, the first differing index and both values.
+template <class T>
+void require_same(const std::string& what, const std::vector<T>& reference, const std::vector<T>& opencl) {
+  if (reference.size() != opencl.size())
+    FAIL(what << ": reference has " << reference.size() << " entries, OpenCL " << opencl.size());
+  if (reference.empty() || std::memcmp(reference.data(), opencl.data(), reference.size() * sizeof(T)) == 0) {
+    SUCCEED(what << ": " << reference.size() << " entries identical");
+    return;
+  }
+  for (size_t i = 0; i < reference.size(); ++i)
+    if (std::memcmp(&reference[i], &opencl[i], sizeof(T)) != 0)
+      FAIL(what << ": first difference at index " << i << " of " << reference.size() << ": reference "
+                << +reference[i] << ", OpenCL " << +opencl[i]);
+}
+
+void require_same_grid(const std::string& scene, const VoxelGridBuffers& ref, const VoxelGridBuffers& ocl) {
+  require_same(scene + " offset_VoxelCandList", ref.offset_VoxelCandList, ocl.offset_VoxelCandList);
+  require_same(scene + " voxelCandList", ref.voxelCandList, ocl.voxelCandList);
+}
+
+void require_same_line_space(const std::string& scene, const LineSpaceBuffers& ref, const LineSpaceBuffers& ocl) {
+  REQUIRE(ref.shafts_per_voxel == ocl.shafts_per_voxel);
+  require_same(scene + " offset_LS", ref.offset_LS, ocl.offset_LS);
+  require_same(scene + " lineSpaces", ref.lineSpaces, ocl.lineSpaces);
+  require_same(scene + " offset_LSCandList", ref.offset_LSCandList, ocl.offset_LSCandList);
+  require_same(scene + " lsCandList", ref.lsCandList, ocl.lsCandList);
+}
+
+// Build both structures with both backends and compare every buffer; returns
+// the reference buffers for rendering.
+struct Built {
+  VoxelGridBuffers grid;
+  LineSpaceBuffers line_space;
+};
+Built check_builds(OpenClContext& ctx, const std::string& name, const GridScene& gs,
+                   const OpenClBuildOptions& options = {}) {
+  Built ref;
+  ref.grid = voxelize(gs);
+  const VoxelGridBuffers ocl_grid = opencl_voxelize(ctx, gs);
+  require_same_grid(name, ref.grid, ocl_grid);
+  ref.line_space = build_line_space(gs, ref.grid);
+  OpenClLineSpaceStats stats;
+  const LineSpaceBuffers ocl_ls = opencl_build_line_space(ctx, gs, ocl_grid, options, &stats);
+  require_same_line_space(name, ref.line_space, ocl_ls);
+  INFO(name << ": " << stats.chunks << " chunks, " << stats.fill_chunks << " fill pieces");
+  CHECK(stats.chunks >= 1);
+  return ref;
+}
+
+void require_same_frames(const std::string& what, const Frame& ref, const Frame& ocl) {
+  require_same(what + " rgb", ref.rgb, ocl.rgb);
+  require_same(what + " ids", ref.ids, ocl.ids);
+  require_same(what + " depth (bits)", ref.depth, ocl.depth);
+  require_same(what + " lit lights", ref.lit_lights, ocl.lit_lights);
+  CHECK(ref.counters.rays == ocl.counters.rays);
+  CHECK(ref.counters.triangle_tests == ocl.counters.triangle_tests);
+  CHECK(ref.counters.shaft_lookups == ocl.counters.shaft_lookups);
+  CHECK(ref.counters.shaft_fallbacks == ocl.counters.shaft_fallbacks);
+}
+
+// Render with the grid and the line space on both backends and compare.
+void check_frames(const std::shared_ptr<OpenClContext>& ctx, const std::string& name, const GridScene& gs,
+                  const std::vector<ls_ray>& rays, const Built& built) {
+  {
+    const GridTracer ref(gs, built.grid);
+    const OpenClTracer ocl(ctx, gs, built.grid, nullptr);
+    require_same_frames(name + " grid frame", render_frame(gs, rays, ref), ocl.render(rays));
+  }
+  {
+    const LineSpaceTracer ref(gs, built.grid, built.line_space);
+    const OpenClTracer ocl(ctx, gs, built.grid, &built.line_space);
+    const Frame r = render_frame(gs, rays, ref);
+    const Frame o = ocl.render(rays);
+    require_same_frames(name + " line space frame", r, o);
+    // Some hits and shadows, so the comparison means something.
+    size_t hits = 0, lit = 0;
+    for (size_t p = 0; p < r.ids.size(); ++p) {
+      hits += r.ids[p] != LS_NO_HIT;
+      lit += r.lit_lights[p] != 0;
+    }
+    CHECK(hits > 0);
+    CHECK(lit > 0);
+    // The single-ray interface gives the same closest hits as the frame.
+    TraceCounters counters;
+    for (size_t p = 0; p < rays.size(); p += rays.size() / 7 + 1) {
+      const Hit h = ocl.closest_hit(rays[p], counters);
+      CHECK(h.primitive == r.ids[p]);
+    }
+  }
+}
+
+GridScene snapped(const std::string& scene_arg, int grid, int patches, int size) {
+  Scene scene = load_scene(scene_arg);
+  if (grid > 0) scene.grid = GridRequest{grid, {0, 0, 0}};
+  if (patches > 0) scene.patches = patches;
+  scene.width = scene.height = size;
+  return snap_to_lattice(scene, scene.grid, scene.patches);
+}
+
+// Random triangles in a 3x3x3 grid of `units`-wide voxels, plus degenerate
+// ones (segments, points), triangles in voxel face planes, along voxel edges,
+// through voxel corners and on the grid's outer faces.
+GridScene random_soup(unsigned seed, int patches, int units, int count) {
+  std::mt19937 rng(seed);
+  const int top = 3 * units;
+  std::uniform_int_distribution<int> coord(0, top), small(-units / 4, units / 4), grid_line(0, 3);
+  auto point = [&] { return std::array<int, 3>{coord(rng), coord(rng), coord(rng)}; };
+  auto near = [&](std::array<int, 3> p) {
+    return std::array<int, 3>{p[0] + small(rng), p[1] + small(rng), p[2] + small(rng)};
+  };
+  std::vector<LatticeTriangle> tris;
+  for (int i = 0; i < count; ++i) {
+    const auto a = point();
+    tris.push_back(i % 2 ? tri(a, point(), point()) : tri(a, near(a), near(a)));  // large and small
+  }
+  for (int i = 0; i < 6; ++i) {
+    const int plane = grid_line(rng) * units;  // a voxel face plane (or the grid's outer face)
+    const int axis = i % 3;
+    std::array<int, 3> a = point(), b = point(), c = point();
+    a[axis] = b[axis] = c[axis] = plane;
+    tris.push_back(tri(a, b, c));
+  }
+  const int u = units, s = units / patches;
+  tris.push_back(tri({u, u, 0}, {u, u, top}, {u, u + 2, u}));          // along the voxel edge x = y = u
+  tris.push_back(tri({0, 0, 0}, {top, top, top}, {top, 0, top}));      // through voxel corners
+  tris.push_back(tri({u, u, u}, {u, u, u}, {u, u, u}));                // a point on a voxel corner
+  tris.push_back(tri({s, 0, s}, {2 * s, 0, 2 * s}, {3 * s, 0, 3 * s}));  // a segment on the outer face
+  const auto p = point();
+  tris.push_back(tri(p, p, near(p)));                                   // a segment
+  tris.push_back(tri({u + s, u, u + s}, {u + 2 * s, u, u + s}, {u + s, u, u + 2 * s}));  // on patch borders
+  tris.push_back(tri({0, u, u}, {u, 0, u}, {u, u, 0}));                // touching voxel corners
+  TestScene t = make_test_scene(tris, 3, units, patches);
+  return t.scene;
+}
+
+}  // namespace
+
+TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const GridScene gs = snapped("cornell", 0, 0, 128);
+  const Built built = check_builds(*ctx, "cornell", gs);
+  Scene scene = load_scene("cornell");
+  scene.width = scene.height = 128;
+  check_frames(ctx, "cornell", gs, primary_rays(scene.camera, gs), built);
+}
+
+TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const std::string path = checkout_scene("teapot", "teapot.obj");
+  if (path.empty()) {
+    WARN("teapot.obj not found under ../shared/scenes: skipped");
+    return;
+  }
+  const GridScene gs = snapped(path, 8, 3, 128);
+  const Built built = check_builds(*ctx, "teapot", gs);
+  Scene scene = load_scene(path);
+  scene.width = scene.height = 128;
+  check_frames(ctx, "teapot", gs, primary_rays(scene.camera, gs), built);
+}
+
+TEST_CASE("OpenCL build equals the reference on random triangle soups", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const struct {
+    unsigned seed;
+    int patches, units, count;
+  } soups[] = {{1, 2, 60, 40}, {2, 3, 60, 40}, {3, 5, 60, 20}, {4, 4, 120, 30}, {5, 1, 30, 60}};
+  for (const auto& s : soups) {
+    const GridScene gs = random_soup(s.seed, s.patches, s.units, s.count);
+    check_builds(*ctx, "soup " + std::to_string(s.seed) + " (N = " + std::to_string(s.patches) + ")", gs);
+  }
+}
+
+TEST_CASE("OpenCL build equals the reference at extreme lattice coordinates", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  // Two voxels of 2^19 units: coordinates up to 2^20, the bound of exact_predicates.h.
+  const int u = 1 << 19, t = 1 << 20;
+  const std::vector<LatticeTriangle> tris = {
+      tri({0, 0, 0}, {t, t, t}, {t, 0, 0}),      tri({t, t, t}, {t, t, 0}, {0, t, t}),
+      tri({u, 0, 0}, {u, t, 0}, {u, 0, t}),      tri({1, 1, 1}, {t - 1, 2, 3}, {5, t - 1, t - 2}),
+      tri({u - 1, u + 1, u}, {u + 1, u - 1, u}, {u, u, u + 1}), tri({0, t, 0}, {t, 0, t}, {t, 0, t}),
+      tri({u, u, u}, {u, u, u}, {u, u, u})};
+  const TestScene s = make_test_scene(tris, 2, u, 4);
+  check_builds(*ctx, "extreme coordinates", s.scene);
+}
+
+TEST_CASE("OpenCL line space build in many small chunks equals the reference", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const GridScene gs = random_soup(11, 3, 60, 50);
+  OpenClBuildOptions options;
+  options.chunk_bytes = 64 * 1024;  // a few voxels per chunk and per fill piece
+  const VoxelGridBuffers grid = voxelize(gs);
+  const LineSpaceBuffers ref = build_line_space(gs, grid);
+  OpenClLineSpaceStats stats;
+  const LineSpaceBuffers ocl = opencl_build_line_space(*ctx, gs, grid, options, &stats);
+  require_same_line_space("chunked soup", ref, ocl);
+  CHECK(stats.chunks > 3);
+  CHECK(stats.fill_chunks > stats.chunks);
+}
+
+TEST_CASE("OpenCL device choice and errors", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+  CHECK(choose_opencl_device(devices, "0").index == 0);
+  CHECK(&choose_opencl_device(devices, devices[0].name) == &devices[0]);
+  CHECK_THROWS_WITH(choose_opencl_device(devices, "99"), Catch::Contains("only"));
+  CHECK_THROWS_WITH(choose_opencl_device(devices, "no-such-device-name"), Catch::Contains("no OpenCL device"));
+  CHECK_THROWS_WITH(ctx->kernel("trace.cl", "no_such_kernel"), Catch::Contains("CL_INVALID_KERNEL_NAME"));
+  CHECK_THROWS_WITH(ctx->kernel("no_such_file.cl", "k"), Catch::Contains("not embedded"));
+  // Every kernel file starts with the pragma that keeps a*b+c from fusing.
+  for (const char* file : {"voxelize.cl", "linespace_build.cl", "prefix_sum.cl", "trace.cl"}) {
+    const std::string source = expand_embedded_source(file);
+    INFO(file);
+    CHECK(source.find("#pragma OPENCL FP_CONTRACT OFF") < source.find("LS_FN"));
+  }
+}
+
+TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl][cli]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("linespace_dump_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  for (const char* backend : {"reference", "opencl"}) {
+    const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
+                                backend + " -o " + (dir / backend).string() + " 2> /dev/null";
+    REQUIRE(std::system(command.c_str()) == 0);
+  }
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  for (const char* file : {"index.json", "offset_VoxelCandList.bin", "voxelCandList.bin", "offset_LS.bin",
+                           "lineSpaces.bin", "offset_LSCandList.bin", "lsCandList.bin"}) {
+    INFO(file);
+    REQUIRE(fs::exists(dir / "reference" / file));
+    CHECK(read(dir / "reference" / file) == read(dir / "opencl" / file));
+  }
+  CHECK(read(dir / "reference" / "index.json").find("\"count\"") != std::string::npos);
+  fs::remove_all(dir);
+}
