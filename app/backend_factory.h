@@ -21,7 +21,7 @@ namespace ls {
 struct RenderOptions {
   std::string backend = "reference";   // reference | embree | opencl
   std::string structure = "linespace";  // grid | linespace
-  std::string device;                   // opencl: --device NAME|INDEX ("" = default)
+  std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
   std::string sort = "none";            // none | intersection | projection | mean-projection
   std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit
   int k = 2;                            // first-nk

@@ -8,6 +8,8 @@ namespace ls {
 
 void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_accuracy_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_dump_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "scene_options.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/output_files.h"
@@ -34,20 +35,6 @@ struct DumpArgs {
   int patches = 0;
 };
 
-// "--grid 32" or "--grid 32x16x8" (as render).
-GridRequest dump_grid(const std::string& text) {
-  std::smatch m;
-  GridRequest g;
-  if (std::regex_match(text, m, std::regex("([0-9]{1,6})")) && std::stoi(m[1]) > 0) {
-    g.longest_axis = std::stoi(m[1]);
-  } else if (std::regex_match(text, m, std::regex("([0-9]{1,6})x([0-9]{1,6})x([0-9]{1,6})")) &&
-             std::stoi(m[1]) > 0 && std::stoi(m[2]) > 0 && std::stoi(m[3]) > 0) {
-    for (int k = 0; k < 3; ++k) g.per_axis[k] = std::stoi(m[k + 1]);
-  } else {
-    throw Error("--grid expects a positive R or RXxRYxRZ (e.g. 32 or 32x16x8), got '" + text + "'");
-  }
-  return g;
-}
 
 void run_dump(const DumpArgs& args) {
   if (args.backend != "reference" && args.backend != "opencl")
@@ -56,7 +43,7 @@ void run_dump(const DumpArgs& args) {
     throw Error("unknown structure '" + args.structure + "' (choose grid or linespace)");
   if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
   Scene scene = load_scene(args.scene);
-  if (!args.grid.empty()) scene.grid = dump_grid(args.grid);
+  if (!args.grid.empty()) scene.grid = parse_grid(args.grid);
   if (args.patches != 0) scene.patches = args.patches;
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ls::add_render_command(app);
   ls::add_compare_command(app);
+  ls::add_accuracy_command(app);
+  ls::add_report_command(app);
   ls::add_dump_command(app);
   ls::add_devices_command(app);
   try {

@@ -1,7 +1,6 @@
 // render_command.cpp: `linespace render SCENE ...`: build, trace one frame, write results.
 #include <cstdio>
 #include <memory>
-#include <regex>
 #include <string>
 
 #include <fmt/format.h>
@@ -9,6 +8,7 @@
 
 #include "backend_factory.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/frame.h"
@@ -21,42 +21,13 @@ namespace {
 struct RenderArgs {
   std::string scene = "cornell";
   RenderOptions options;
-  std::string grid, size, image, ids, lit, json;
-  int patches = 0;
+  SceneOverrides overrides;
+  std::string image, ids, lit, json;
 };
-
-// "--grid 32" or "--grid 32x16x8".
-GridRequest parse_grid(const std::string& text) {
-  std::smatch m;
-  GridRequest g;
-  if (std::regex_match(text, m, std::regex("([0-9]{1,6})"))) {
-    g.longest_axis = std::stoi(m[1]);
-    if (g.longest_axis < 1) throw Error("--grid must be positive, got '" + text + "'");
-  } else if (std::regex_match(text, m, std::regex("([0-9]{1,6})x([0-9]{1,6})x([0-9]{1,6})"))) {
-    for (int k = 0; k < 3; ++k) {
-      g.per_axis[k] = std::stoi(m[k + 1]);
-      if (g.per_axis[k] < 1) throw Error("--grid resolutions must be positive, got '" + text + "'");
-    }
-  } else {
-    throw Error("--grid expects R or RXxRYxRZ (e.g. 32 or 32x16x8), got '" + text + "'");
-  }
-  return g;
-}
-
-void parse_size(const std::string& text, Scene& scene) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})")) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
-    throw Error("--size expects WxH with positive sizes (e.g. 850x850), got '" + text + "'");
-  scene.width = std::stoi(m[1]);
-  scene.height = std::stoi(m[2]);
-}
 
 void run_render(const RenderArgs& args) {
   // Load the scene and apply the command-line overrides.
-  Scene scene = load_scene(args.scene);
-  if (!args.grid.empty()) scene.grid = parse_grid(args.grid);
-  if (!args.size.empty()) parse_size(args.size, scene);
-  if (args.patches != 0) scene.patches = args.patches;
+  const Scene scene = load_scene_with(args.scene, args.overrides);
 
   // Snap onto the lattice, make the rays, build the structure, trace.
   const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
@@ -127,9 +98,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--min-candidates", args->options.min_candidates, "first-nk: test at least this many")
       ->capture_default_str();
   cmd->add_flag("--plane", args->options.plane, "Intersect candidate planes (first-candidate, first-nk)");
-  cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
-  cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
-  cmd->add_option("--size", args->size, "Image size WxH (default from the scene, 850x850)");
+  add_scene_options(cmd, args->overrides);
   cmd->add_option("-o,--output", args->image, "Output image (default SCENE_NAME.png)");
   cmd->add_option("--ids", args->ids, "Write primary-hit primitive ids (uint32 LE per pixel)");
   cmd->add_option("--lit", args->lit, "Write which lights reach each primary hit (uint32 LE bit mask per pixel)");

@@ -222,6 +222,7 @@ Census census_obj(const std::string& path, std::string_view text) {
       std::string label = fmt::format("face {} (line {})", census.faces, line_number);
       std::vector<long long> corners;
       for (size_t t = 1; t < tokens.size(); ++t) {
+        if (tokens[t].front() == '#') break;  // a comment after the corners
         // A corner is v, v/vt, v//vn or v/vt/vn; only v matters here.
         std::string_view index_text = tokens[t].substr(0, tokens[t].find('/'));
         std::optional<long long> index = parse_integer(index_text);
@@ -844,14 +845,13 @@ void load_mesh(const std::string& path, Scene& scene, ls_vec3f default_albedo) {
   if (importer.polygons != census.faces)
     fail(path, fmt::format("OpenMesh read {} of the {} faces in the file", importer.polygons, census.faces));
   size_t expected = census.triangles.value_or(importer.expected_triangles);
-  if (importer.triangles.size() != expected || importer.refused_triangles > 0) {
-    std::string first = importer.refused_triangles == 0
-                            ? std::string()
-                            : fmt::format(" (first: {} {})", face_name(importer.first_refusal_face),
-                                          importer.first_refusal_reason);
-    fail(path, fmt::format("{} of {} triangles were refused by OpenMesh{}",
-                           expected - std::min(expected, importer.triangles.size()), expected, first));
-  }
+  if (importer.refused_triangles > 0)
+    fail(path, fmt::format("{} of {} triangles were refused by OpenMesh (first: {} {})", importer.refused_triangles,
+                           expected, face_name(importer.first_refusal_face), importer.first_refusal_reason));
+  if (importer.triangles.size() < expected)
+    fail(path, fmt::format("{} of {} triangles were lost by OpenMesh", expected - importer.triangles.size(), expected));
+  if (importer.triangles.size() > expected)
+    fail(path, fmt::format("OpenMesh made {} triangles of a file that has {}", importer.triangles.size(), expected));
   if (importer.triangles.empty()) fail(path, "contains no triangles");
 
   // Every vertex a triangle uses must be finite.

@@ -108,7 +108,8 @@
 // ORDER AND STORAGE. Each shaft's candidates are sorted by ascending key
 // (nearest to the front first), equal keys (the same double) by ascending
 // triangle index; the key is stored beside each entry as float (the double
-// rounded once). Key 2's second list is sorted the same way by ascending BACK
+// rounded once: the stored floats are non-decreasing along a slice, and two
+// entries may share a float whose doubles differ). Key 2's second list is sorted the same way by ascending BACK
 // key (nearest to patch b first) and read forwards by a ray that enters through
 // patch b. For keys 1 and 3 a ray entering through patch b reads the one list
 // from its end (there equal keys come in descending index): mathematically

@@ -3,6 +3,7 @@
 #include "opencl_build.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -260,7 +261,11 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     const OpenClBuffer counts = ctx.buffer(static_cast<size_t>(chunk_voxels) * S * 4, "lineSpaces (chunk)");
     count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, S, table, bases, bits,
                counts);
+    const auto count_start = std::chrono::steady_clock::now();
     ctx.run(count, static_cast<size_t>(chunk_voxels) * S);
+    ctx.finish();
+    local_stats.count_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - count_start).count();
 
     // Pass 3: prefix sums within each line space, then of the line spaces.
     const OpenClBuffer totals = ctx.buffer((static_cast<size_t>(chunk_voxels) + 1) * 8, "line space totals");

@@ -92,9 +92,16 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
     ls_vec3l a = ls_subl(ls_v3l(p[0], p[1], p[2]), lo);
     ls_vec3l b = ls_subl(ls_v3l(p[3], p[4], p[5]), lo);
     ls_vec3l t = ls_subl(ls_v3l(p[6], p[7], p[8]), lo);
-    ls_tri_sat tsat;
-    ls_tri_sat_init(a, b, t, &tsat);
-    const uint hit = ls_triangle_overlaps_shaft_pre(&tsat, &shaft) ? 1u : 0u;
+    // The bounding-box test that ls_triangle_overlaps_shaft_pre starts with,
+    // done before preparing the triangle (most pairs end here).
+    uint hit = 0;
+    if (!(ls_max3l(a.x, b.x, t.x) < shaft.lo.x || ls_min3l(a.x, b.x, t.x) > shaft.hi.x ||
+          ls_max3l(a.y, b.y, t.y) < shaft.lo.y || ls_min3l(a.y, b.y, t.y) > shaft.hi.y ||
+          ls_max3l(a.z, b.z, t.z) < shaft.lo.z || ls_min3l(a.z, b.z, t.z) > shaft.hi.z)) {
+      ls_tri_sat tsat;
+      ls_tri_sat_init(a, b, t, &tsat);
+      hit = ls_triangle_overlaps_shaft_pre(&tsat, &shaft) ? 1u : 0u;
+    }
     hits += hit;
     word |= hit << (c & 31);
     if ((c & 31) == 31 || c + 1 == count) {

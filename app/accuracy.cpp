@@ -1,0 +1,195 @@
+// accuracy.cpp: the accuracy rows, their timing, error, Pareto front and images.
+#include "accuracy.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "common/camera_rays.h"
+#include "common/error.h"
+#include "common/frame.h"
+#include "common/output_files.h"
+#include "reference/linespace_build.h"
+#include "reference/sort_candidates.h"
+#include "reference/trace_grid.h"
+#include "reference/trace_linespace.h"
+#include "reference/voxelize.h"
+#include "validation/embree_tracer.h"
+#include "validation/frame_metrics.h"
+
+namespace ls {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+uint64_t total_bytes(const std::map<std::string, uint64_t>& bytes) {
+  uint64_t sum = 0;
+  for (const auto& [name, b] : bytes) sum += b;
+  return sum;
+}
+
+// Render `frames` frames; keep the last, report the median time.
+Frame timed_frames(const GridScene& gs, const std::vector<ls_ray>& rays, const Tracer& tracer, int frames,
+                   double& median_ms) {
+  std::vector<double> times;
+  Frame frame;
+  for (int i = 0; i < std::max(1, frames); ++i) {
+    frame = render_frame(gs, rays, tracer);
+    times.push_back(frame.render_ms);
+  }
+  std::sort(times.begin(), times.end());
+  median_ms = times[times.size() / 2];
+  return frame;
+}
+
+struct RowSpec {
+  std::string structure, sort, trace;
+  bool plane;
+};
+
+std::string row_name(const RowSpec& r) {
+  if (r.structure != "linespace") return r.structure;
+  return fmt::format("{}_{}{}", r.sort, r.trace, r.plane ? "_plane" : "");
+}
+
+}  // namespace
+
+nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
+  const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
+  const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
+  if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
+  nlohmann::json result;
+  result["scene"] = scene.name;
+  result["triangles"] = gs.triangle_count();
+  result["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
+  result["patches"] = gs.grid.patches;
+  result["size"] = {gs.width, gs.height};
+  result["frames"] = opt.frames;
+  result["rows"] = nlohmann::json::array();
+  result["builds"] = nlohmann::json::array();
+
+  // Build every structure once: grid, line space, the three sorts.
+  std::fprintf(stderr, "accuracy %s: building\n", scene.name.c_str());
+  auto start = std::chrono::steady_clock::now();
+  const EmbreeTracer embree(gs);
+  const double embree_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  const VoxelGridBuffers grid = voxelize(gs);
+  const double grid_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  const LineSpaceBuffers line_space = build_line_space(gs, grid);
+  const double ls_ms = ms_since(start);
+  const LineSpaceTracer unsorted_tracer(gs, grid, line_space);
+  result["builds"].push_back({{"sort", "none"}, {"build_ms", grid_ms + ls_ms}, {"bytes", total_bytes(unsorted_tracer.buffer_bytes())}});
+  std::map<std::string, SortedLineSpace> sorted;
+  for (const char* name : {"intersection", "projection", "mean-projection"}) {
+    start = std::chrono::steady_clock::now();
+    sorted.emplace(name, sort_line_space(gs, line_space, parse_sort_method(name)));
+    const double sort_ms = ms_since(start);
+    const LineSpaceTracer t(gs, grid, line_space, &sorted.at(name));
+    result["builds"].push_back({{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
+                                {"bytes", total_bytes(t.buffer_bytes())}});
+  }
+
+  // The truth, then every row against it.
+  double truth_ms = 0;
+  const Frame truth = timed_frames(gs, rays, embree, opt.frames, truth_ms);
+  std::vector<RowSpec> specs = {{"embree", "none", "closest", false}, {"grid", "none", "closest", false},
+                                {"linespace", "none", "closest", false}};
+  for (const char* sort : {"intersection", "projection", "mean-projection"})
+    for (const auto& [trace, plane] : std::vector<std::pair<std::string, bool>>{{"first-candidate", false},
+                                                                                {"first-candidate", true},
+                                                                                {"first-nk", false},
+                                                                                {"first-nk", true},
+                                                                                {"first-hit", false},
+                                                                                {"closest", false}})
+      specs.push_back({"linespace", sort, trace, plane});
+
+  const GridTracer grid_tracer(gs, grid);
+  for (const RowSpec& spec : specs) {
+    std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), row_name(spec).c_str());
+    double render_ms = truth_ms;
+    Frame frame;
+    if (spec.structure == "embree") {
+      frame = truth;
+    } else if (spec.structure == "grid") {
+      frame = timed_frames(gs, rays, grid_tracer, opt.frames, render_ms);
+    } else {
+      ls_trace_method method{LS_TRACE_CLOSEST, opt.k, opt.min_candidates, spec.plane ? 1 : 0};
+      if (spec.trace == "first-candidate") method.method = LS_TRACE_FIRST_CANDIDATE;
+      if (spec.trace == "first-nk") method.method = LS_TRACE_FIRST_NK;
+      if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
+      const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
+      const LineSpaceTracer tracer(gs, grid, line_space, s, method);
+      frame = timed_frames(gs, rays, tracer, opt.frames, render_ms);
+    }
+    const FrameError e = frame_error(frame, truth);
+    nlohmann::json row = {{"name", row_name(spec)},
+                          {"structure", spec.structure},
+                          {"sort", spec.sort},
+                          {"trace", spec.trace},
+                          {"k", opt.k},
+                          {"min_candidates", opt.min_candidates},
+                          {"plane", spec.plane},
+                          {"render_ms", render_ms},
+                          {"rays_per_s", frame.counters.rays / (render_ms / 1000.0)},
+                          {"triangle_tests_per_ray",
+                           frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays : 0.0},
+                          {"wrong_id_pct", e.pct(e.wrong_id)},
+                          {"hole_pct", e.pct(e.holes)},
+                          {"false_hit_pct", e.pct(e.false_hits)},
+                          {"shadow_wrong_pct", e.pct(e.shadow_wrong)},
+                          {"depth_rel_err", e.depth_rel_err},
+                          {"rmse", e.rmse},
+                          {"psnr", e.psnr}};
+    if (spec.structure == "embree") row["triangle_tests_per_ray"] = nullptr;  // Embree does not report them
+    result["rows"].push_back(row);
+    if (!opt.images.empty()) {
+      write_image(opt.images + "/" + row_name(spec) + ".png", frame.width, frame.height, frame.rgb);
+      if (spec.structure != "embree")
+        write_image(opt.images + "/" + row_name(spec) + "_diff.png", frame.width, frame.height,
+                    difference_image(frame, truth));
+    }
+  }
+
+  // Pareto front of (render time, wrong ids) among our methods (Embree, the
+  // truth, is marked apart): no other row is at least as good in both and
+  // better in one.
+  auto& rows = result["rows"];
+  for (auto& r : rows) {
+    bool dominated = r["structure"] == "embree";
+    for (const auto& o : rows) {
+      if (o["structure"] == "embree") continue;
+      const double rt = r["render_ms"], ot = o["render_ms"], re = r["wrong_id_pct"], oe = o["wrong_id_pct"];
+      if (ot <= rt && oe <= re && (ot < rt || oe < re)) dominated = true;
+    }
+    r["pareto"] = !dominated;
+  }
+  result["embree_build_ms"] = embree_ms;
+  return result;
+}
+
+bool plot_accuracy(const nlohmann::json& result, const std::string& png_path) {
+  const std::string script = std::string(LINESPACE_SOURCE_DIR) + "/validation/plot_accuracy.py";
+  const std::string json_path = png_path + ".json";
+  write_text(json_path, result.dump());
+  // Debian's python3-matplotlib belongs to /usr/bin/python3, which another
+  // python3 earlier on PATH may not see.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command = python + " '" + script + "' '" + json_path + "' '" + png_path + "'";
+  const int status = std::system(command.c_str());
+  std::filesystem::remove(json_path);
+  if (status != 0) {
+    std::fprintf(stderr, "linespace: note: no plot written (python3 with matplotlib is needed: apt-get install python3-matplotlib)\n");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ls

@@ -1,0 +1,38 @@
+// accuracy.h: every method against the Embree truth, error set against run time.
+//
+// One run renders the truth once with Embree, then the plain grid, the exact
+// unsorted line space, and each sort (intersection, projection,
+// mean-projection) with each trace method (first-candidate, first-candidate
+// --plane, first-nk, first-nk --plane, first-hit, closest). Each row's render
+// time is the median of `frames` frames (primary and shadow rays); its error is
+// measured against the truth (validation/frame_metrics.h). The points on the
+// Pareto front of (render time, wrong-id percentage) are marked.
+#ifndef LINESPACE_APP_ACCURACY_H
+#define LINESPACE_APP_ACCURACY_H
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/scene.h"
+
+namespace ls {
+
+struct AccuracyOptions {
+  int frames = 3;
+  int k = 2;
+  int min_candidates = 1;
+  std::string images;  // folder for each method's image and difference image ("" = none)
+};
+
+// {"scene":..., "rows":[...], "builds":[...]} as documented in README.md.
+nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& options);
+
+// Write the error-against-time plot of one accuracy result as PNG (Python with
+// matplotlib, validation/plot_accuracy.py). Returns false, with a note on
+// stderr, when Python or matplotlib is missing.
+bool plot_accuracy(const nlohmann::json& result, const std::string& png_path);
+
+}  // namespace ls
+
+#endif

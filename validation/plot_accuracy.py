@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Plot error against render time, one point per method, from an accuracy JSON.
+
+usage: plot_accuracy.py accuracy.json out.png
+Embree (the truth) and the exact line space are marked; points on the Pareto
+front of (render time, wrong-id percentage) are named.
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    with open(sys.argv[1]) as f:
+        result = json.load(f)
+    rows = result["rows"]
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    colors = {"none": "black", "intersection": "tab:blue", "projection": "tab:orange", "mean-projection": "tab:green"}
+    markers = {"closest": "o", "first-candidate": "v", "first-nk": "s", "first-hit": "D"}
+    for r in rows:
+        x, y = r["render_ms"], r["wrong_id_pct"]
+        if r["structure"] == "embree":
+            ax.scatter([x], [y], marker="*", s=220, color="red", zorder=5, label="Embree (truth)")
+        elif r["structure"] == "grid":
+            ax.scatter([x], [y], marker="P", s=110, color="gray", zorder=4, label="grid (exact)")
+        elif r["sort"] == "none":
+            ax.scatter([x], [y], marker="*", s=220, color="black", zorder=5, label="line space, unsorted (exact)")
+        else:
+            ax.scatter([x], [y], marker=markers[r["trace"]], s=60, color=colors[r["sort"]],
+                       facecolors="none" if r["plane"] else colors[r["sort"]], zorder=3)
+        if r.get("pareto"):
+            ax.annotate(r["name"], (x, y), textcoords="offset points", xytext=(6, 4), fontsize=7)
+    for sort, color in colors.items():
+        if sort != "none":
+            ax.scatter([], [], color=color, marker="o", label=f"sort: {sort}")
+    for trace, marker in markers.items():
+        ax.scatter([], [], color="gray", marker=marker, label=f"trace: {trace}")
+    ax.scatter([], [], facecolors="none", edgecolors="gray", marker="o", label="plane variant (hollow)")
+    ax.set_xlabel("render time per frame, ms (median, primary + shadow rays)")
+    ax.set_ylabel("pixels with a wrong primitive id, % (vs Embree)")
+    ax.set_yscale("symlog", linthresh=0.01)
+    ax.set_title(f"{result['scene']}: error against run time ({result['size'][0]}x{result['size'][1]}, "
+                 f"grid {'x'.join(map(str, result['grid']))}, N={result['patches']})")
+    handles, labels = ax.get_legend_handles_labels()
+    unique = dict(zip(labels, handles))
+    ax.legend(unique.values(), unique.keys(), fontsize=7, loc="upper right")
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(sys.argv[2], dpi=110)
+
+
+if __name__ == "__main__":
+    main()
