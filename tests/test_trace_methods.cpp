@@ -1,0 +1,108 @@
+// Tests of the trace methods on sorted lists and of the accuracy metrics.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "common/trace_methods.h"
+#include "test_scenes.h"
+#include "validation/frame_metrics.h"
+
+using namespace ls;
+
+TEST_CASE("candidate counts of the trace methods", "[trace]") {
+  const ls_trace_method first{LS_TRACE_FIRST_CANDIDATE, 2, 1, 0}, nk{LS_TRACE_FIRST_NK, 3, 2, 0},
+      all{LS_TRACE_CLOSEST, 2, 1, 0};
+  CHECK(ls_candidates_to_test(first, 0) == 0);
+  CHECK(ls_candidates_to_test(first, 7) == 1);
+  CHECK(ls_candidates_to_test(nk, 1) == 1);   // at least min_candidates, at most n
+  CHECK(ls_candidates_to_test(nk, 4) == 2);   // 4 / 3 = 1, raised to 2
+  CHECK(ls_candidates_to_test(nk, 12) == 4);  // 12 / 3
+  CHECK(ls_candidates_to_test(all, 12) == 12);
+}
+
+namespace {
+TestScene sorted_test_scene() {
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> coord(0, 120);
+  std::vector<LatticeTriangle> tris;
+  for (int i = 0; i < 40; ++i)
+    tris.push_back(tri({coord(rng), coord(rng), coord(rng)}, {coord(rng), coord(rng), coord(rng)},
+                       {coord(rng), coord(rng), coord(rng)}));
+  TestScene s = make_test_scene(tris, 2, 60, 2);
+  s.build_line_space();
+  return s;
+}
+}  // namespace
+
+TEST_CASE("closest hit on every sort equals the unsorted line space; first-hit hits only real triangles",
+          "[trace][sort]") {
+  const TestScene s = sorted_test_scene();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> pos(-60.0f, 180.0f);
+  std::vector<ls_ray> rays;
+  for (int i = 0; i < 4000; ++i) {
+    const ls_vec3f o = ls_v3f(pos(rng), pos(rng), pos(rng)), t = ls_v3f(pos(rng), pos(rng), pos(rng));
+    rays.push_back(ls_ray{o, ls_sub(t, o), 0.0f, LS_FLOAT_INF});
+  }
+  for (SortMethod m : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection}) {
+    const SortedLineSpace sorted = sort_line_space(s.scene, *s.line_space, m);
+    const LineSpaceTracer closest(s.scene, *s.grid, *s.line_space, &sorted, {LS_TRACE_CLOSEST, 2, 1, 0});
+    const LineSpaceTracer first_hit(s.scene, *s.grid, *s.line_space, &sorted, {LS_TRACE_FIRST_HIT, 2, 1, 0});
+    size_t differ = 0, hits = 0;
+    for (const ls_ray& r : rays) {
+      TraceCounters c;
+      const Hit exact = s.trace_line_space(r);
+      const Hit h = closest.closest_hit(r, c);
+      differ += h.primitive != exact.primitive || h.t != exact.t;
+      const Hit f = first_hit.closest_hit(r, c);
+      if (f.found()) {
+        // The primitive first-hit returns is really hit by the ray, at that t.
+        ++hits;
+        const ls_vec3f* p = &s.scene.triangle_vertices[3 * static_cast<size_t>(f.primitive)];
+        float t;
+        CHECK(ls_intersect_triangle(r, ls_make_shear(r.d), p[0], p[1], p[2], &t) == 1);
+        CHECK(t == f.t);
+      }
+    }
+    INFO("sort " << sort_method_name(m));
+    CHECK(differ == 0);
+    CHECK(hits > 100);
+  }
+}
+
+namespace {
+Frame tiny_frame(std::vector<uint32_t> ids, std::vector<float> depth, std::vector<uint32_t> lit,
+                 std::vector<uint8_t> gray) {
+  Frame f;
+  f.width = 2;
+  f.height = 2;
+  f.ids = ids;
+  f.depth = depth;
+  f.lit_lights = lit;
+  for (uint8_t g : gray) f.rgb.insert(f.rgb.end(), {g, g, g});
+  return f;
+}
+}  // namespace
+
+TEST_CASE("accuracy metrics on a tiny frame with a known answer", "[trace][accuracy]") {
+  const float inf = LS_FLOAT_INF;
+  // Truth: pixel 0 hits 5, pixel 1 hits 6, pixel 2 misses, pixel 3 hits 7 (lit by light 0).
+  const Frame truth = tiny_frame({5, 6, LS_NO_HIT, 7}, {1.0f, 2.0f, inf, 4.0f}, {0, 0, 0, 1}, {100, 100, 0, 200});
+  // Method: pixel 0 right, pixel 1 a hole, pixel 2 a false hit, pixel 3 right id but
+  // shadowed and 10% too far.
+  const Frame method = tiny_frame({5, LS_NO_HIT, 9, 7}, {1.0f, inf, 3.0f, 4.4f}, {0, 0, 0, 0}, {100, 0, 50, 200});
+  const FrameError e = frame_error(method, truth);
+  CHECK(e.pixels == 4);
+  CHECK(e.wrong_id == 2);
+  CHECK(e.holes == 1);
+  CHECK(e.false_hits == 1);
+  CHECK(e.shadow_wrong == 1);
+  CHECK(e.pct(e.wrong_id) == Approx(50.0));
+  // Depth error over the 2 pixels both hit: (0 + 0.1) / 2.
+  CHECK(e.depth_rel_err == Approx(0.05));
+  // RMSE over all channels: sqrt((100^2 + 50^2) * 3 / 12) / 255.
+  CHECK(e.rmse == Approx(std::sqrt((100.0 * 100 + 50.0 * 50) / 4.0) / 255.0).epsilon(1e-4));
+  const FrameError same = frame_error(truth, truth);
+  CHECK(same.wrong_id == 0);
+  CHECK(same.rmse == 0.0);
+}
