@@ -27,7 +27,7 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   auto start = std::chrono::steady_clock::now();
   auto ctx = std::make_shared<OpenClContext>(options.device);
   opencl_prepare_build(*ctx);
-  ctx->kernel("trace.cl", "render_pixels");
+  opencl_prepare_trace(*ctx);
   built.build_ms["opencl_setup"] = ms_since(start);  // context and kernel compilation
   start = std::chrono::steady_clock::now();
   auto grid = std::make_shared<VoxelGridBuffers>(opencl_voxelize(*ctx, scene));

@@ -12,12 +12,12 @@
 //      than three corners, a missing material library.
 //   2. OpenMesh reads the file through CheckingImporter, a thin layer over its
 //      own importer. It triangulates each polygon itself (OpenMesh's own fan
-//      loses a triangle when only an early one of the fan is refused), records
-//      the triangles in file vertex numbering, records which triangles got a
-//      material colour, and maps the vertices that OpenMesh duplicates for
-//      non-manifold faces back to the vertex of the file.
+//      loses a triangle when only an early one of the fan is refused), and
+//      records each triangle on the file's vertices (OpenMesh adds a
+//      non-manifold face on fresh copies of its vertices; the copies are not
+//      used), the file face it comes from, and whether it got a colour.
 //   3. The counts of both are compared; any difference is an ls::Error that
-//      says how many of how many were refused.
+//      says how many of how many were refused or lost.
 //
 // OpenMesh's own messages (omerr, omlog, omout) are switched off while it reads;
 // every problem is reported through ls::Error instead.
@@ -114,18 +114,15 @@ std::vector<std::string_view> tokens_of(std::string_view line) {
 }
 
 // A coordinate as OpenMesh's float parsing would accept it: a number whose
-// value is finite as a float. nullopt for anything else (text, nan, inf, 1e39).
+// value is finite as a float. nullopt for anything else (text, nan, inf, 1e39,
+// and numbers beyond the range of double). A float that OpenMesh still reads
+// differently would show up in the vertex count comparison.
 std::optional<float> parse_coordinate(std::string_view token) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   double value = 0.0;
   auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (end != token.data() + token.size()) return std::nullopt;
-  if (ec == std::errc::result_out_of_range) {
-    // Underflow is harmless (the value rounds to zero or a denormal); overflow is not.
-    return std::nullopt;
-  }
-  if (ec != std::errc() || !std::isfinite(value) || std::fabs(value) > std::numeric_limits<float>::max())
-    return std::nullopt;
+  if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+  if (!std::isfinite(value) || std::fabs(value) > std::numeric_limits<float>::max()) return std::nullopt;
   return static_cast<float>(value);
 }
 
@@ -301,29 +298,37 @@ int ply_type_size(std::string_view type, bool* is_float, bool* is_signed) {
   return 0;
 }
 
-// Reads the values of a PLY body, ascii or binary, one at a time.
+// Reads the values of a PLY body, ascii or binary, one at a time. The place
+// being read (element name and index) is kept for the messages.
 class PlyBodyReader {
  public:
   PlyBodyReader(const std::string& path, std::string_view body, bool ascii, bool big_endian)
       : path_(path), body_(body), ascii_(ascii), big_endian_(big_endian) {}
 
-  // The next ascii token; `where` names the place for the message at the end of file.
-  std::string_view token(const std::string& where) {
+  void at(const std::string& element, size_t index) {
+    element_ = &element;
+    index_ = index;
+  }
+  std::string where() const { return fmt::format("{} {}", element_ ? *element_ : std::string("?"), index_); }
+
+  // The next ascii token.
+  std::string_view token() {
     while (pos_ < body_.size() && is_space(body_[pos_])) ++pos_;
     size_t start = pos_;
     while (pos_ < body_.size() && !is_space(body_[pos_])) ++pos_;
-    if (pos_ == start) fail(path_, fmt::format("the file ends early, in {}", where));
+    if (pos_ == start) ends_early();
     return body_.substr(start, pos_ - start);
   }
 
-  // The next value as a double (binary), or as its text (ascii, returned in `text`).
-  double value(int size, bool is_float, bool is_signed, const std::string& where, std::string_view* text) {
+  // The next value as a double; for ascii files also its text (in `text`),
+  // and NaN when the text is not a finite number.
+  double value(int size, bool is_float, bool is_signed, std::string_view* text) {
     if (ascii_) {
-      *text = token(where);
+      *text = token();
       std::optional<float> f = parse_coordinate(*text);
       return f ? *f : std::numeric_limits<double>::quiet_NaN();
     }
-    if (pos_ + size > body_.size()) fail(path_, fmt::format("the file ends early, in {}", where));
+    if (pos_ + size > body_.size()) ends_early();
     // Assemble the bytes most significant first, whatever the host's order.
     uint64_t bits = 0;
     for (int i = 0; i < size; ++i) {
@@ -348,32 +353,37 @@ class PlyBodyReader {
   }
 
   // An integer value (list counts, vertex indices).
-  long long integer(int size, bool is_float, bool is_signed, const std::string& where) {
+  long long integer(int size, bool is_float, bool is_signed) {
     if (ascii_) {
-      std::string_view text = token(where);
+      std::string_view text = token();
       std::optional<long long> v = parse_integer(text);
-      if (!v) fail(path_, fmt::format("{} has an unreadable integer '{}'", where, text));
+      if (!v) fail(path_, fmt::format("{} has an unreadable integer '{}'", where(), text.substr(0, 20)));
       return *v;
     }
     std::string_view unused;
-    double v = value(size, is_float, is_signed, where, &unused);
+    double v = value(size, is_float, is_signed, &unused);
+    if (!(std::fabs(v) < 9e18)) fail(path_, fmt::format("{} has an unreadable integer", where()));
     return static_cast<long long>(v);
   }
 
-  void skip(int size, const std::string& where) {
+  void skip(int size) {
     if (ascii_) {
-      token(where);
+      token();
       return;
     }
-    if (pos_ + size > body_.size()) fail(path_, fmt::format("the file ends early, in {}", where));
+    if (pos_ + size > body_.size()) ends_early();
     pos_ += size;
   }
 
  private:
+  [[noreturn]] void ends_early() const { fail(path_, fmt::format("the file ends early, in {}", where())); }
+
   const std::string& path_;
   std::string_view body_;
   bool ascii_, big_endian_;
   size_t pos_ = 0;
+  const std::string* element_ = nullptr;
+  size_t index_ = 0;
 };
 
 Census census_ply(const std::string& path, std::string_view text) {
@@ -462,6 +472,9 @@ Census census_ply(const std::string& path, std::string_view text) {
   Census census;
   PlyBodyReader reader(path, text.substr(body_start), ascii, format == "binary_big_endian");
   long long vertex_count = -1;
+  auto is_corner_list = [](const PlyProperty& p) {
+    return p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index");
+  };
   for (const PlyElement& element : elements) {
     bool is_vertex = element.name == "vertex", is_face = element.name == "face";
     if (is_vertex) {
@@ -472,42 +485,47 @@ Census census_ply(const std::string& path, std::string_view text) {
                          [&](const PlyProperty& p) { return p.name == axis && !p.is_list; }))
           fail(path, fmt::format("the vertex element has no property '{}'", axis));
     }
+    // OpenMesh reads a list as one value, except the corner list of the face
+    // element, which it expects first (it drops face properties before it).
+    for (size_t k = 0; k < element.properties.size(); ++k) {
+      const PlyProperty& p = element.properties[k];
+      if (p.is_list && !(is_face && is_corner_list(p)))
+        fail(path, fmt::format("list property '{}' of element '{}' is not supported by OpenMesh's reader", p.name,
+                               element.name));
+      if (is_face && is_corner_list(p) && k != 0)
+        fail(path, fmt::format("the face property '{}' must come first (OpenMesh's reader skips the ones before it)",
+                               p.name));
+    }
     if (is_face) {
       if (vertex_count < 0) fail(path, "the face element comes before the vertex element");
-      if (std::none_of(element.properties.begin(), element.properties.end(), [](const PlyProperty& p) {
-            return p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index");
-          }))
+      if (std::none_of(element.properties.begin(), element.properties.end(), is_corner_list))
         fail(path, "the face element has no list property 'vertex_indices'");
     }
+    if (element.properties.empty()) continue;
     for (size_t i = 0; i < element.count; ++i) {
-      std::string where = fmt::format("{} {}", element.name, i);
+      reader.at(element.name, i);
       for (const PlyProperty& p : element.properties) {
         if (p.is_list) {
-          long long n = reader.integer(p.count_size, p.count_is_float, false, where);
-          if (n < 0) fail(path, fmt::format("{} has a negative list length", where));
-          bool is_corner_list = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
+          // The corner list of a face: count, then the vertex indices.
+          long long n = reader.integer(p.count_size, p.count_is_float, false);
+          if (n < 0) fail(path, fmt::format("{} has a negative list length", reader.where()));
           std::vector<long long> corners;
-          for (long long k = 0; k < n; ++k) {
-            if (is_corner_list)
-              corners.push_back(reader.integer(p.value_size, p.value_is_float, p.value_is_signed, where));
-            else
-              reader.skip(p.value_size, where);
-          }
-          if (is_corner_list) {
-            check_face_corners(path, corners, vertex_count, where, 0);
-            ++census.faces;
-            census.triangles = census.triangles.value_or(0) + corners.size() - 2;
-          }
+          for (long long k = 0; k < n; ++k)
+            corners.push_back(reader.integer(p.value_size, p.value_is_float, p.value_is_signed));
+          check_face_corners(path, corners, vertex_count, reader.where(), 0);
+          ++census.faces;
+          census.triangles = census.triangles.value_or(0) + corners.size() - 2;
         } else if (is_vertex && ascii && (p.name == "x" || p.name == "y" || p.name == "z")) {
           // In ascii files OpenMesh cannot read "nan" or "inf": the rest of the
           // file would be misread, so such a coordinate is an error even on a
           // vertex that no face uses. (Binary ones are checked after loading.)
           std::string_view token;
-          double v = reader.value(p.value_size, p.value_is_float, p.value_is_signed, where, &token);
+          double v = reader.value(p.value_size, p.value_is_float, p.value_is_signed, &token);
           if (!std::isfinite(v))
-            fail(path, fmt::format("{} has a non-finite or unreadable coordinate '{}'", where, token));
+            fail(path, fmt::format("{} has a non-finite or unreadable coordinate '{}'", reader.where(),
+                                   token.substr(0, 20)));
         } else {
-          reader.skip(p.value_size, where);
+          reader.skip(p.value_size);
         }
       }
     }

@@ -17,10 +17,14 @@ namespace ls {
 namespace {
 
 // Options for every program: OpenCL C 1.2, correctly rounded float division
-// and sqrt (as in C++), no fast math (not given: -cl-fast-relaxed-math,
-// -cl-mad-enable, -cl-unsafe-math-optimizations). Contraction is switched off
-// by `#pragma OPENCL FP_CONTRACT OFF` at the top of every kernel file.
-const char* const kBuildOptions = "-cl-std=CL1.2 -cl-fp32-correctly-rounded-divide-sqrt";
+// and sqrt (as in C++; the option is only valid where the device reports
+// CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT, and the tracer refuses devices without
+// it), no fast math (not given: -cl-fast-relaxed-math, -cl-mad-enable,
+// -cl-unsafe-math-optimizations). Contraction is switched off by
+// `#pragma OPENCL FP_CONTRACT OFF` at the top of every kernel file.
+std::string build_options(const OpenClDeviceInfo& d) {
+  return d.correctly_rounded_sqrt ? "-cl-std=CL1.2 -cl-fp32-correctly-rounded-divide-sqrt" : "-cl-std=CL1.2";
+}
 
 std::string device_string(cl_device_id d, cl_device_info what) {
   size_t size = 0;
@@ -302,7 +306,7 @@ cl_program OpenClContext::program(const std::string& file) {
   cl_int status = CL_SUCCESS;
   cl_program program = clCreateProgramWithSource(context_, 1, &text, &length, &status);
   cl_check(status, "clCreateProgramWithSource(" + file + ")");
-  status = clBuildProgram(program, 1, &info_.device, kBuildOptions, nullptr, nullptr);
+  status = clBuildProgram(program, 1, &info_.device, build_options(info_).c_str(), nullptr, nullptr);
   if (status != CL_SUCCESS) {
     size_t size = 0;
     clGetProgramBuildInfo(program, info_.device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);

@@ -36,10 +36,8 @@ std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
 
 }  // namespace
 
-OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
-                           const LineSpaceBuffers* line_space)
-    : ctx_(std::move(ctx)), scene_(scene), grid_(grid), ls_(line_space) {
-  const OpenClDeviceInfo& d = ctx_->device();
+void opencl_prepare_trace(OpenClContext& ctx) {
+  const OpenClDeviceInfo& d = ctx.device();
   if (!d.fp64)
     throw Error("OpenCL device " + d.name +
                 " does not support double precision (cl_khr_fp64), which the watertight ray-triangle test "
@@ -48,6 +46,14 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
     throw Error("OpenCL device " + d.name +
                 " has no correctly rounded float division and sqrt (CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT), so its "
                 "images could not match the reference; choose another --device");
+  ctx.kernel("trace.cl", "render_pixels");
+}
+
+OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
+                           const LineSpaceBuffers* line_space)
+    : ctx_(std::move(ctx)), scene_(scene), grid_(grid), ls_(line_space) {
+  opencl_prepare_trace(*ctx_);
+  const OpenClDeviceInfo& d = ctx_->device();
 
   // The device's layout of what the host uploads as bytes.
   {

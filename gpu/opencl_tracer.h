@@ -17,6 +17,11 @@
 
 namespace ls {
 
+// Throws ls::Error unless the device can reproduce the host's float results:
+// double precision (cl_khr_fp64, for ray_triangle.h's exact fallback) and
+// correctly rounded float division and sqrt; then compiles trace.cl.
+void opencl_prepare_trace(OpenClContext& ctx);
+
 class OpenClTracer : public Tracer {
  public:
   // Uploads the scene and the structure: the grid alone when `line_space` is

@@ -503,10 +503,26 @@ TEST_CASE("scene: errors in mesh files", "[scene]") {
     CHECK_THAT(mesh_error("undefined.obj", std::string("mtllib one.mtl\nusemtl two\n") + kTriangleObj),
                Contains("material 'two' (line 2) is not defined"));
   }
-  SECTION("what OpenMesh reads differently is caught by the counts") {
+  SECTION("what OpenMesh reads differently is refused, or caught by the counts") {
     // OpenMesh's OFF reader does not take a comment line before the counts.
     CHECK_THAT(mesh_error("comment.off", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
                Contains("OpenMesh read 0 of the 3 vertices in the file"));
+    // OpenMesh's OBJ reader takes numbers in a trailing comment as corners.
+    CHECK_THAT(mesh_error("comment.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3 # 4\n"),
+               Contains("OpenMesh made 2 triangles of a file that has 1"));
+    // OpenMesh's PLY header parser would loop forever on this version number.
+    CHECK_THAT(mesh_error("version.ply", "ply\nformat ascii 1.0e\nelement vertex 0\nend_header\n"),
+               Contains("bad PLY version '1.0e'"));
+    // After a comment right before end_header, OpenMesh starts the binary body one byte late.
+    std::string commented = binary_ply({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+    commented.insert(commented.find("end_header"), "comment last\n");
+    CHECK_THAT(mesh_error("commented.ply", commented), Contains("does not start where OpenMesh expects it"));
+    // OpenMesh reads a list property other than the corners as one value.
+    CHECK_THAT(mesh_error("texcoord.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                          "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                          "property list uchar float texcoord\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                                          "3 0 1 2 6 0 0 1 0 0 1\n"),
+               Contains("list property 'texcoord' of element 'face' is not supported"));
   }
   SECTION("unknown extension inside a scene file") {
     dir.write("mesh.xyz", kTriangleObj);
