@@ -23,6 +23,8 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 // The OpenCL backend: build on the device (gpu/opencl_build.h), trace whole
 // frames on it (gpu/opencl_tracer.h).
 BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
+  if (options.sort != "none" || options.trace != "closest")
+    throw Error("--backend opencl has only the exact closest-hit tracer so far (--sort none --trace closest)");
   BuiltBackend built;
   auto start = std::chrono::steady_clock::now();
   auto ctx = std::make_shared<OpenClContext>(options.device);

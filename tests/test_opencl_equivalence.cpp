@@ -180,6 +180,37 @@ GridScene random_soup(unsigned seed, int patches, int units, int count) {
   return t.scene;
 }
 
+// 64 x 64 rays into a soup (with one light): from random points around and
+// inside the grid towards triangle vertices, centroids, patch corners and
+// random points, some along the axes (zero direction components).
+std::vector<ls_ray> soup_rays(GridScene& gs, unsigned seed) {
+  gs.width = gs.height = 64;
+  const float top = static_cast<float>(gs.grid.res[0] * gs.grid.voxel_units);
+  gs.lights = {ls_light{ls_v3f(0.9f * top, 1.3f * top, 0.2f * top), ls_v3f(1, 1, 1)}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> around(-0.5f * top, 1.5f * top);
+  std::uniform_int_distribution<int> lattice(0, gs.grid.res[0] * gs.grid.patches);
+  std::uniform_int_distribution<size_t> pick(0, gs.triangle_count() - 1);
+  const float step = static_cast<float>(gs.grid.voxel_units / gs.grid.patches);
+  std::vector<ls_ray> rays(64 * 64);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const ls_vec3f o = ls_v3f(around(rng), around(rng), around(rng));
+    const ls_vec3f* v = &gs.triangle_vertices[3 * pick(rng)];
+    ls_vec3f target;
+    switch (i % 4) {
+      case 0: target = v[i % 3]; break;
+      case 1: target = ls_scale(ls_add(ls_add(v[0], v[1]), v[2]), 1.0f / 3.0f); break;
+      case 2: target = ls_v3f(lattice(rng) * step, lattice(rng) * step, lattice(rng) * step); break;
+      default: target = ls_v3f(around(rng), around(rng), around(rng)); break;
+    }
+    ls_vec3f d = ls_sub(target, o);
+    if (i % 16 == 3) d = ls_v3f(0.0f, 0.0f, i % 32 == 3 ? 1.0f : -1.0f);  // along an axis
+    if (i % 16 == 7) d.y = 0.0f;                                            // in a coordinate plane
+    rays[i] = ls_ray{o, d, 0.0f, LS_FLOAT_INF};
+  }
+  return rays;
+}
+
 }  // namespace
 
 TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[opencl]") {
@@ -205,15 +236,18 @@ TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]
   check_frames(ctx, "teapot", gs, primary_rays(scene.camera, gs), built);
 }
 
-TEST_CASE("OpenCL build equals the reference on random triangle soups", "[opencl]") {
+TEST_CASE("OpenCL build and frames equal the reference on random triangle soups", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   const struct {
     unsigned seed;
     int patches, units, count;
   } soups[] = {{1, 2, 60, 40}, {2, 3, 60, 40}, {3, 5, 60, 20}, {4, 4, 120, 30}, {5, 1, 30, 60}};
   for (const auto& s : soups) {
-    const GridScene gs = random_soup(s.seed, s.patches, s.units, s.count);
-    check_builds(*ctx, "soup " + std::to_string(s.seed) + " (N = " + std::to_string(s.patches) + ")", gs);
+    GridScene gs = random_soup(s.seed, s.patches, s.units, s.count);
+    const std::string name = "soup " + std::to_string(s.seed) + " (N = " + std::to_string(s.patches) + ")";
+    const Built built = check_builds(*ctx, name, gs);
+    const std::vector<ls_ray> rays = soup_rays(gs, s.seed);
+    check_frames(ctx, name, gs, rays, built);
   }
 }
 
@@ -253,11 +287,12 @@ TEST_CASE("OpenCL device choice and errors", "[opencl]") {
   CHECK_THROWS_WITH(choose_opencl_device(devices, "no-such-device-name"), Catch::Contains("no OpenCL device"));
   CHECK_THROWS_WITH(ctx->kernel("trace.cl", "no_such_kernel"), Catch::Contains("CL_INVALID_KERNEL_NAME"));
   CHECK_THROWS_WITH(ctx->kernel("no_such_file.cl", "k"), Catch::Contains("not embedded"));
-  // Every kernel file starts with the pragma that keeps a*b+c from fusing.
-  for (const char* file : {"voxelize.cl", "linespace_build.cl", "prefix_sum.cl", "trace.cl"}) {
+  // Every kernel file starts with the pragma that keeps a*b+c from fusing,
+  // before anything it includes.
+  for (const std::string file : {"voxelize.cl", "linespace_build.cl", "prefix_sum.cl", "trace.cl"}) {
     const std::string source = expand_embedded_source(file);
     INFO(file);
-    CHECK(source.find("#pragma OPENCL FP_CONTRACT OFF") < source.find("LS_FN"));
+    CHECK(source.rfind("#line 1 \"" + file + "\"\n#pragma OPENCL FP_CONTRACT OFF\n", 0) == 0);
   }
 }
 
