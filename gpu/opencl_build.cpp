@@ -161,6 +161,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const int n = g.patches;
   const cl_uint S = static_cast<cl_uint>(ls_shaft_count(n));
   const cl_uint V = static_cast<cl_uint>(ls_voxel_count(g));
+  const cl_uint H = static_cast<cl_uint>(2 * LS_FACE_PAIRS * n * n);  // row and column hulls
   if (grid.offset_VoxelCandList.size() != static_cast<size_t>(V) + 1)
     throw Error("OpenCL line space build: the voxel grid does not belong to the scene");
   const cl_int rx = g.res[0], ry = g.res[1], units = g.voxel_units, patches = n;
@@ -169,6 +170,8 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   OpenClKernel assign = ctx.kernel("linespace_build.cl", "assign_line_spaces");
   OpenClKernel sat_size = ctx.kernel("linespace_build.cl", "shaft_sat_size");
   OpenClKernel init_table = ctx.kernel("linespace_build.cl", "init_shaft_table");
+  OpenClKernel init_hulls = ctx.kernel("linespace_build.cl", "init_hull_table");
+  OpenClKernel cull = ctx.kernel("linespace_build.cl", "cull_hulls");
   OpenClKernel count = ctx.kernel("linespace_build.cl", "count_shafts");
   OpenClKernel fill = ctx.kernel("linespace_build.cl", "fill_shafts");
   OpenClKernel scatter = ctx.kernel("linespace_build.cl", "scatter_totals");
@@ -198,9 +201,12 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   // of one voxel needs: checked before any work starts.
   const std::vector<int32_t> tri_host = lattice_triangles(scene);
   const uint64_t resident = tri_host.size() * 4 + (static_cast<uint64_t>(V) + 1) * 4 * 5 +
-                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S) * sat_bytes + (1u << 16);
-  const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + (largest_count + 31) / 32 * static_cast<uint64_t>(S) * 4;
-  ctx.require_memory(resident + one_voxel, std::max<uint64_t>(one_voxel, static_cast<uint64_t>(S) * sat_bytes),
+                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + (1u << 16);
+  const uint64_t largest_words = (largest_count + 31) / 32;
+  const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + largest_words * (S + H) * 4;
+  ctx.require_memory(resident + one_voxel,
+                     std::max<uint64_t>({largest_words * S * 4, static_cast<uint64_t>(S + H) * sat_bytes,
+                                         tri_host.size() * 4, grid.voxelCandList.size() * 4}),
                      "the line space build");
   const uint64_t free_bytes = ctx.device().global_memory - resident;
   uint64_t budget = std::min<uint64_t>(ctx.device().max_alloc, free_bytes / 2);
@@ -225,6 +231,9 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const OpenClBuffer table = ctx.buffer(static_cast<size_t>(S) * sat_bytes, "shaft table");
   init_table.args(patches, units, table);
   ctx.run(init_table, S);
+  const OpenClBuffer hull_table = ctx.buffer(static_cast<size_t>(H) * sat_bytes, "hull table");
+  init_hulls.args(patches, units, hull_table);
+  ctx.run(init_hulls, H);
 
   LineSpaceBuffers out;
   out.grid = g;
@@ -239,16 +248,19 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   OpenClLineSpaceStats local_stats;
   for (uint64_t k0 = 0; k0 < nonempty;) {
     // The chunk: as many voxels as fit the budget (at least one).
-    std::vector<cl_ulong> bit_base;
-    uint64_t bytes = 0, words = 0, k1 = k0;
+    std::vector<cl_ulong> bit_base, hull_base;
+    uint64_t bytes = 0, words = 0, hull_words = 0, k1 = k0;
     while (k1 < nonempty) {
-      const uint64_t w = (grid.count(nonempty_host[k1]) + 31) / 32 * static_cast<uint64_t>(S);
-      const uint64_t need = static_cast<uint64_t>(S) * 4 + w * 4;
+      const uint64_t per = (grid.count(nonempty_host[k1]) + 31) / 32;
+      const uint64_t w = per * S, hw = per * H;
+      const uint64_t need = static_cast<uint64_t>(S) * 4 + (w + hw) * 4;
       if (k1 > k0 && (bytes + need > budget || (words + w) * 4 > ctx.device().max_alloc ||
                       (k1 - k0 + 1) * S * 4 > ctx.device().max_alloc))
         break;
       bit_base.push_back(words);
+      hull_base.push_back(hull_words);
       words += w;
+      hull_words += hw;
       bytes += need;
       ++k1;
     }
@@ -258,10 +270,15 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     // Pass 2: count each shaft's candidates, one work-item per (voxel, shaft).
     const OpenClBuffer bases = ctx.buffer_from(bit_base, "membership bit offsets");
     const OpenClBuffer bits = ctx.buffer(words * 4, "membership bits");
+    const OpenClBuffer hull_bases = ctx.buffer_from(hull_base, "hull bit offsets");
+    const OpenClBuffer hull_bits = ctx.buffer(hull_words * 4, "hull bits");
     const OpenClBuffer counts = ctx.buffer(static_cast<size_t>(chunk_voxels) * S * 4, "lineSpaces (chunk)");
-    count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, S, table, bases, bits,
-               counts);
+    cull.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, H, hull_table, hull_bases,
+              hull_bits);
+    count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, table,
+               hull_bases, hull_bits, bases, bits, counts);
     const auto count_start = std::chrono::steady_clock::now();
+    ctx.run(cull, static_cast<size_t>(chunk_voxels) * H);
     ctx.run(count, static_cast<size_t>(chunk_voxels) * S);
     ctx.finish();
     local_stats.count_ms +=

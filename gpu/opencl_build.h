@@ -24,7 +24,7 @@ struct OpenClBuildOptions {
 struct OpenClLineSpaceStats {
   uint32_t chunks = 0;       // chunks of voxels of the count pass
   uint32_t fill_chunks = 0;  // pieces of the fill pass
-  double count_ms = 0.0;     // the count pass (exact shaft tests), all chunks
+  double count_ms = 0.0;     // the count pass (hull culls and exact shaft tests), all chunks
 };
 
 // Count (one work-item per triangle, atomics), prefix sums on the device, fill,

@@ -287,6 +287,10 @@ TEST_CASE("OpenCL device choice and errors", "[opencl]") {
   CHECK_THROWS_WITH(choose_opencl_device(devices, "no-such-device-name"), Catch::Contains("no OpenCL device"));
   CHECK_THROWS_WITH(ctx->kernel("trace.cl", "no_such_kernel"), Catch::Contains("CL_INVALID_KERNEL_NAME"));
   CHECK_THROWS_WITH(ctx->kernel("no_such_file.cl", "k"), Catch::Contains("not embedded"));
+  // Too little device memory is an error naming the bytes, before any work.
+  CHECK_THROWS_WITH(ctx->require_memory(uint64_t{1} << 62, 8, "a test"),
+                    Catch::Contains("a test needs 4611686018427387904 bytes") && Catch::Contains("GLOBAL_MEM_SIZE"));
+  CHECK_THROWS_WITH(ctx->buffer(size_t{1} << 62, "a huge buffer"), Catch::Contains("MAX_MEM_ALLOC_SIZE"));
   // Every kernel file starts with the pragma that keeps a*b+c from fusing,
   // before anything it includes.
   for (const std::string file : {"voxelize.cl", "linespace_build.cl", "prefix_sum.cl", "trace.cl"}) {

@@ -10,7 +10,14 @@
 //      (ls_triangle_overlaps_shaft_pre, equal to ls_triangle_overlaps_shaft and
 //      to the reference's exact CGAL clipping), the triangle taken relative to
 //      the voxel's lower corner (a - voxel_lo) exactly as the reference does;
-//      it writes the count and one bit per candidate;
+//      it writes the count and one bit per candidate. Before it, cull_hulls
+//      (one work-item per (non-empty voxel, hull)) tests the candidates
+//      against the row and column hulls that the reference culls with
+//      (reference/shaft_clipping.h): shaft (pair, a, b) lies inside
+//      row (pair, a) = conv(patch a, face fb) and column (pair, b) =
+//      conv(face fa, patch b), so a candidate that misses either (exact test,
+//      the same function) misses the shaft, and count_shafts tests only the
+//      candidates inside both. This skips work, it changes no answer;
 //   3. prefix sums (prefix_sum.cl): per line space into lineSpaces, and of the
 //      line spaces' totals into offset_LSCandList (V+1 entries);
 //   4. fill_shafts: one work-item per (non-empty voxel, shaft) writes the
@@ -21,7 +28,9 @@
 //
 // Bits layout of a chunk: voxel k of the chunk with c candidates has
 // W = ceil(c / 32) words per shaft, at bits[bit_base[k] + w * S + s] for word
-// w of shaft s.
+// w of shaft s; and W words per hull at hull_bits[hull_base[k] + h * W + w].
+// Hulls: h = pair * N^2 + local a for the rows, 15 N^2 + pair * N^2 + local b
+// for the columns.
 #include "grid_layout.h"
 #include "linespace_layout.h"
 #include "shaft_index.h"
@@ -62,6 +71,46 @@ __kernel void init_shaft_table(int patches, int voxel_units, __global ls_shaft_s
   table[s] = sat;
 }
 
+// The row and column hulls relative to a voxel's lower corner (30 N^2).
+__kernel void init_hull_table(int patches, int voxel_units, __global ls_shaft_sat* table) {
+  const int h = (int)get_global_id(0);
+  const int nn = patches * patches, rows = LS_FACE_PAIRS * nn;
+  if (h >= 2 * rows) return;
+  const int pair = (h % rows) / nn, cell = h % nn;
+  ls_i32 fa, fb;
+  ls_face_pair_faces(pair, &fa, &fb);
+  ls_vec3l pts[8];
+  const ls_vec3l origin = ls_v3l(0, 0, 0);
+  if (h < rows) {  // conv(patch `cell` of fa, face fb): a face is its one patch for n = 1
+    ls_patch_vertices(fa * nn + cell, patches, voxel_units, origin, pts);
+    ls_patch_vertices(fb, 1, voxel_units, origin, pts + 4);
+  } else {  // conv(face fa, patch `cell` of fb)
+    ls_patch_vertices(fa, 1, voxel_units, origin, pts);
+    ls_patch_vertices(fb * nn + cell, patches, voxel_units, origin, pts + 4);
+  }
+  ls_shaft_sat sat;
+  ls_shaft_sat_init(pts, &sat);
+  table[h] = sat;
+}
+
+// Does candidate triangle t meet the hull (a shaft or a row or column hull)?
+// The triangle is taken relative to the voxel's lower corner. The bounding-box
+// test that ls_triangle_overlaps_shaft_pre starts with is done first, before
+// preparing the triangle (most pairs end there).
+int ls_candidate_meets(__global const int* tri, uint t, ls_vec3l lo, const ls_shaft_sat* hull) {
+  __global const int* p = tri + 9 * (size_t)t;
+  const ls_vec3l a = ls_subl(ls_v3l(p[0], p[1], p[2]), lo);
+  const ls_vec3l b = ls_subl(ls_v3l(p[3], p[4], p[5]), lo);
+  const ls_vec3l c = ls_subl(ls_v3l(p[6], p[7], p[8]), lo);
+  if (ls_max3l(a.x, b.x, c.x) < hull->lo.x || ls_min3l(a.x, b.x, c.x) > hull->hi.x ||
+      ls_max3l(a.y, b.y, c.y) < hull->lo.y || ls_min3l(a.y, b.y, c.y) > hull->hi.y ||
+      ls_max3l(a.z, b.z, c.z) < hull->lo.z || ls_min3l(a.z, b.z, c.z) > hull->hi.z)
+    return 0;
+  ls_tri_sat tsat;
+  ls_tri_sat_init(a, b, c, &tsat);
+  return ls_triangle_overlaps_shaft_pre(&tsat, hull);
+}
+
 // The voxel of the chunk's k-th non-empty voxel, its lower corner and candidate range.
 void ls_chunk_voxel(uint k, uint chunk_first, __global const uint* nonempty_voxels,
                     __global const uint* offset_VoxelCandList, int rx, int ry, int voxel_units, ls_vec3l* lo,
@@ -73,11 +122,36 @@ void ls_chunk_voxel(uint k, uint chunk_first, __global const uint* nonempty_voxe
   *count = offset_VoxelCandList[v + 1] - *first;
 }
 
+// One work-item per (chunk voxel, hull): which candidates meet the hull.
+__kernel void cull_hulls(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
+                         __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
+                         __global const int* tri, int rx, int ry, int voxel_units, uint hulls,
+                         __global const ls_shaft_sat* hull_table, __global const ulong* hull_base,
+                         __global uint* hull_bits) {
+  const size_t gid = get_global_id(0);
+  if (gid >= (size_t)chunk_voxels * hulls) return;
+  const uint k = (uint)(gid / hulls), h = (uint)(gid % hulls);
+  ls_vec3l lo;
+  uint first, count;
+  ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
+  const ls_shaft_sat hull = hull_table[h];
+  __global uint* word_out = hull_bits + hull_base[k] + (size_t)h * ((count + 31) / 32);
+  uint word = 0;
+  for (uint c = 0; c < count; ++c) {
+    word |= (ls_candidate_meets(tri, voxelCandList[first + c], lo, &hull) ? 1u : 0u) << (c & 31);
+    if ((c & 31) == 31 || c + 1 == count) {
+      word_out[c / 32] = word;
+      word = 0;
+    }
+  }
+}
+
 __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
                            __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
-                           __global const int* tri, int rx, int ry, int voxel_units, uint shafts,
-                           __global const ls_shaft_sat* table, __global const ulong* bit_base,
-                           __global uint* bits, __global uint* counts) {
+                           __global const int* tri, int rx, int ry, int voxel_units, int patches, uint shafts,
+                           __global const ls_shaft_sat* table, __global const ulong* hull_base,
+                           __global const uint* hull_bits, __global const ulong* bit_base, __global uint* bits,
+                           __global uint* counts) {
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)chunk_voxels * shafts) return;
   const uint k = (uint)(gid / shafts), s = (uint)(gid % shafts);
@@ -85,29 +159,23 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
   const ls_shaft_sat shaft = table[s];
+  // The shaft's row and column hulls.
+  const uint nn = (uint)(patches * patches), pair = s / (nn * nn);
+  const uint row = pair * nn + (s / nn) % nn, column = LS_FACE_PAIRS * nn + pair * nn + s % nn;
+  const uint words = (count + 31) / 32;
+  __global const uint* row_bits = hull_bits + hull_base[k] + (size_t)row * words;
+  __global const uint* column_bits = hull_bits + hull_base[k] + (size_t)column * words;
   __global uint* word_out = bits + bit_base[k] + s;
-  uint hits = 0, word = 0;
-  for (uint c = 0; c < count; ++c) {
-    __global const int* p = tri + 9 * (size_t)voxelCandList[first + c];
-    ls_vec3l a = ls_subl(ls_v3l(p[0], p[1], p[2]), lo);
-    ls_vec3l b = ls_subl(ls_v3l(p[3], p[4], p[5]), lo);
-    ls_vec3l t = ls_subl(ls_v3l(p[6], p[7], p[8]), lo);
-    // The bounding-box test that ls_triangle_overlaps_shaft_pre starts with,
-    // done before preparing the triangle (most pairs end here).
-    uint hit = 0;
-    if (!(ls_max3l(a.x, b.x, t.x) < shaft.lo.x || ls_min3l(a.x, b.x, t.x) > shaft.hi.x ||
-          ls_max3l(a.y, b.y, t.y) < shaft.lo.y || ls_min3l(a.y, b.y, t.y) > shaft.hi.y ||
-          ls_max3l(a.z, b.z, t.z) < shaft.lo.z || ls_min3l(a.z, b.z, t.z) > shaft.hi.z)) {
-      ls_tri_sat tsat;
-      ls_tri_sat_init(a, b, t, &tsat);
-      hit = ls_triangle_overlaps_shaft_pre(&tsat, &shaft) ? 1u : 0u;
+  uint hits = 0;
+  for (uint w = 0; w < words; ++w) {
+    uint maybe = row_bits[w] & column_bits[w], word = 0;
+    while (maybe != 0) {  // candidates inside both hulls, in ascending order
+      const uint bit = 31 - clz(maybe & (0u - maybe));
+      if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &shaft)) word |= 1u << bit;
+      maybe &= maybe - 1;
     }
-    hits += hit;
-    word |= hit << (c & 31);
-    if ((c & 31) == 31 || c + 1 == count) {
-      word_out[(size_t)(c / 32) * shafts] = word;
-      word = 0;
-    }
+    hits += popcount(word);
+    word_out[(size_t)w * shafts] = word;
   }
   counts[gid] = hits;
 }
