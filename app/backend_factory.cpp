@@ -59,6 +59,10 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
 
 }  // namespace
 
+Frame BuiltBackend::render(const GridScene& scene, const std::vector<ls_ray>& rays) const {
+  return frame_renderer ? frame_renderer(rays) : render_frame(scene, rays, *tracer);
+}
+
 double BuiltBackend::total_build_ms() const {
   double sum = 0;
   for (const auto& [step, ms] : build_ms) sum += ms;

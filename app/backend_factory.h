@@ -41,6 +41,8 @@ struct BuiltBackend {
   // common/frame.h's render_frame drives the tracer.
   std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
   double total_build_ms() const;
+  // One frame: the backend's own frame renderer, or render_frame with the tracer.
+  Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
 
 // Throws ls::Error for an unknown backend or structure.

@@ -10,6 +10,7 @@ void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_accuracy_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 void add_dump_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 

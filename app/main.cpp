@@ -1,6 +1,8 @@
 // main.cpp: the linespace command line.
 //
-// Subcommands: render (trace one frame), compare (two id maps). Every user error
+// Subcommands: render (trace one frame), compare (two id maps), accuracy and
+// report (error against run time), bench (timings as JSON), dump (buffers),
+// devices (OpenCL devices). Every user error
 // is an ls::Error, caught here: one line on stderr and exit status 1.
 #include <cstdio>
 #include <exception>
@@ -17,6 +19,7 @@ int main(int argc, char** argv) {
   ls::add_compare_command(app);
   ls::add_accuracy_command(app);
   ls::add_report_command(app);
+  ls::add_bench_command(app);
   ls::add_dump_command(app);
   ls::add_devices_command(app);
   try {

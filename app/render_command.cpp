@@ -33,8 +33,7 @@ void run_render(const RenderArgs& args) {
   const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, grid_scene);
   BuiltBackend built = build_backend(grid_scene, args.options);
-  const Frame frame =
-      built.frame_renderer ? built.frame_renderer(rays) : render_frame(grid_scene, rays, *built.tracer);
+  const Frame frame = built.render(grid_scene, rays);
 
   // Write the outputs, each whole or not at all.
   const std::string image = args.image.empty() ? scene.name + ".png" : args.image;

@@ -85,7 +85,7 @@ inline Comparison compare_backends(const std::string& scene_arg, int size, const
   const auto rays = primary_rays(scene.camera, gs);
   BuiltBackend a = build_backend(gs, first);
   BuiltBackend b = build_backend(gs, second);
-  return compare_frames(gs, rays, render_frame(gs, rays, *a.tracer), render_frame(gs, rays, *b.tracer));
+  return compare_frames(gs, rays, a.render(gs, rays), b.render(gs, rays));
 }
 
 // Path of a scene file of this checkout, or "" when its mesh is not available.

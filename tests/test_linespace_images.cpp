@@ -56,7 +56,7 @@ Comparison render_and_compare(const Scene& scene, const RenderOptions& first, co
   const auto rays = primary_rays(scene.camera, gs);
   BuiltBackend a = build_backend(gs, first);
   BuiltBackend b = build_backend(gs, second);
-  return compare_frames(gs, rays, render_frame(gs, rays, *a.tracer), render_frame(gs, rays, *b.tracer));
+  return compare_frames(gs, rays, a.render(gs, rays), b.render(gs, rays));
 }
 
 void check_equal_to_grid(const Scene& scene) {

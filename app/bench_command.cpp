@@ -1,0 +1,114 @@
+// bench_command.cpp: `linespace bench SCENE ...`: build and frame times of every
+// backend and exact structure, measured in one run, as JSON.
+//
+// For each configuration (Embree; reference grid and line space; OpenCL grid
+// and line space where an OpenCL device is present) the structure is built
+// once and F frames are rendered; the frame time is the median. Ratios are
+// taken against Embree's frame time measured in the same run on the same
+// machine, so the numbers can be compared across machines. Speed goals live
+// here, never in tests.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "backend_factory.h"
+#include "commands.h"
+#include "common/camera_rays.h"
+#include "common/error.h"
+#include "common/output_files.h"
+#include "scene_options.h"
+
+namespace ls {
+namespace {
+
+struct BenchArgs {
+  std::string scene = "cornell";
+  SceneOverrides overrides;
+  std::vector<std::string> backends{"embree", "reference", "opencl"};
+  std::string device, json;
+  int frames = 3;
+};
+
+void run_bench(const BenchArgs& args) {
+  if (args.frames < 1) throw Error("--frames must be at least 1");
+  const Scene scene = load_scene_with(args.scene, args.overrides);
+  const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
+  const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
+  nlohmann::json out;
+  out["scene"] = scene.name;
+  out["triangles"] = gs.triangle_count();
+  out["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
+  out["patches"] = gs.grid.patches;
+  out["size"] = {gs.width, gs.height};
+  out["frames"] = args.frames;
+  out["runs"] = nlohmann::json::array();
+
+  double embree_frame_ms = 0;
+  for (const std::string& backend : args.backends) {
+    if (backend != "embree" && backend != "reference" && backend != "opencl")
+      throw Error("unknown backend '" + backend + "' (choose embree, reference or opencl)");
+    const std::vector<std::string> structures =
+        backend == "embree" ? std::vector<std::string>{"bvh"} : std::vector<std::string>{"grid", "linespace"};
+    for (const std::string& structure : structures) {
+      RenderOptions options;
+      options.backend = backend;
+      options.structure = structure == "bvh" ? "grid" : structure;
+      options.device = args.device;
+      BuiltBackend built;
+      try {
+        built = build_backend(gs, options);
+      } catch (const Error& e) {
+        // No OpenCL device here: say so in the output and go on.
+        if (backend != "opencl") throw;
+        out["runs"].push_back({{"backend", backend}, {"structure", structure}, {"skipped", e.what()}});
+        std::fprintf(stderr, "bench: %s skipped: %s\n", backend.c_str(), e.what());
+        break;
+      }
+      std::vector<double> times;
+      Frame frame;
+      for (int i = 0; i < args.frames; ++i) {
+        frame = built.render(gs, rays);
+        times.push_back(frame.render_ms);
+      }
+      std::sort(times.begin(), times.end());
+      const double frame_ms = times[times.size() / 2];
+      if (backend == "embree") embree_frame_ms = frame_ms;
+      nlohmann::json run = {{"backend", backend},
+                            {"structure", structure},
+                            {"build_ms", built.total_build_ms()},
+                            {"frame_ms", frame_ms},
+                            {"rays", frame.counters.rays},
+                            {"rays_per_s", frame.counters.rays / (frame_ms / 1000.0)},
+                            {"triangle_tests_per_ray",
+                             frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays
+                                                 : 0.0}};
+      for (const auto& [step, ms] : built.build_ms) run["build_ms_by_step"][step] = ms;
+      if (embree_frame_ms > 0) run["frame_time_vs_embree"] = frame_ms / embree_frame_ms;
+      std::fprintf(stderr, "bench %s: %s %s: build %.1f ms, frame %.1f ms\n", scene.name.c_str(), backend.c_str(),
+                   structure.c_str(), built.total_build_ms(), frame_ms);
+      out["runs"].push_back(run);
+    }
+  }
+  const std::string text = out.dump(2) + "\n";
+  if (!args.json.empty()) write_text(args.json, text);
+  std::printf("%s", text.c_str());
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Build and frame times of every backend and exact structure (JSON)");
+  cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
+  add_scene_options(cmd, args->overrides);
+  cmd->add_option("--backends", args->backends, "Backends to run, Embree first for the ratios")->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--device", args->device, "OpenCL device NAME or INDEX");
+  cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
+  cmd->add_option("--json", args->json, "Also write the JSON to this file");
+  cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace ls
