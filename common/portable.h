@@ -16,7 +16,9 @@
 typedef long ls_i64;
 typedef int ls_i32;
 typedef uint ls_u32;
-#define LS_FN inline
+// static inline: C99 inline rules would leave an external definition missing
+// on compilers that decide not to inline a function.
+#define LS_FN static inline
 #define LS_GLOBAL __global
 #define LS_CONST __constant
 #define ls_sqrtf(x) sqrt(x)
