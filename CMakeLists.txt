@@ -71,7 +71,8 @@ target_link_libraries(linespace_validation PUBLIC linespace_common embree)
 # include are embedded into a generated source, so the binary runs anywhere.
 file(GLOB GPU_KERNELS CONFIGURE_DEPENDS gpu/kernels/*.cl)
 set(GPU_EMBEDDED ${GPU_KERNELS})
-foreach(_header portable grid_layout exact_predicates shaft_index shaft_predicates linespace_layout dda ray_triangle shading)
+foreach(_header portable grid_layout exact_predicates shaft_index shaft_predicates linespace_layout dda ray_triangle shading
+                sort_keys trace_methods)
   list(APPEND GPU_EMBEDDED ${CMAKE_SOURCE_DIR}/common/${_header}.h)
 endforeach()
 string(REPLACE ";" "|" _gpu_embedded_arg "${GPU_EMBEDDED}")
@@ -102,3 +103,12 @@ target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FI
 add_dependencies(linespace_tests linespace)
 include(Catch)
 catch_discover_tests(linespace_tests)
+
+# The stress suite alone (issue 6, tests/test_stress.cpp) with only the sources
+# it needs, for the sanitizer run of CI (.ci/run): a sanitizer build of every
+# test takes too long on 2 cores. Not built by default.
+add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp app/stress_command.cpp)
+target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
+add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
+target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)
+target_compile_definitions(linespace_stress_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>")

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "gpu/opencl_build.h"
+#include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
 #include "reference/linespace_build.h"
 #include "reference/sort_candidates.h"
@@ -20,15 +21,19 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The OpenCL backend: build on the device (gpu/opencl_build.h), trace whole
-// frames on it (gpu/opencl_tracer.h).
+// The OpenCL backend: build and sort on the device (gpu/opencl_build.h,
+// gpu/opencl_sort.h), trace whole frames on it (gpu/opencl_tracer.h), with
+// the same sorts and trace methods as the reference.
 BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
-  if (options.sort != "none" || options.trace != "closest")
-    throw Error("--backend opencl has only the exact closest-hit tracer so far (--sort none --trace closest)");
+  const ls_trace_method method = parse_trace_method(options);
+  const SortMethod sort = parse_sort_method(options.sort);
+  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
+    throw Error("--sort and --trace need --structure linespace");
   BuiltBackend built;
   auto start = std::chrono::steady_clock::now();
   auto ctx = std::make_shared<OpenClContext>(options.device);
   opencl_prepare_build(*ctx);
+  if (sort != SortMethod::none) opencl_prepare_sort(*ctx);
   opencl_prepare_trace(*ctx);
   built.build_ms["opencl_setup"] = ms_since(start);  // context and kernel compilation
   start = std::chrono::steady_clock::now();
@@ -39,21 +44,31 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   built.counts["nonempty_voxels"] = nonempty;
   built.counts["voxel_candidates"] = grid->voxelCandList.size();
   std::shared_ptr<LineSpaceBuffers> line_space;
+  std::shared_ptr<SortedLineSpace> sorted;
   if (options.structure == "linespace") {
     start = std::chrono::steady_clock::now();
     line_space = std::make_shared<LineSpaceBuffers>(opencl_build_line_space(*ctx, scene, *grid));
     built.build_ms["line_space"] = ms_since(start);
     built.counts["shafts"] = line_space->lineSpaces.size();
     built.counts["shaft_candidates"] = line_space->lsCandList.size();
+    if (sort != SortMethod::none) {
+      start = std::chrono::steady_clock::now();
+      sorted = std::make_shared<SortedLineSpace>(opencl_sort_line_space(*ctx, scene, *line_space, sort));
+      built.build_ms["sort"] = ms_since(start);
+    }
   }
   start = std::chrono::steady_clock::now();
-  auto tracer = std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get());
+  auto tracer = std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get(), sorted.get(), method);
   built.build_ms["opencl_upload"] = ms_since(start);
   const OpenClTracer* device_tracer = tracer.get();
   built.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
   built.tracer = std::move(tracer);
-  built.buffers = std::make_shared<std::pair<std::shared_ptr<VoxelGridBuffers>, std::shared_ptr<LineSpaceBuffers>>>(
-      grid, line_space);
+  struct Keep {
+    std::shared_ptr<VoxelGridBuffers> grid;
+    std::shared_ptr<LineSpaceBuffers> line_space;
+    std::shared_ptr<SortedLineSpace> sorted;
+  };
+  built.buffers = std::make_shared<Keep>(Keep{grid, line_space, sorted});
   return built;
 }
 

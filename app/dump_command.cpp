@@ -1,10 +1,16 @@
-// dump_command.cpp: `linespace dump SCENE --backend reference|opencl -o DIR`:
+// dump_command.cpp: `linespace dump SCENE --backend reference|opencl [--sort S] -o DIR`:
 // every buffer of the structure as a raw little-endian file named after it,
 // plus DIR/index.json with the element type and count of each, so that two
 // backends' builds can be compared with `cmp` (or `diff -r`: index.json names
 // no backend and no timings, so it is the same for equal builds).
+// With --sort intersection|projection|mean-projection (thesis §3.2.3) also the
+// sorted lists: lsCandList_sorted.bin (uint32) and distances.bin (float32, the
+// key of each entry), and for projection lsCandListBack.bin and
+// distancesBack.bin; lsCandList.bin stays the unsorted list. --sort none (the
+// default) writes no sorted buffers.
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <regex>
@@ -19,7 +25,9 @@
 #include "common/output_files.h"
 #include "common/scene_loader.h"
 #include "gpu/opencl_build.h"
+#include "gpu/opencl_sort.h"
 #include "reference/linespace_build.h"
+#include "reference/sort_candidates.h"
 #include "reference/voxelize.h"
 
 namespace ls {
@@ -32,8 +40,17 @@ struct DumpArgs {
   std::string device;
   std::string grid;
   std::string folder;
+  std::string sort = "none";
   int patches = 0;
 };
+
+// One little-endian float32 per element (the bits as they are).
+void write_floats(const std::string& path, const std::vector<float>& values) {
+  static_assert(sizeof(float) == sizeof(uint32_t), "float32");
+  std::vector<uint32_t> bits(values.size());
+  if (!values.empty()) std::memcpy(bits.data(), values.data(), values.size() * sizeof(float));
+  write_ids(path, bits);
+}
 
 
 void run_dump(const DumpArgs& args) {
@@ -42,25 +59,47 @@ void run_dump(const DumpArgs& args) {
   if (args.structure != "grid" && args.structure != "linespace")
     throw Error("unknown structure '" + args.structure + "' (choose grid or linespace)");
   if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
+  const SortMethod sort = parse_sort_method(args.sort);
+  if (sort != SortMethod::none && args.structure != "linespace") throw Error("--sort needs --structure linespace");
   Scene scene = load_scene(args.scene);
   if (!args.grid.empty()) scene.grid = parse_grid(args.grid);
   if (args.patches != 0) scene.patches = args.patches;
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
-  // Build with the chosen backend.
-  const auto start = std::chrono::steady_clock::now();
+  // Build with the chosen backend, timing each step (OpenCL: the context and
+  // kernel compilation are timed apart, as "setup").
+  auto start = std::chrono::steady_clock::now();
+  auto lap = [&start] {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - start).count();
+    start = now;
+    return ms;
+  };
+  double setup_ms = 0, grid_ms = 0, ls_ms = 0, sort_ms = 0;
   VoxelGridBuffers grid;
   LineSpaceBuffers line_space;
+  SortedLineSpace sorted;
   const bool with_line_space = args.structure == "linespace";
   if (args.backend == "reference") {
     grid = voxelize(gs);
+    grid_ms = lap();
     if (with_line_space) line_space = build_line_space(gs, grid);
+    ls_ms = lap();
+    if (sort != SortMethod::none) sorted = sort_line_space(gs, line_space, sort);
+    sort_ms = lap();
   } else {
     OpenClContext ctx(args.device);
+    opencl_prepare_build(ctx);
+    if (sort != SortMethod::none) opencl_prepare_sort(ctx);
+    setup_ms = lap();
     grid = opencl_voxelize(ctx, gs);
+    grid_ms = lap();
     if (with_line_space) line_space = opencl_build_line_space(ctx, gs, grid);
+    ls_ms = lap();
+    if (sort != SortMethod::none) sorted = opencl_sort_line_space(ctx, gs, line_space, sort);
+    sort_ms = lap();
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = grid_ms + ls_ms + sort_ms;
 
   // Write the buffers, then the index.
   std::error_code ec;
@@ -75,6 +114,15 @@ void run_dump(const DumpArgs& args) {
     buffers.push_back({"offset_LSCandList", &line_space.offset_LSCandList});
     buffers.push_back({"lsCandList", &line_space.lsCandList});
   }
+  std::vector<std::pair<std::string, const std::vector<float>*>> float_buffers;
+  if (sort != SortMethod::none) {
+    buffers.push_back({"lsCandList_sorted", &sorted.lsCandList});
+    float_buffers.push_back({"distances", &sorted.distances});
+    if (sort == SortMethod::projection) {
+      buffers.push_back({"lsCandListBack", &sorted.lsCandListBack});
+      float_buffers.push_back({"distancesBack", &sorted.distancesBack});
+    }
+  }
   nlohmann::json index;
   index["scene"] = scene.name;
   index["triangles"] = gs.triangle_count();
@@ -83,6 +131,7 @@ void run_dump(const DumpArgs& args) {
   index["patches"] = gs.grid.patches;
   index["structure"] = args.structure;
   if (with_line_space) index["shafts_per_voxel"] = line_space.shafts_per_voxel;
+  index["sort"] = sort_method_name(sort);
   index["buffers"] = nlohmann::json::array();
   const std::filesystem::path folder(args.folder);
   for (const auto& [name, data] : buffers) {
@@ -90,9 +139,17 @@ void run_dump(const DumpArgs& args) {
     index["buffers"].push_back(
         {{"name", name}, {"file", name + ".bin"}, {"type", "uint32"}, {"byte_order", "little"}, {"count", data->size()}});
   }
+  for (const auto& [name, data] : float_buffers) {
+    write_floats((folder / (name + ".bin")).string(), *data);
+    index["buffers"].push_back(
+        {{"name", name}, {"file", name + ".bin"}, {"type", "float32"}, {"byte_order", "little"}, {"count", data->size()}});
+  }
   write_text((folder / "index.json").string(), index.dump(2) + "\n");
-  std::fprintf(stderr, "%s: %s build of %s in %.1f ms, %zu buffers -> %s\n", scene.name.c_str(), args.backend.c_str(),
-               args.structure.c_str(), ms, buffers.size(), args.folder.c_str());
+  std::fprintf(stderr,
+               "%s: %s build of %s in %.1f ms (voxel grid %.1f ms, line space %.1f ms, sort %s %.1f ms; setup %.1f ms "
+               "apart), %zu buffers -> %s\n",
+               scene.name.c_str(), args.backend.c_str(), args.structure.c_str(), ms, grid_ms, ls_ms,
+               sort_method_name(sort), sort_ms, setup_ms, buffers.size() + float_buffers.size(), args.folder.c_str());
 }
 
 }  // namespace
@@ -107,6 +164,9 @@ void add_dump_command(CLI::App& app) {
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
   cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
   cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
+  cmd->add_option("--sort", args->sort,
+                  "none | intersection | projection | mean-projection: also write the sorted lists and distances")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->folder, "Output folder (created if missing)")->required();
   cmd->callback([args] { run_dump(*args); });
 }

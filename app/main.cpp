@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   ls::add_bench_command(app);
   ls::add_dump_command(app);
   ls::add_devices_command(app);
+  ls::add_stress_command(app);
   try {
     app.parse(argc, argv);
     return 0;

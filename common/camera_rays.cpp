@@ -2,6 +2,8 @@
 #include "camera_rays.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "error.h"
 
@@ -22,6 +24,12 @@ Vec3d from(ls_vec3f v) { return {v.x, v.y, v.z}; }
 }  // namespace
 
 std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
+  // Non-finite input would make NaN rays: refuse it before anything is traced.
+  for (const auto& [what, v] : {std::pair<const char*, ls_vec3f>{"eye", camera.eye}, {"target", camera.target}, {"up", camera.up}})
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      throw Error(std::string("camera ") + what + " has a non-finite coordinate (" + std::to_string(v.x) + ", " +
+                  std::to_string(v.y) + ", " + std::to_string(v.z) + ")");
+  if (gs.width < 1 || gs.height < 1) throw Error("image size must be positive");
   // Camera frame: forward, right and up, with the image plane at distance 1.
   const Vec3d eye = from(camera.eye);
   const Vec3d view = from(camera.target) - eye;
@@ -54,6 +62,10 @@ std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
                    static_cast<float>(d.z * gs.units_per_world[2]));
       r.tmin = 0.0f;
       r.tmax = LS_FLOAT_INF;
+      if (!std::isfinite(r.o.x) || !std::isfinite(r.o.y) || !std::isfinite(r.o.z) || !std::isfinite(r.d.x) ||
+          !std::isfinite(r.d.y) || !std::isfinite(r.d.z) || (r.d.x == 0.0f && r.d.y == 0.0f && r.d.z == 0.0f))
+        throw Error("camera ray of pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                    ") is not finite in grid space: the camera is too far from the scene");
     }
   return rays;
 }

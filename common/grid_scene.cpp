@@ -36,12 +36,32 @@ ls_vec3f GridScene::to_grid(ls_vec3f world) const {
 GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int patches) {
   if (scene.triangles.empty()) throw Error("scene '" + scene.name + "' has no triangles");
   if (patches < 1 || patches > 64) throw Error(fmt::format("patches must be in 1..64, got {}", patches));
+  // A scene made in code has not been through the loaders' checks: every index
+  // in range, every used vertex and every light finite, one albedo per triangle.
+  if (scene.albedo.size() != scene.triangles.size())
+    throw Error(fmt::format("scene '{}' has {} albedo colours for {} triangles", scene.name, scene.albedo.size(),
+                            scene.triangles.size()));
+  for (size_t t = 0; t < scene.triangles.size(); ++t)
+    for (uint32_t v : scene.triangles[t]) {
+      if (v >= scene.positions.size())
+        throw Error(fmt::format("scene '{}': triangle {} uses vertex {}, but there are only {} vertices", scene.name,
+                                t, v, scene.positions.size()));
+      const ls_vec3f& p = scene.positions[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw Error(fmt::format("scene '{}': vertex {} of triangle {} has a non-finite coordinate ({}, {}, {})",
+                                scene.name, v, t, p.x, p.y, p.z));
+    }
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const ls_vec3f& p = scene.lights[i].position;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(fmt::format("scene '{}': light {} has a non-finite position ({}, {}, {})", scene.name, i, p.x, p.y, p.z));
+  }
   const Bounds bounds = scene_bounds(scene);
   std::array<double, 3> extent;
   for (int k = 0; k < 3; ++k) extent[k] = bounds.hi[k] - bounds.lo[k];
   const double longest = std::max({extent[0], extent[1], extent[2]});
-  if (!(longest > 0.0) || !std::isfinite(longest))
-    throw Error("scene '" + scene.name + "' has no extent: all vertices coincide");
+  if (!std::isfinite(longest)) throw Error("scene '" + scene.name + "' is too large: its extent overflows");
+  if (!(longest > 0.0)) throw Error("scene '" + scene.name + "' has no extent: all vertices coincide");
 
   // Resolve the voxel counts and the world size of a voxel along each axis.
   std::array<int, 3> res;
@@ -63,6 +83,10 @@ GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int pa
     }
   }
 
+  // Voxel ids are int32 (grid_layout.h).
+  if (static_cast<long long>(res[0]) * res[1] * res[2] > 0x7FFFFFFFLL)
+    throw Error(fmt::format("grid of {}x{}x{} voxels has more than 2^31 - 1 voxels", res[0], res[1], res[2]));
+
   // Lattice units per voxel: a multiple of N, with the whole grid within 2^20 units.
   const int r_max = std::max({res[0], res[1], res[2]});
   const long long per_voxel = (static_cast<long long>(LS_LATTICE_MAX_UNITS) / (static_cast<long long>(r_max) * patches)) * patches;
@@ -78,6 +102,11 @@ GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int pa
   for (int k = 0; k < 3; ++k) {
     gs.world_lo[k] = bounds.lo[k];
     gs.units_per_world[k] = static_cast<double>(per_voxel) / voxel_world[k];
+    // The shading keeps both scales as float: they must be finite and nonzero there.
+    const float up = static_cast<float>(gs.units_per_world[k]), down = static_cast<float>(1.0 / gs.units_per_world[k]);
+    if (!std::isfinite(up) || !std::isfinite(down) || up == 0.0f || down == 0.0f)
+      throw Error(fmt::format("scene '{}' of size {} is too small or too large for float grid space", scene.name,
+                              longest));
   }
 
   // Snap every vertex to its nearest lattice point, clamped into the grid.

@@ -50,8 +50,18 @@ void opencl_prepare_trace(OpenClContext& ctx) {
 }
 
 OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
-                           const LineSpaceBuffers* line_space)
-    : ctx_(std::move(ctx)), scene_(scene), grid_(grid), ls_(line_space) {
+                           const LineSpaceBuffers* line_space, const SortedLineSpace* sorted, ls_trace_method method)
+    : ctx_(std::move(ctx)),
+      scene_(scene),
+      grid_(grid),
+      ls_(line_space),
+      sorted_(line_space ? sorted : nullptr),
+      method_(line_space ? method : ls_trace_method{LS_TRACE_CLOSEST, 2, 1, 0}) {
+  if (ls_ && method_.k < 1) throw Error("OpenCL tracer: k must be at least 1");
+  if (sorted_ && (sorted_->lsCandList.size() != ls_->lsCandList.size() ||
+                  (sorted_->method == SortMethod::projection &&
+                   sorted_->lsCandListBack.size() != ls_->lsCandList.size())))
+    throw Error("OpenCL tracer: the sorted lists do not belong to the line space");
   opencl_prepare_trace(*ctx_);
   const OpenClDeviceInfo& d = ctx_->device();
 
@@ -80,6 +90,7 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
   if (ls_) {
     bytes += (ls_->offset_LS.size() + ls_->lineSpaces.size() + ls_->offset_LSCandList.size() + ls_->lsCandList.size()) * 4;
     largest = std::max<uint64_t>({largest, uint64_t{ls_->lineSpaces.size() * 4}, uint64_t{ls_->lsCandList.size() * 4}});
+    if (sorted_ && !sorted_->lsCandListBack.empty()) bytes += sorted_->lsCandListBack.size() * 4;
   }
   ctx_->require_memory(bytes, largest, "tracing this structure");
 
@@ -89,12 +100,19 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
     offLS_ = ctx_->buffer_from(ls_->offset_LS, "offset_LS");
     lineSpaces_ = ctx_->buffer_from(ls_->lineSpaces, "lineSpaces");
     offLSCand_ = ctx_->buffer_from(ls_->offset_LSCandList, "offset_LSCandList");
-    lsCand_ = ctx_->buffer_from(ls_->lsCandList, "lsCandList");
+    // A sorted list replaces the unsorted one (the reference reads only the sorted lists then).
+    lsCand_ = ctx_->buffer_from(sorted_ ? sorted_->lsCandList : ls_->lsCandList,
+                                sorted_ ? "lsCandList (sorted)" : "lsCandList");
+    if (sorted_ && !sorted_->lsCandListBack.empty())
+      lsCandBack_ = ctx_->buffer_from(sorted_->lsCandListBack, "lsCandListBack");
+    else
+      lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
   } else {  // unused by the grid kernels, but every argument needs a buffer
     offLS_ = ctx_->buffer(8, "offset_LS (unused)");
     lineSpaces_ = ctx_->buffer(8, "lineSpaces (unused)");
     offLSCand_ = ctx_->buffer(8, "offset_LSCandList (unused)");
     lsCand_ = ctx_->buffer(8, "lsCandList (unused)");
+    lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
   }
   triangles_ = ctx_->buffer_from(triangles, "triangles");
   albedo_ = ctx_->buffer_from(albedo, "albedo");
@@ -107,13 +125,16 @@ OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
   const ls_grid& g = scene_.grid;
   const cl_int structure = ls_ ? 1 : 0;
   const cl_int shafts = ls_ ? ls_->shafts_per_voxel : 0;
+  const cl_int sorted = sorted_ ? 1 : 0;
+  const cl_int has_back = sorted_ && !sorted_->lsCandListBack.empty() ? 1 : 0;
   k.args(cl_int{g.res[0]}, cl_int{g.res[1]}, cl_int{g.res[2]}, cl_int{g.voxel_units}, cl_int{g.patches}, structure,
-         offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, shafts, triangles_);
+         offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, shafts, triangles_, sorted, lsCandBack_, has_back,
+         cl_int{method_.method}, cl_int{method_.k}, cl_int{method_.min_candidates}, cl_int{method_.plane});
   return k;
 }
 
-// Kernel arguments after the 14 of the structure.
-constexpr cl_uint kStructureArgs = 14;
+// Kernel arguments after the 21 of the structure.
+constexpr cl_uint kStructureArgs = 21;
 
 Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   Frame frame;
@@ -208,6 +229,16 @@ std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
     out["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);
     out["offset_LSCandList"] = ls_->offset_LSCandList.size() * sizeof(uint32_t);
     out["lsCandList"] = ls_->lsCandList.size() * sizeof(uint32_t);
+    // As the reference: the sorted list replaces the unsorted one; its
+    // distance buffers (host only: no trace method reads them) and the
+    // projection sort's second pair come on top.
+    if (sorted_ && sorted_->method != SortMethod::none) {
+      out["distances"] = sorted_->distances.size() * sizeof(float);
+      if (sorted_->method == SortMethod::projection) {
+        out["lsCandListBack"] = sorted_->lsCandListBack.size() * sizeof(uint32_t);
+        out["distancesBack"] = sorted_->distancesBack.size() * sizeof(float);
+      }
+    }
   }
   return out;
 }

@@ -1,7 +1,8 @@
 // opencl_tracer.h: tracing the voxel grid or the line space on an OpenCL device
-// (thesis §3.3.1), a whole frame at once: the same pixels, ids, depths and lit
-// masks as common/frame.cpp with reference/trace_grid.cpp or
-// reference/trace_linespace.cpp (kernels in gpu/kernels/trace.cl).
+// (thesis §3.3.1, §3.3.2), a whole frame at once: the same pixels, ids, depths
+// and lit masks as common/frame.cpp with reference/trace_grid.cpp or
+// reference/trace_linespace.cpp, for every sort and trace method (kernels in
+// gpu/kernels/trace.cl).
 #ifndef LINESPACE_GPU_OPENCL_TRACER_H
 #define LINESPACE_GPU_OPENCL_TRACER_H
 
@@ -11,9 +12,11 @@
 #include "common/frame.h"
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
+#include "common/trace_methods.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
 #include "gpu/opencl_context.h"
+#include "reference/sort_candidates.h"
 
 namespace ls {
 
@@ -26,10 +29,15 @@ class OpenClTracer : public Tracer {
  public:
   // Uploads the scene and the structure: the grid alone when `line_space` is
   // null, else the line space (with the grid it falls back to). The scene and
-  // buffers must outlive the tracer. Throws ls::Error when the device lacks
-  // cl_khr_fp64 or correctly rounded float division and sqrt, or memory.
+  // buffers must outlive the tracer. With the line space, `sorted` and
+  // `method` choose the lists and the trace method as in
+  // reference/trace_linespace.h's LineSpaceTracer (null and closest: the exact
+  // method on the unsorted lists); the grid ignores them. Throws ls::Error
+  // when the device lacks cl_khr_fp64 or correctly rounded float division and
+  // sqrt, or memory.
   OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
-               const LineSpaceBuffers* line_space);
+               const LineSpaceBuffers* line_space, const SortedLineSpace* sorted = nullptr,
+               ls_trace_method method = {LS_TRACE_CLOSEST, 2, 1, 0});
 
   // The whole frame of `rays` (one per pixel, row-major, as primary_rays
   // makes them), one work-item per pixel; render_ms covers uploading the rays,
@@ -51,7 +59,10 @@ class OpenClTracer : public Tracer {
   const GridScene& scene_;
   const VoxelGridBuffers& grid_;
   const LineSpaceBuffers* ls_;
-  OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, triangles_, albedo_, lights_, shading_;
+  const SortedLineSpace* sorted_;
+  ls_trace_method method_;
+  OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, lsCandBack_, triangles_, albedo_, lights_,
+      shading_;
 };
 
 }  // namespace ls

@@ -1,8 +1,10 @@
 // The OpenCL backend against the reference: every buffer of the voxel grid and
-// the line space byte for byte, and frames (rgb, ids, depth bits, lit masks,
-// counters) pixel for pixel, on the Cornell box, the teapot, random triangle
-// soups with degenerate and axis-aligned triangles, and extreme lattice
-// coordinates. Without any OpenCL platform the tests warn and pass.
+// the line space byte for byte, the sorted lists and distance buffers of every
+// sort method byte for byte, and frames (rgb, ids, depth bits, lit masks,
+// counters) pixel for pixel for the grid, the exact line space and every trace
+// method on every sort, on the Cornell box, the teapot, random triangle soups
+// with degenerate and axis-aligned triangles, and extreme lattice coordinates.
+// Without any OpenCL platform the tests warn and pass.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -17,7 +19,9 @@
 #include "common/camera_rays.h"
 #include "common/frame.h"
 #include "common/scene_loader.h"
+#include "reference/sort_candidates.h"
 #include "gpu/opencl_build.h"
+#include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
 #include "render_comparison.h"
 #include "test_scenes.h"
@@ -94,6 +98,14 @@ Built check_builds(OpenClContext& ctx, const std::string& name, const GridScene&
   return ref;
 }
 
+void require_same_sorted(const std::string& what, const SortedLineSpace& ref, const SortedLineSpace& ocl) {
+  REQUIRE(ref.method == ocl.method);
+  require_same(what + " lsCandList (sorted)", ref.lsCandList, ocl.lsCandList);
+  require_same(what + " distances (bits)", ref.distances, ocl.distances);
+  require_same(what + " lsCandListBack", ref.lsCandListBack, ocl.lsCandListBack);
+  require_same(what + " distancesBack (bits)", ref.distancesBack, ocl.distancesBack);
+}
+
 void require_same_frames(const std::string& what, const Frame& ref, const Frame& ocl) {
   require_same(what + " rgb", ref.rgb, ocl.rgb);
   require_same(what + " ids", ref.ids, ocl.ids);
@@ -133,6 +145,58 @@ void check_frames(const std::shared_ptr<OpenClContext>& ctx, const std::string& 
       const Hit h = ocl.closest_hit(rays[p], counters);
       CHECK(h.primitive == r.ids[p]);
     }
+  }
+}
+
+// The trace methods of common/trace_methods.h the accuracy command runs (k = 2, min-candidates 1).
+struct NamedMethod {
+  const char* name;
+  ls_trace_method method;
+};
+const NamedMethod kMethods[] = {
+    {"closest", {LS_TRACE_CLOSEST, 2, 1, 0}},
+    {"first-candidate", {LS_TRACE_FIRST_CANDIDATE, 2, 1, 0}},
+    {"first-candidate --plane", {LS_TRACE_FIRST_CANDIDATE, 2, 1, 1}},
+    {"first-nk", {LS_TRACE_FIRST_NK, 2, 1, 0}},
+    {"first-nk --plane", {LS_TRACE_FIRST_NK, 2, 1, 1}},
+    {"first-hit", {LS_TRACE_FIRST_HIT, 2, 1, 0}},
+};
+
+// For every sort method: the OpenCL sort of the (reference) line space equals
+// the reference sort byte for byte; then every trace method on those lists
+// renders the same frames on both backends (for none: the unsorted lists, as
+// the render command runs them).
+void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const std::string& name, const GridScene& gs,
+                             const std::vector<ls_ray>& rays, const Built& built,
+                             const OpenClSortOptions& options = {}) {
+  for (SortMethod sort : {SortMethod::none, SortMethod::intersection, SortMethod::projection,
+                          SortMethod::mean_projection}) {
+    const std::string sort_name = name + " sort " + sort_method_name(sort);
+    const SortedLineSpace ref_sorted = sort_line_space(gs, built.line_space, sort);
+    OpenClSortStats stats;
+    const SortedLineSpace ocl_sorted = opencl_sort_line_space(*ctx, gs, built.line_space, sort, options, &stats);
+    require_same_sorted(sort_name, ref_sorted, ocl_sorted);
+    if (sort != SortMethod::none && !built.line_space.lsCandList.empty()) CHECK(stats.chunks >= 1);
+    const SortedLineSpace* lists = sort == SortMethod::none ? nullptr : &ref_sorted;
+    uint64_t closest_tests = 0, first_candidate_tests = 0;
+    for (const NamedMethod& m : kMethods) {
+      const LineSpaceTracer ref(gs, built.grid, built.line_space, lists, m.method);
+      const OpenClTracer ocl(ctx, gs, built.grid, &built.line_space, lists, m.method);
+      const Frame r = render_frame(gs, rays, ref);
+      const Frame o = ocl.render(rays);
+      require_same_frames(sort_name + " " + m.name + " frame", r, o);
+      if (m.method.method == LS_TRACE_CLOSEST) closest_tests = r.counters.triangle_tests;
+      if (m.method.method == LS_TRACE_FIRST_CANDIDATE && !m.method.plane)
+        first_candidate_tests = r.counters.triangle_tests;
+      // The single-ray interface runs the same method.
+      TraceCounters counters;
+      for (size_t p = 0; p < rays.size(); p += rays.size() / 5 + 1) {
+        const Hit h = ocl.closest_hit(rays[p], counters);
+        CHECK(h.primitive == r.ids[p]);
+      }
+    }
+    // The approximate methods do test fewer candidates, so the frames differ in what they compare.
+    CHECK(first_candidate_tests < closest_tests);
   }
 }
 
@@ -220,6 +284,10 @@ TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[op
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 128;
   check_frames(ctx, "cornell", gs, primary_rays(scene.camera, gs), built);
+  // Every sort and trace method, at 96 x 96.
+  GridScene small = gs;
+  small.width = small.height = scene.width = scene.height = 96;
+  check_sorts_and_methods(ctx, "cornell", small, primary_rays(scene.camera, small), built);
 }
 
 TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]") {
@@ -234,6 +302,9 @@ TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]
   Scene scene = load_scene(path);
   scene.width = scene.height = 128;
   check_frames(ctx, "teapot", gs, primary_rays(scene.camera, gs), built);
+  GridScene small = gs;
+  small.width = small.height = scene.width = scene.height = 96;
+  check_sorts_and_methods(ctx, "teapot", small, primary_rays(scene.camera, small), built);
 }
 
 TEST_CASE("OpenCL build and frames equal the reference on random triangle soups", "[opencl]") {
@@ -248,6 +319,7 @@ TEST_CASE("OpenCL build and frames equal the reference on random triangle soups"
     const Built built = check_builds(*ctx, name, gs);
     const std::vector<ls_ray> rays = soup_rays(gs, s.seed);
     check_frames(ctx, name, gs, rays, built);
+    check_sorts_and_methods(ctx, name, gs, rays, built);
   }
 }
 
@@ -278,6 +350,40 @@ TEST_CASE("OpenCL line space build in many small chunks equals the reference", "
   CHECK(stats.fill_chunks > stats.chunks);
 }
 
+TEST_CASE("OpenCL sort in many small chunks equals the reference", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const GridScene gs = random_soup(12, 3, 60, 50);
+  const VoxelGridBuffers grid = voxelize(gs);
+  const LineSpaceBuffers ls = build_line_space(gs, grid);
+  OpenClSortOptions options;
+  options.chunk_bytes = 64 * 1024;  // a few line spaces per chunk
+  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection}) {
+    OpenClSortStats stats;
+    const SortedLineSpace ocl = opencl_sort_line_space(*ctx, gs, ls, sort, options, &stats);
+    require_same_sorted(std::string("chunked soup ") + sort_method_name(sort), sort_line_space(gs, ls, sort), ocl);
+    CHECK(stats.chunks > 3);
+  }
+  // A line space of another grid is refused, as by the reference.
+  GridScene other = gs;
+  other.grid.patches = 1;
+  CHECK_THROWS_WITH(opencl_sort_line_space(*ctx, other, ls, SortMethod::intersection), Catch::Contains("another grid"));
+}
+
+TEST_CASE("OpenCL sorts equal the reference on the bunny at a reduced grid", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const std::string path = checkout_scene("bunny", "bun_zipper.ply");
+  if (path.empty()) {
+    WARN("bun_zipper.ply not found under ../shared/scenes: skipped");
+    return;
+  }
+  const GridScene gs = snapped(path, 6, 2, 64);
+  const VoxelGridBuffers grid = voxelize(gs);
+  const LineSpaceBuffers ls = build_line_space(gs, grid);
+  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection})
+    require_same_sorted(std::string("bunny ") + sort_method_name(sort), sort_line_space(gs, ls, sort),
+                        opencl_sort_line_space(*ctx, gs, ls, sort));
+}
+
 TEST_CASE("OpenCL device choice and errors", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
@@ -293,7 +399,7 @@ TEST_CASE("OpenCL device choice and errors", "[opencl]") {
   CHECK_THROWS_WITH(ctx->buffer(size_t{1} << 62, "a huge buffer"), Catch::Contains("MAX_MEM_ALLOC_SIZE"));
   // Every kernel file starts with the pragma that keeps a*b+c from fusing,
   // before anything it includes.
-  for (const std::string file : {"voxelize.cl", "linespace_build.cl", "prefix_sum.cl", "trace.cl"}) {
+  for (const std::string file : {"voxelize.cl", "linespace_build.cl", "prefix_sum.cl", "trace.cl", "sort_candidates.cl"}) {
     const std::string source = expand_embedded_source(file);
     INFO(file);
     CHECK(source.rfind("#line 1 \"" + file + "\"\n#pragma OPENCL FP_CONTRACT OFF\n", 0) == 0);
@@ -305,23 +411,41 @@ TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("linespace_dump_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  for (const char* backend : {"reference", "opencl"}) {
-    const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
-                                backend + " -o " + (dir / backend).string() + " 2> /dev/null";
-    REQUIRE(std::system(command.c_str()) == 0);
-  }
   auto read = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
   };
-  for (const char* file : {"index.json", "offset_VoxelCandList.bin", "voxelCandList.bin", "offset_LS.bin",
-                           "lineSpaces.bin", "offset_LSCandList.bin", "lsCandList.bin"}) {
-    INFO(file);
-    REQUIRE(fs::exists(dir / "reference" / file));
-    CHECK(read(dir / "reference" / file) == read(dir / "opencl" / file));
+  const std::vector<std::string> unsorted = {"index.json",     "offset_VoxelCandList.bin", "voxelCandList.bin",
+                                             "offset_LS.bin",  "lineSpaces.bin",           "offset_LSCandList.bin",
+                                             "lsCandList.bin"};
+  for (const std::string sort : {"none", "intersection", "projection", "mean-projection"}) {
+    for (const char* backend : {"reference", "opencl"}) {
+      const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
+                                  backend + " --sort " + sort + " -o " + (dir / sort / backend).string() +
+                                  " 2> /dev/null";
+      REQUIRE(std::system(command.c_str()) == 0);
+    }
+    std::vector<std::string> files = unsorted;
+    if (sort != "none") files.insert(files.end(), {"lsCandList_sorted.bin", "distances.bin"});
+    if (sort == "projection") files.insert(files.end(), {"lsCandListBack.bin", "distancesBack.bin"});
+    for (const std::string& file : files) {
+      INFO(sort << ": " << file);
+      REQUIRE(fs::exists(dir / sort / "reference" / file));
+      CHECK(read(dir / sort / "reference" / file) == read(dir / sort / "opencl" / file));
+      if (file != "index.json")
+        CHECK(read(dir / sort / "reference" / "index.json").find("\"" + file + "\"") != std::string::npos);
+    }
+    if (sort == "none") CHECK(!fs::exists(dir / sort / "reference" / "distances.bin"));
+    // The sorted list holds the same entries as the unsorted one, and the distances one float each.
+    if (sort != "none") {
+      const std::string list = read(dir / sort / "reference" / "lsCandList.bin");
+      CHECK(read(dir / sort / "reference" / "lsCandList_sorted.bin").size() == list.size());
+      CHECK(read(dir / sort / "reference" / "distances.bin").size() == list.size());
+      CHECK(read(dir / sort / "reference" / "index.json").find("\"float32\"") != std::string::npos);
+    }
   }
-  CHECK(read(dir / "reference" / "index.json").find("\"count\"") != std::string::npos);
+  CHECK(read(dir / "none" / "reference" / "index.json").find("\"count\"") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -1,25 +1,33 @@
 #pragma OPENCL FP_CONTRACT OFF
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
-// trace.cl: thesis §3.3.1, tracing the voxel grid and the line space, one
-// work-item per pixel (or per ray); mirrors common/frame.cpp (primary ray,
-// shading, one shadow ray per light facing the surface, 8-bit output) with
-// reference/trace_grid.cpp and reference/trace_linespace.cpp as the tracers.
+// trace.cl: thesis §3.3.1 and §3.3.2, tracing the voxel grid and the line
+// space, one work-item per pixel (or per ray); mirrors common/frame.cpp
+// (primary ray, shading, one shadow ray per light facing the surface, 8-bit
+// output) with reference/trace_grid.cpp and reference/trace_linespace.cpp as
+// the tracers, including the trace methods of common/trace_methods.h on the
+// sorted lists (closest, first-candidate, first-nk, first-hit, the plane
+// variant) for primary and shadow rays.
 // Everything a pixel computes is a common/ portable function, called in the
 // same order with the same float operations as on the host: the DDA
 // (dda.h), the shaft choice (linespace_layout.h), the watertight
 // ray-triangle test (ray_triangle.h; its double fallback needs cl_khr_fp64),
-// the tie rule (the lower primitive id wins at equal t, common/tracer.h) and
-// shading (shading.h). The primary rays are made on the host
-// (common/camera_rays.cpp) and uploaded.
+// the plane test and candidate counts (trace_methods.h), the tie rule (the
+// lower primitive id wins at equal t, common/tracer.h) and shading
+// (shading.h). The primary rays are made on the host (common/camera_rays.cpp)
+// and uploaded.
 //
 // Buffers: rays 8 floats each (o, d, tmin, tmax, as ls_ray); triangles 9
 // floats each (grid space); albedo 3 floats per triangle; lights 6 floats each
 // (grid-space position, colour). `structure` is 0 for the grid, 1 for the line
-// space (whose buffers the grid ignores).
+// space (whose buffers the grid ignores). For the line space, lsCandList is
+// the unsorted list when `sorted` is 0, else the sorted list (SortedLineSpace,
+// reference/sort_candidates.h), and lsCandListBack the projection sort's back
+// list when `has_back` is 1. method, k, min_candidates, plane: ls_trace_method.
 #include "dda.h"
 #include "linespace_layout.h"
 #include "ray_triangle.h"
 #include "shading.h"
+#include "trace_methods.h"
 
 typedef struct {
   float t;
@@ -42,6 +50,10 @@ typedef struct {
   __global const uint* lsCandList;
   int shafts;
   __global const float* triangles;
+  int sorted;
+  __global const uint* lsCandListBack;
+  int has_back;
+  ls_trace_method method;
 } ls_structure;
 
 // common/tracer.h: closer()
@@ -49,36 +61,78 @@ int ls_closer(float t, uint primitive, ls_hit best) {
   return t < best.t || (t == best.t && primitive < best.primitive);
 }
 
-// The candidate range the ray tests in the walk's current voxel; 0 when the
-// voxel is skipped (line space: a voxel without line space).
-// (reference/trace_linespace.cpp: LineSpaceTracer::candidates)
-int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, __global const uint** list,
-                        uint* begin, uint* end, ls_counts* c) {
+// The candidates a ray tests in the walk's current voxel, in the order it
+// walks them: list[first], list[first + step], ... (count of them); exact: the
+// voxel's whole list or the exact method (closest hit on triangles).
+// (reference/trace_linespace.h: LineSpaceTracer::Selection)
+typedef struct {
+  __global const uint* list;
+  long first, step;
+  uint count;
+  int exact;
+} ls_selection;
+
+// 0 when the voxel is skipped (line space: a voxel without line space); else
+// the selection (reference/trace_grid.cpp; reference/trace_linespace.cpp:
+// LineSpaceTracer::select).
+int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, ls_selection* sel, ls_counts* c) {
   const uint v = (uint)ls_dda_voxel(S->g, walk);
+  sel->step = 1;
   if (S->structure == 0) {
-    *list = S->voxelCandList;
-    *begin = S->offset_VoxelCandList[v];
-    *end = S->offset_VoxelCandList[v + 1];
+    sel->list = S->voxelCandList;
+    sel->first = S->offset_VoxelCandList[v];
+    sel->count = S->offset_VoxelCandList[v + 1] - S->offset_VoxelCandList[v];
+    sel->exact = 1;
     return 1;
   }
   if (S->offset_LS[v] == LS_NO_LINESPACE) return 0;
   ++c->shaft_lookups;
   ls_shaft_choice choice = ls_choose_shaft(S->g, ray, walk->cell[0], walk->cell[1], walk->cell[2]);
   if (choice.shaft < 0) {
+    // Near a patch border: the voxel's whole list, exactly.
     ++c->shaft_fallbacks;
-    *list = S->voxelCandList;
-    *begin = S->offset_VoxelCandList[v];
-    *end = S->offset_VoxelCandList[v + 1];
+    sel->list = S->voxelCandList;
+    sel->first = S->offset_VoxelCandList[v];
+    sel->count = S->offset_VoxelCandList[v + 1] - S->offset_VoxelCandList[v];
+    sel->exact = 1;
     return 1;
   }
-  *list = S->lsCandList;
-  ls_shaft_range(S->offset_LS, S->lineSpaces, S->offset_LSCandList, v, choice.shaft, S->shafts, begin, end);
+  uint begin, end;
+  ls_shaft_range(S->offset_LS, S->lineSpaces, S->offset_LSCandList, v, choice.shaft, S->shafts, &begin, &end);
+  sel->count = ls_candidates_to_test(S->method, end - begin);
+  sel->list = S->lsCandList;
+  sel->first = begin;
+  sel->exact = 0;
+  if (!S->sorted) {
+    sel->exact = S->method.method == LS_TRACE_CLOSEST;
+    return 1;
+  }
+  // Walked from the front: the sorted list forwards. From the back: the
+  // projection sort's back list forwards, or the sorted list backwards.
+  if (choice.front_to_back) return 1;
+  if (S->has_back) {
+    sel->list = S->lsCandListBack;
+    return 1;
+  }
+  sel->first = (long)end - 1;
+  sel->step = -1;
   return 1;
 }
 
 ls_vec3f ls_load_vec3f(__global const float* p) { return ls_v3f(p[0], p[1], p[2]); }
 
-// Closest hit (reference/trace_grid.cpp and trace_linespace.cpp: closest_hit).
+// reference/trace_linespace.cpp: LineSpaceTracer::hit_candidate (the grid
+// tracer's selections are exact: always the triangle).
+int ls_hit_candidate(const ls_structure* S, ls_ray ray, ls_ray_shear shear, const ls_dda* walk,
+                     const ls_selection* sel, uint tri, float* t) {
+  __global const float* p = S->triangles + 9 * (size_t)tri;
+  if (!sel->exact && ls_uses_planes(S->method))
+    return ls_intersect_plane(ray, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), walk->t_enter, t);
+  return ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), t);
+}
+
+// Closest hit, or the trace method's hit (reference/trace_grid.cpp and
+// trace_linespace.cpp: closest_hit).
 ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
   ++c->rays;
   ls_hit best;
@@ -87,17 +141,21 @@ ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
   ls_dda walk;
   if (!ls_dda_begin(S->g, ray, &walk)) return best;
   const ls_ray_shear shear = ls_make_shear(ray.d);
+  const int stop_at_first_hit = S->structure == 1 && S->method.method == LS_TRACE_FIRST_HIT;
   do {
-    __global const uint* list;
-    uint begin, end;
-    if (!ls_voxel_candidates(S, ray, &walk, &list, &begin, &end, c)) continue;
-    for (uint i = begin; i < end; ++i) {
-      const uint tri = list[i];
-      __global const float* p = S->triangles + 9 * (size_t)tri;
+    ls_selection sel;
+    if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
+    for (uint i = 0; i < sel.count; ++i) {
+      const uint tri = sel.list[sel.first + sel.step * (long)i];
       float t;
       ++c->triangle_tests;
-      if (ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), &t) &&
-          ls_closer(t, tri, best)) {
+      if (!ls_hit_candidate(S, ray, shear, &walk, &sel, tri, &t)) continue;
+      if (stop_at_first_hit && !sel.exact) {
+        best.t = t;
+        best.primitive = tri;
+        return best;
+      }
+      if (ls_closer(t, tri, best)) {
         best.t = t;
         best.primitive = tri;
       }
@@ -115,15 +173,12 @@ int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
   if (!ls_dda_begin(S->g, ray, &walk)) return 0;
   const ls_ray_shear shear = ls_make_shear(ray.d);
   do {
-    __global const uint* list;
-    uint begin, end;
-    if (!ls_voxel_candidates(S, ray, &walk, &list, &begin, &end, c)) continue;
-    for (uint i = begin; i < end; ++i) {
-      __global const float* p = S->triangles + 9 * (size_t)list[i];
+    ls_selection sel;
+    if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
+    for (uint i = 0; i < sel.count; ++i) {
       float t;
       ++c->triangle_tests;
-      if (ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), &t))
-        return 1;
+      if (ls_hit_candidate(S, ray, shear, &walk, &sel, sel.list[sel.first + sel.step * (long)i], &t)) return 1;
     }
   } while (ls_dda_next(S->g, ray, &walk));
   return 0;
@@ -142,13 +197,15 @@ ls_ray ls_load_ray(__global const float* r) {
   int rx, int ry, int rz, int voxel_units, int patches, int structure,                                       \
       __global const uint *offset_VoxelCandList, __global const uint *voxelCandList,                         \
       __global const uint *offset_LS, __global const uint *lineSpaces, __global const uint *offset_LSCandList, \
-      __global const uint *lsCandList, int shafts, __global const float *triangles
+      __global const uint *lsCandList, int shafts, __global const float *triangles, int sorted,                \
+      __global const uint *lsCandListBack, int has_back, int method, int method_k, int min_candidates, int plane
 
 ls_structure ls_make_structure(int rx, int ry, int rz, int voxel_units, int patches, int structure,
                                __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
                                __global const uint* offset_LS, __global const uint* lineSpaces,
                                __global const uint* offset_LSCandList, __global const uint* lsCandList, int shafts,
-                               __global const float* triangles) {
+                               __global const float* triangles, int sorted, __global const uint* lsCandListBack,
+                               int has_back, int method, int method_k, int min_candidates, int plane) {
   ls_structure S;
   S.g.res[0] = rx;
   S.g.res[1] = ry;
@@ -164,12 +221,20 @@ ls_structure ls_make_structure(int rx, int ry, int rz, int voxel_units, int patc
   S.lsCandList = lsCandList;
   S.shafts = shafts;
   S.triangles = triangles;
+  S.sorted = sorted;
+  S.lsCandListBack = lsCandListBack;
+  S.has_back = has_back;
+  S.method.method = method;
+  S.method.k = method_k;
+  S.method.min_candidates = min_candidates;
+  S.method.plane = plane;
   return S;
 }
 
 #define LS_MAKE_STRUCTURE()                                                                                    \
   ls_make_structure(rx, ry, rz, voxel_units, patches, structure, offset_VoxelCandList, voxelCandList, offset_LS, \
-                    lineSpaces, offset_LSCandList, lsCandList, shafts, triangles)
+                    lineSpaces, offset_LSCandList, lsCandList, shafts, triangles, sorted, lsCandListBack, has_back,  \
+                    method, method_k, min_candidates, plane)
 
 // One pixel of the frame (common/frame.cpp: render_frame's loop body).
 __kernel void render_pixels(LS_STRUCTURE_ARGS, uint pixel_count, __global const float* rays,

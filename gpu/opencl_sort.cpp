@@ -1,0 +1,207 @@
+// opencl_sort.cpp: host side of gpu/kernels/sort_candidates.cl.
+#include "opencl_sort.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "common/error.h"
+
+namespace ls {
+namespace {
+
+// Work-group size of the sort kernel: 64 (or the largest power of two the
+// kernel allows below it). See the private memory note in sort_candidates.cl.
+size_t sort_group_size(const OpenClContext& ctx, const OpenClKernel& k) {
+  size_t allowed = 0;
+  cl_check(clGetKernelWorkGroupInfo(k.get(), ctx.device().device, CL_KERNEL_WORK_GROUP_SIZE, sizeof(allowed),
+                                    &allowed, nullptr),
+           "clGetKernelWorkGroupInfo(" + k.name() + ")");
+  size_t size = 1;
+  while (size * 2 <= std::min<size_t>(allowed, 64)) size *= 2;
+  return size;
+}
+
+// 9 lattice integers per triangle, absolute grid space (as opencl_build.cpp).
+std::vector<int32_t> lattice_triangles(const GridScene& scene) {
+  std::vector<int32_t> out(9 * scene.triangle_count());
+  for (size_t t = 0; t < scene.triangle_count(); ++t) {
+    ls_vec3l v[3];
+    scene.lattice_triangle(t, v[0], v[1], v[2]);
+    for (int i = 0; i < 3; ++i) {
+      out[9 * t + 3 * i + 0] = static_cast<int32_t>(v[i].x);
+      out[9 * t + 3 * i + 1] = static_cast<int32_t>(v[i].y);
+      out[9 * t + 3 * i + 2] = static_cast<int32_t>(v[i].z);
+    }
+  }
+  return out;
+}
+
+cl_int device_method(SortMethod method) {
+  switch (method) {
+    case SortMethod::intersection: return 1;
+    case SortMethod::projection: return 2;
+    case SortMethod::mean_projection: return 3;
+    case SortMethod::none: break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void opencl_prepare_sort(OpenClContext& ctx) {
+  if (!ctx.device().fp64)
+    throw Error("OpenCL device " + ctx.device().name +
+                " does not support double precision (cl_khr_fp64), which the sort keys (common/sort_keys.h) need; "
+                "choose another --device");
+  // Compile, and launch each kernel once on no work with the local size of the
+  // real launches: PoCL finishes compiling a kernel for a work-group size at
+  // its first launch, which would otherwise land in the sort's time.
+  OpenClKernel init = ctx.kernel("sort_candidates.cl", "init_sort_shafts");
+  OpenClKernel sort = ctx.kernel("sort_candidates.cl", "sort_shafts");
+  const OpenClBuffer dummy = ctx.buffer(8, "sort warm-up");
+  init.args(cl_int{1}, cl_int{1}, cl_uint{0}, dummy);
+  const size_t init_group = sort_group_size(ctx, init), sort_group = sort_group_size(ctx, sort);
+  ctx.run(init, init_group, init_group);
+  sort.args(cl_uint{0}, dummy, dummy, dummy, cl_uint{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1}, dummy, dummy,
+            dummy, dummy, dummy, dummy, dummy, dummy);
+  ctx.run(sort, sort_group, sort_group);
+  ctx.finish();
+}
+
+SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scene, const LineSpaceBuffers& ls,
+                                       SortMethod method, const OpenClSortOptions& options, OpenClSortStats* stats) {
+  const ls_grid& g = scene.grid;
+  if (ls.grid.patches != g.patches || ls.grid.voxel_units != g.voxel_units || ls.grid.res[0] != g.res[0] ||
+      ls.grid.res[1] != g.res[1] || ls.grid.res[2] != g.res[2])
+    throw Error("sort: the line space was built for another grid");
+  SortedLineSpace sorted;
+  sorted.method = method;
+  OpenClSortStats local_stats;
+  if (method == SortMethod::none || ls.lsCandList.empty()) {
+    sorted.lsCandList = ls.lsCandList;
+    if (method != SortMethod::none) sorted.distances.assign(ls.lsCandList.size(), 0.0f);
+    if (method == SortMethod::projection) {
+      sorted.lsCandListBack = ls.lsCandList;
+      sorted.distancesBack.assign(ls.lsCandList.size(), 0.0f);
+    }
+    if (stats) *stats = local_stats;
+    return sorted;
+  }
+  if (!ctx.device().fp64)
+    throw Error("OpenCL device " + ctx.device().name +
+                " does not support double precision (cl_khr_fp64), which the sort keys (common/sort_keys.h) need; "
+                "choose another --device");
+  const bool two_lists = method == SortMethod::projection;
+  const uint32_t S = static_cast<uint32_t>(ls.shafts_per_voxel);
+  const uint32_t V = static_cast<uint32_t>(ls_voxel_count(g));
+  if (ls.offset_LS.size() != V || ls.offset_LSCandList.size() != static_cast<size_t>(V) + 1)
+    throw Error("sort: the line space buffers do not belong to the scene's grid");
+
+  OpenClKernel size_kernel = ctx.kernel("sort_candidates.cl", "sort_shaft_size");
+  OpenClKernel init = ctx.kernel("sort_candidates.cl", "init_sort_shafts");
+  OpenClKernel sort = ctx.kernel("sort_candidates.cl", "sort_shafts");
+  const size_t group = sort_group_size(ctx, sort);
+
+  // The line spaces, in ascending voxel id (their lists are consecutive in lsCandList).
+  std::vector<uint32_t> voxels;
+  for (uint32_t v = 0; v < V; ++v)
+    if (ls.has_line_space(v)) voxels.push_back(v);
+
+  cl_uint shaft_bytes = 0;
+  {
+    const OpenClBuffer out = ctx.buffer(4, "ls_sort_shaft size");
+    size_kernel.args(out);
+    ctx.run(size_kernel, 1);
+    ctx.read(out, &shaft_bytes, 4);
+  }
+
+  // Memory for the whole sort, and the least a chunk of one line space needs,
+  // checked before any work starts.
+  const std::vector<int32_t> tri_host = lattice_triangles(scene);
+  const uint64_t entry_bytes = two_lists ? 2 * (4 + 8 + 4) : 4 + 8 + 4;  // list, double key, float distance
+  const uint64_t resident = tri_host.size() * 4 + static_cast<uint64_t>(S) * shaft_bytes + (1u << 16);
+  uint64_t largest_voxel = 0;
+  for (uint32_t v : voxels)
+    largest_voxel = std::max<uint64_t>(largest_voxel, ls.offset_LSCandList[v + 1] - ls.offset_LSCandList[v]);
+  ctx.require_memory(resident + static_cast<uint64_t>(S) * 4 + 16 + largest_voxel * entry_bytes,
+                     std::max<uint64_t>({largest_voxel * 8, static_cast<uint64_t>(S) * shaft_bytes,
+                                         tri_host.size() * 4, static_cast<uint64_t>(S) * 4}),
+                     "sorting the line space");
+  // At most 512 MiB per chunk: chunks of that size keep any device busy, and
+  // on a CPU device (PoCL) device memory is host memory, beside the host's
+  // copies of the line space and the sorted lists.
+  uint64_t budget = std::min<uint64_t>({ctx.device().max_alloc, (ctx.device().global_memory - resident) / 2,
+                                        uint64_t{512} << 20});
+  if (options.chunk_bytes) budget = std::min<uint64_t>(budget, options.chunk_bytes);
+
+  const OpenClBuffer tri = ctx.buffer_from(tri_host, "lattice triangles");
+  const OpenClBuffer geometry = ctx.buffer(static_cast<size_t>(S) * shaft_bytes, "sort shaft geometry");
+  const cl_int patches = g.patches, units = g.voxel_units, rx = g.res[0], ry = g.res[1];
+  const cl_int device_sort = device_method(method);
+  init.args(patches, units, cl_uint{S}, geometry);
+  ctx.run(init, S, sort_group_size(ctx, init));
+
+  const size_t entries = ls.lsCandList.size();
+  sorted.lsCandList.resize(entries);
+  sorted.distances.resize(entries);
+  if (two_lists) {
+    sorted.lsCandListBack.resize(entries);
+    sorted.distancesBack.resize(entries);
+  }
+  for (size_t k0 = 0; k0 < voxels.size();) {
+    // The chunk: as many consecutive line spaces as fit the budget (at least one).
+    size_t k1 = k0;
+    uint64_t bytes = 0;
+    const uint64_t first_entry = ls.offset_LSCandList[voxels[k0]];
+    while (k1 < voxels.size()) {
+      const uint64_t n = ls.offset_LSCandList[voxels[k1] + 1] - ls.offset_LSCandList[voxels[k1]];
+      const uint64_t need = static_cast<uint64_t>(S) * 4 + 8 + n * entry_bytes;
+      const uint64_t chunk_entries = ls.offset_LSCandList[voxels[k1] + 1] - first_entry;
+      if (k1 > k0 && (bytes + need > budget || chunk_entries * 8 > ctx.device().max_alloc ||
+                      (k1 - k0 + 1) * S * 4 > ctx.device().max_alloc))
+        break;
+      bytes += need;
+      ++k1;
+    }
+    ++local_stats.chunks;
+    const cl_uint chunk_voxels = static_cast<cl_uint>(k1 - k0);
+    const uint64_t last_entry = ls.offset_LSCandList[voxels[k1 - 1] + 1];
+    const size_t n_entries = static_cast<size_t>(last_entry - first_entry);
+
+    std::vector<uint32_t> ids(voxels.begin() + k0, voxels.begin() + k1);
+    std::vector<uint32_t> list_offset(chunk_voxels + 1);
+    std::vector<uint32_t> line_spaces(static_cast<size_t>(chunk_voxels) * S);
+    for (size_t k = 0; k < chunk_voxels; ++k) {
+      const uint32_t v = ids[k];
+      list_offset[k] = static_cast<uint32_t>(ls.offset_LSCandList[v] - first_entry);
+      std::copy(ls.lineSpaces.begin() + ls.offset_LS[v], ls.lineSpaces.begin() + ls.offset_LS[v] + S,
+                line_spaces.begin() + k * S);
+    }
+    list_offset[chunk_voxels] = static_cast<uint32_t>(n_entries);
+
+    const OpenClBuffer ids_b = ctx.buffer_from(ids, "line space voxel ids (chunk)");
+    const OpenClBuffer offset_b = ctx.buffer_from(list_offset, "offset_LSCandList (chunk)");
+    const OpenClBuffer spaces_b = ctx.buffer_from(line_spaces, "lineSpaces (chunk)");
+    const OpenClBuffer list_b = ctx.buffer(n_entries * 4, "lsCandList (chunk)", ls.lsCandList.data() + first_entry);
+    const OpenClBuffer keys_b = ctx.buffer(n_entries * 8, "sort keys (chunk)");
+    const OpenClBuffer dist_b = ctx.buffer(n_entries * 4, "distances (chunk)");
+    const OpenClBuffer back_b = ctx.buffer(two_lists ? n_entries * 4 : 8, "lsCandListBack (chunk)");
+    const OpenClBuffer back_keys_b = ctx.buffer(two_lists ? n_entries * 8 : 8, "back sort keys (chunk)");
+    const OpenClBuffer back_dist_b = ctx.buffer(two_lists ? n_entries * 4 : 8, "distancesBack (chunk)");
+    sort.args(chunk_voxels, ids_b, offset_b, spaces_b, cl_uint{S}, rx, ry, units, device_sort, tri, geometry, list_b,
+              keys_b, dist_b, back_b, back_keys_b, back_dist_b);
+    ctx.run(sort, static_cast<size_t>(chunk_voxels) * S, group);
+    ctx.read(list_b, sorted.lsCandList.data() + first_entry, n_entries * 4);
+    ctx.read(dist_b, sorted.distances.data() + first_entry, n_entries * 4);
+    if (two_lists) {
+      ctx.read(back_b, sorted.lsCandListBack.data() + first_entry, n_entries * 4);
+      ctx.read(back_dist_b, sorted.distancesBack.data() + first_entry, n_entries * 4);
+    }
+    k0 = k1;
+  }
+  if (stats) *stats = local_stats;
+  return sorted;
+}
+
+}  // namespace ls
