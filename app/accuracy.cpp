@@ -13,6 +13,9 @@
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/output_files.h"
+#include "gpu/opencl_build.h"
+#include "gpu/opencl_sort.h"
+#include "gpu/opencl_tracer.h"
 #include "reference/linespace_build.h"
 #include "reference/sort_candidates.h"
 #include "reference/trace_grid.h"
@@ -34,13 +37,19 @@ uint64_t total_bytes(const std::map<std::string, uint64_t>& bytes) {
   return sum;
 }
 
+// One frame with a host tracer, or on the device with the OpenCL tracer.
+Frame render_with(const GridScene& gs, const std::vector<ls_ray>& rays, const Tracer& tracer) {
+  if (const auto* device = dynamic_cast<const OpenClTracer*>(&tracer)) return device->render(rays);
+  return render_frame(gs, rays, tracer);
+}
+
 // Render `frames` frames; keep the last, report the median time.
 Frame timed_frames(const GridScene& gs, const std::vector<ls_ray>& rays, const Tracer& tracer, int frames,
                    double& median_ms) {
   std::vector<double> times;
   Frame frame;
   for (int i = 0; i < std::max(1, frames); ++i) {
-    frame = render_frame(gs, rays, tracer);
+    frame = render_with(gs, rays, tracer);
     times.push_back(frame.render_ms);
   }
   std::sort(times.begin(), times.end());
@@ -75,22 +84,34 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   result["builds"] = nlohmann::json::array();
 
   // Build every structure once: grid, line space, the three sorts.
-  std::fprintf(stderr, "accuracy %s: building\n", scene.name.c_str());
+  if (opt.backend != "reference" && opt.backend != "opencl")
+    throw Error("accuracy: unknown backend '" + opt.backend + "' (choose reference or opencl)");
+  const bool on_device = opt.backend == "opencl";
+  result["backend"] = opt.backend;
+  std::shared_ptr<OpenClContext> ctx;
+  if (on_device) {
+    ctx = std::make_shared<OpenClContext>(opt.device);
+    opencl_prepare_build(*ctx);
+    opencl_prepare_sort(*ctx);
+  }
+  std::fprintf(stderr, "accuracy %s: building (%s)\n", scene.name.c_str(), opt.backend.c_str());
   auto start = std::chrono::steady_clock::now();
   const EmbreeTracer embree(gs);
   const double embree_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
-  const VoxelGridBuffers grid = voxelize(gs);
+  const VoxelGridBuffers grid = on_device ? opencl_voxelize(*ctx, gs) : voxelize(gs);
   const double grid_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
-  const LineSpaceBuffers line_space = build_line_space(gs, grid);
+  const LineSpaceBuffers line_space = on_device ? opencl_build_line_space(*ctx, gs, grid) : build_line_space(gs, grid);
   const double ls_ms = ms_since(start);
   const LineSpaceTracer unsorted_tracer(gs, grid, line_space);
   result["builds"].push_back({{"sort", "none"}, {"build_ms", grid_ms + ls_ms}, {"bytes", total_bytes(unsorted_tracer.buffer_bytes())}});
   std::map<std::string, SortedLineSpace> sorted;
   for (const char* name : {"intersection", "projection", "mean-projection"}) {
     start = std::chrono::steady_clock::now();
-    sorted.emplace(name, sort_line_space(gs, line_space, parse_sort_method(name)));
+    const SortMethod method = parse_sort_method(name);
+    sorted.emplace(name, on_device ? opencl_sort_line_space(*ctx, gs, line_space, method)
+                                   : sort_line_space(gs, line_space, method));
     const double sort_ms = ms_since(start);
     const LineSpaceTracer t(gs, grid, line_space, &sorted.at(name));
     result["builds"].push_back({{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
@@ -111,7 +132,14 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                                                                                 {"closest", false}})
       specs.push_back({"linespace", sort, trace, plane});
 
-  const GridTracer grid_tracer(gs, grid);
+  // A tracer for a row: the reference's classes, or the OpenCL tracer with the
+  // same lists and method.
+  auto make_tracer = [&](bool with_line_space, const SortedLineSpace* s, ls_trace_method method) -> std::unique_ptr<Tracer> {
+    if (on_device) return std::make_unique<OpenClTracer>(ctx, gs, grid, with_line_space ? &line_space : nullptr, s, method);
+    if (!with_line_space) return std::make_unique<GridTracer>(gs, grid);
+    return std::make_unique<LineSpaceTracer>(gs, grid, line_space, s, method);
+  };
+  const std::unique_ptr<Tracer> grid_tracer = make_tracer(false, nullptr, {LS_TRACE_CLOSEST, 2, 1, 0});
   for (const RowSpec& spec : specs) {
     std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), row_name(spec).c_str());
     double render_ms = truth_ms;
@@ -119,15 +147,15 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
     if (spec.structure == "embree") {
       frame = truth;
     } else if (spec.structure == "grid") {
-      frame = timed_frames(gs, rays, grid_tracer, opt.frames, render_ms);
+      frame = timed_frames(gs, rays, *grid_tracer, opt.frames, render_ms);
     } else {
       ls_trace_method method{LS_TRACE_CLOSEST, opt.k, opt.min_candidates, spec.plane ? 1 : 0};
       if (spec.trace == "first-candidate") method.method = LS_TRACE_FIRST_CANDIDATE;
       if (spec.trace == "first-nk") method.method = LS_TRACE_FIRST_NK;
       if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
       const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
-      const LineSpaceTracer tracer(gs, grid, line_space, s, method);
-      frame = timed_frames(gs, rays, tracer, opt.frames, render_ms);
+      const std::unique_ptr<Tracer> tracer = make_tracer(true, s, method);
+      frame = timed_frames(gs, rays, *tracer, opt.frames, render_ms);
     }
     const FrameError e = frame_error(frame, truth);
     nlohmann::json row = {{"name", row_name(spec)},

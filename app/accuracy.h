@@ -19,6 +19,8 @@
 namespace ls {
 
 struct AccuracyOptions {
+  std::string backend = "reference";  // reference | opencl: who builds and traces the rows
+  std::string device;                 // opencl: --device NAME|INDEX
   int frames = 3;
   int k = 2;
   int min_candidates = 1;

@@ -38,14 +38,8 @@ struct AccuracyArgs {
   std::string scene = "cornell";
   SceneOverrides overrides;
   AccuracyOptions options;
-  std::string backend = "reference";
   std::string json, csv, plot;
 };
-
-void check_backend(const std::string& backend) {
-  if (backend != "reference")
-    throw Error("accuracy: backend '" + backend + "' is not available here yet (only reference)");
-}
 
 // Thesis tables (§4), for the report's "thesis" columns.
 const std::map<std::string, std::pair<double, double>> kThesisTable1 = {
@@ -145,7 +139,9 @@ void add_accuracy_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("accuracy", "Every method against the Embree truth: error against run time");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
   add_scene_options(cmd, args->overrides);
-  cmd->add_option("--backend", args->backend, "reference")->capture_default_str();
+  cmd->add_option("--backend", args->options.backend, "reference | opencl (Embree is always the truth)")
+      ->capture_default_str();
+  cmd->add_option("--device", args->options.device, "OpenCL device NAME or INDEX");
   cmd->add_option("--frames", args->options.frames, "Frames per method (median time)")->capture_default_str();
   cmd->add_option("--k", args->options.k, "first-nk: n/k")->capture_default_str();
   cmd->add_option("--min-candidates", args->options.min_candidates, "first-nk: at least this many")->capture_default_str();
@@ -154,7 +150,6 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--images", args->options.images, "Folder for each method's image and difference image");
   cmd->add_option("--plot", args->plot, "Write the error-against-time plot (PNG)");
   cmd->callback([args] {
-    check_backend(args->backend);
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
       throw Error("--frames, --k and --min-candidates must be at least 1");
     const Scene scene = load_scene_with(args->scene, args->overrides);
@@ -171,12 +166,14 @@ void add_report_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto overrides = std::make_shared<SceneOverrides>();
   auto frames = std::make_shared<int>(3);
+  auto backend = std::make_shared<std::string>("reference");
   CLI::App* cmd = app.add_subcommand("report", "Run accuracy over scenes and write DIR/report.md (thesis tables redone)");
   cmd->add_option("scenes", *scenes, "Scenes (default: cornell)");
   cmd->add_option("-o,--output", *dir, "Output folder")->required();
   add_scene_options(cmd, *overrides);
   cmd->add_option("--frames", *frames, "Frames per method (median time)")->capture_default_str();
-  cmd->callback([scenes, dir, overrides, frames] {
+  cmd->add_option("--backend", *backend, "reference | opencl")->capture_default_str();
+  cmd->callback([scenes, dir, overrides, frames, backend] {
     if (scenes->empty()) scenes->push_back("cornell");
     std::filesystem::create_directories(*dir);
     std::vector<nlohmann::json> results;
@@ -184,6 +181,7 @@ void add_report_command(CLI::App& app) {
       const Scene scene = load_scene_with(s, *overrides);
       AccuracyOptions options;
       options.frames = *frames;
+      options.backend = *backend;
       options.images = *dir + "/" + scene.name;
       results.push_back(run_accuracy(scene, options));
       write_text(*dir + "/" + scene.name + ".json", results.back().dump(2) + "\n");

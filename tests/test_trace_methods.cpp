@@ -106,3 +106,32 @@ TEST_CASE("accuracy metrics on a tiny frame with a known answer", "[trace][accur
   CHECK(same.wrong_id == 0);
   CHECK(same.rmse == 0.0);
 }
+
+#include "app/accuracy.h"
+#include "common/scene_loader.h"
+#include "gpu/opencl_context.h"
+
+TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accuracy][opencl]") {
+  if (list_opencl_devices().empty()) {
+    WARN("no OpenCL device: skipped");
+    return;
+  }
+  Scene scene = load_scene("cornell");
+  scene.width = scene.height = 48;
+  AccuracyOptions options;
+  options.frames = 1;
+  const nlohmann::json reference = run_accuracy(scene, options);
+  options.backend = "opencl";
+  const nlohmann::json opencl = run_accuracy(scene, options);
+  REQUIRE(reference["rows"].size() == 21);
+  REQUIRE(opencl["rows"].size() == reference["rows"].size());
+  for (size_t i = 0; i < reference["rows"].size(); ++i) {
+    const auto &r = reference["rows"][i], &o = opencl["rows"][i];
+    INFO(r["name"]);
+    for (const char* key : {"wrong_id_pct", "hole_pct", "false_hit_pct", "shadow_wrong_pct", "depth_rel_err", "rmse",
+                            "triangle_tests_per_ray"})
+      CHECK(r[key] == o[key]);
+  }
+  for (size_t i = 0; i < reference["builds"].size(); ++i)
+    CHECK(reference["builds"][i]["bytes"] == opencl["builds"][i]["bytes"]);
+}
