@@ -344,10 +344,13 @@ OpenClBuffer OpenClContext::buffer(size_t bytes, const std::string& what, const 
   const size_t size = (std::max<size_t>(bytes, 8) + 7) / 8 * 8;  // whole words for fill_zero
   require_memory(size, size, "buffer " + what);
   cl_int status = CL_SUCCESS;
-  const cl_mem_flags flags = CL_MEM_READ_WRITE | (host && bytes ? CL_MEM_COPY_HOST_PTR : 0);
-  cl_mem mem = clCreateBuffer(context_, flags, size, host && bytes ? const_cast<void*>(host) : nullptr, &status);
+  cl_mem mem = clCreateBuffer(context_, CL_MEM_READ_WRITE, size, nullptr, &status);
   cl_check(status, fmt::format("clCreateBuffer({}, {} bytes)", what, size));
-  return OpenClBuffer(mem, size);
+  OpenClBuffer buffer(mem, size);
+  // Copy exactly `bytes` from the host: the buffer is rounded up to whole
+  // words, the host data is not (CL_MEM_COPY_HOST_PTR would read past its end).
+  if (host && bytes) write(buffer, host, bytes);
+  return buffer;
 }
 
 void OpenClContext::write(const OpenClBuffer& b, const void* data, size_t bytes, size_t offset) {
