@@ -34,7 +34,7 @@ TestScene sorted_test_scene() {
 }
 }  // namespace
 
-TEST_CASE("closest hit on every sort equals the unsorted line space; first-hit hits only real triangles",
+TEST_CASE("closest hit on every sort equals the unsorted line space, and first-hit hits only real triangles",
           "[trace][sort]") {
   const TestScene s = sorted_test_scene();
   std::mt19937 rng(8);
