@@ -88,6 +88,7 @@ nlohmann::json row_of(const StressCase& c, const std::string& backend, const Str
                         {"acne", k.acne},
                         {"shadow_ties", k.shadow_ties},
                         {"shadow_checked", k.shadow_checked},
+                        {"shadow_rays_wrong", k.shadow_rays_wrong},
                         {"worst_depth_rel_err", k.worst_depth_rel_err},
                         {"render_ms", f.render_ms},
                         {"triangle_tests_per_ray",
@@ -101,12 +102,14 @@ nlohmann::json row_of(const StressCase& c, const std::string& backend, const Str
   if (!k.examples.empty()) row["examples"] = k.examples;
   if (!k.embree_examples.empty()) row["embree_examples"] = k.embree_examples;
   if (!k.hole_examples.empty()) row["hole_examples"] = k.hole_examples;
+  if (!k.shadow_examples.empty()) row["shadow_examples"] = k.shadow_examples;
   if (!k.worst_depth_example.empty()) row["worst_depth_example"] = k.worst_depth_example;
   return row;
 }
 
 bool row_passes(const nlohmann::json& row) {
-  bool pass = row["method_proven_wrong"].get<uint64_t>() == 0 && row["holes"].get<uint64_t>() == 0;
+  bool pass = row["method_proven_wrong"].get<uint64_t>() == 0 && row["holes"].get<uint64_t>() == 0 &&
+              row["shadow_rays_wrong"].get<uint64_t>() == 0;
   if (row.contains("buffers_identical")) pass = pass && row["buffers_identical"].get<bool>();
   if (row.contains("differ_from_reference")) pass = pass && row["differ_from_reference"].get<uint64_t>() == 0;
   return pass;

@@ -45,6 +45,7 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
     REQUIRE_FALSE(r.contains("skipped"));
     CHECK(u(r, "method_proven_wrong") == 0);
     CHECK(u(r, "holes") == 0);
+    CHECK(u(r, "shadow_rays_wrong") == 0);
     CHECK(u(r, "differ_from_embree") == u(r, "embree_proven_wrong") + u(r, "ties") + u(r, "near_ties"));
     if (r.contains("buffers_identical")) CHECK(r["buffers_identical"].get<bool>());
     if (r.contains("differ_from_reference")) CHECK(u(r, "differ_from_reference") == 0);
@@ -81,7 +82,7 @@ const nlohmann::json* find_row(const nlohmann::json& result, const std::string& 
 
 }  // namespace
 
-TEST_CASE("stress: every exact method survives every hard case; approximate ones are counted", "[stress]") {
+TEST_CASE("stress: every exact method survives every hard case, the approximate ones are counted", "[stress]") {
   const nlohmann::json& result = reference_result();
   check_exact_rows(result, "reference");
 

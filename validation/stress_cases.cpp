@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -1401,9 +1402,14 @@ struct ExactTriangles {
   std::vector<std::array<double, 6>> box;  // lo, hi
   std::vector<char> degenerate;
   std::map<std::pair<size_t, uint32_t>, std::vector<ShadowTruth>> cache;  // (pixel, hit id) -> per light
+  std::map<std::array<uint32_t, 4>, ShadowTruth> ray_cache;  // (pixel, hit id, depth bits, light) -> traced ray's truth
 };
 
-ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K::Point_3& P, const K::Point_3& L) {
+// The segment [P, L] against every triangle. With ends_count false the
+// segment's own ends do not count (the ideal segment from a surface point to a
+// light); with ends_count true they do (a traced shadow ray, t in [0, 1]).
+ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K::Point_3& P, const K::Point_3& L,
+                          bool ends_count = false) {
   const K::Segment_3 seg(P, L);
   double lo[3], hi[3];
   const CGAL::Bbox_3 sb = seg.bbox();
@@ -1419,7 +1425,8 @@ ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K
       // No interior: any contact is with its boundary.
       for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) {
         const bool contact = e.is_degenerate() ? seg.has_on(e.source()) : CGAL::do_intersect(seg, e);
-        if (contact && !(e.is_degenerate() && (e.source() == P || e.source() == L))) truth = ShadowTruth::touching;
+        if (contact && (ends_count || !(e.is_degenerate() && (e.source() == P || e.source() == L))))
+          truth = ShadowTruth::touching;
       }
       continue;
     }
@@ -1428,7 +1435,17 @@ ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K
     const auto result = CGAL::intersection(seg, tri);
     if (!result) continue;
     if (const K::Point_3* q = boost::get<K::Point_3>(&*result)) {
-      if (*q == P || *q == L) continue;  // the segment's own ends (the hit point, a light on a surface)
+      if (!ends_count && (*q == P || *q == L)) continue;  // the segment's own ends (the hit point, a light on a surface)
+      if (ends_count) {
+        // A crossing within float resolution of the traced ray's ends is a tie:
+        // the tracer computes t in float and compares it with 0 and 1.
+        const double along = std::sqrt(CGAL::to_double(CGAL::squared_distance(P, *q)) /
+                                       CGAL::to_double(CGAL::squared_distance(P, L)));
+        if (along < 1.0 / 262144.0 || along > 1.0 - 1.0 / 262144.0) {
+          truth = ShadowTruth::touching;
+          continue;
+        }
+      }
       bool on_edge = false;
       for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) on_edge |= e.has_on(*q);
       if (!on_edge) return ShadowTruth::blocked;
@@ -1523,6 +1540,7 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
         it = ex.cache.emplace(key, truths).first;
       }
       bool acne = false, leak = false;
+      int acne_seen = 0, leaks_seen = 0;
       out.acne_by_light.resize(gs.lights.size(), 0);
       out.leaks_by_light.resize(gs.lights.size(), 0);
       for (size_t i = 0; i < gs.lights.size(); ++i) {
@@ -1530,14 +1548,33 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
         if (ls_light_factor(surface, gs.lights[i], &gs.shading, &so, &sd) == 0.0f) continue;  // light behind: no ray
         ++out.shadow_checked;
         const bool lit = (f.lit_lights[p] >> i) & 1u;
+        // The traced shadow ray itself, exactly: is the tracer right about it?
+        uint32_t depth_bits;
+        std::memcpy(&depth_bits, &f.depth[p], sizeof depth_bits);
+        const std::array<uint32_t, 4> ray_key{static_cast<uint32_t>(p), id, depth_bits, static_cast<uint32_t>(i)};
+        auto rt = ex.ray_cache.find(ray_key);
+        if (rt == ex.ray_cache.end())
+          rt = ex.ray_cache.emplace(ray_key, segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z), true)).first;
+        if ((rt->second == ShadowTruth::blocked && lit) || (rt->second == ShadowTruth::free && !lit)) {
+          if (++out.shadow_rays_wrong <= 3)
+            out.shadow_examples += fmt::format(" shadow ray wrong: {}, light {}, o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g}): "
+                                               "traced {}, exact {};", describe_ray(p, r), i, so.x, so.y, so.z, sd.x, sd.y,
+                                               sd.z, lit ? "lit" : "shadowed", lit ? "blocked" : "free");
+        }
         switch (it->second[i]) {
           case ShadowTruth::free:
             acne |= !lit;
             out.acne_by_light[i] += !lit;
+            if (!lit && out.acne + acne_seen++ < 3)
+              out.shadow_examples += fmt::format(" acne: {}: {}, light {}, shadow ray o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g});",
+                                                 describe_ray(p, r), describe_hit(id, f.depth[p]), i, so.x, so.y, so.z, sd.x, sd.y, sd.z);
             break;
           case ShadowTruth::blocked:
             leak |= lit;
             out.leaks_by_light[i] += lit;
+            if (lit && out.leaks + leaks_seen++ < 3)
+              out.shadow_examples += fmt::format(" leak: {}: {}, light {}, shadow ray o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g});",
+                                                 describe_ray(p, r), describe_hit(id, f.depth[p]), i, so.x, so.y, so.z, sd.x, sd.y, sd.z);
             break;
           case ShadowTruth::touching: ++out.shadow_ties; break;
         }

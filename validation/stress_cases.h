@@ -30,7 +30,11 @@
 //     plane, exact) to the light is classified exactly against every triangle:
 //     free, blocked (crosses a triangle's interior), or touching (meets a
 //     triangle only on its boundary, or runs inside its plane: a tie). Acne: free
-//     but the frame says shadowed. Leak: blocked but the frame says lit.
+//     but the frame says shadowed. Leak: blocked but the frame says lit. The
+//     traced shadow ray itself (offset origin, t in [0, 1]) is judged exactly
+//     too: where the frame contradicts it, the tracer is wrong (shadow_rays_wrong);
+//     elsewhere acne and leaks come from the shading's design.
+//   * Embree counts as proven wrong too where it has a hole and the method not.
 #ifndef LINESPACE_VALIDATION_STRESS_CASES_H
 #define LINESPACE_VALIDATION_STRESS_CASES_H
 
@@ -108,12 +112,17 @@ struct FrameCheck {
   uint64_t holes = 0, leaks = 0, acne = 0;
   uint64_t shadow_ties = 0;          // (pixel, light) pairs whose exact shadow segment only touches
   uint64_t shadow_checked = 0;       // (pixel, light) pairs judged for acne and leaks
+  uint64_t shadow_rays_wrong = 0;    // (pixel, light) pairs where the traced shadow ray itself is answered wrong
+                                     // (exact: it crosses a triangle's interior but the pixel is lit, or it
+                                     // touches nothing but the pixel is shadowed). Acne and leaks with none of
+                                     // these come from the shading (shadow offset, ray ending on the light).
   std::vector<uint64_t> acne_by_light, leaks_by_light;  // (pixel, light) pairs, per light
   double worst_depth_rel_err = 0.0;  // max |t - t_embree| / t_embree where both hit the same triangle
   std::string examples;              // the first pixels the method is proven wrong on, described
   std::string embree_examples;       // the first pixels Embree is proven wrong on
   std::string hole_examples;         // the first holes
   std::string worst_depth_example;   // the pixel of the worst depth error
+  std::string shadow_examples;       // the first acne and leak pixels
 };
 
 // `embree` is Embree's frame of the same rays (and its own holes, leaks and acne
