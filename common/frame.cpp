@@ -31,10 +31,8 @@ Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, cons
       ls_vec3f light_sum = ls_v3f(0, 0, 0);
       for (size_t i = 0; i < scene.lights.size(); ++i) {
         ls_ray shadow;
-        const float factor = ls_light_factor(surface, scene.lights[i], &shading, &shadow.o, &shadow.d);
+        const float factor = ls_light_factor(surface, scene.lights[i], &shading, &shadow);
         if (factor == 0.0f) continue;
-        shadow.tmin = 0.0f;
-        shadow.tmax = 1.0f;
         if (tracer.occluded(shadow, frame.counters)) continue;
         frame.lit_lights[p] |= 1u << i;
         light_sum = ls_add(light_sum, ls_scale(scene.lights[i].color, factor));

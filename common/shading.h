@@ -6,7 +6,9 @@
 // to the light, both in world space. A light behind the surface (n.l <= 0)
 // contributes nothing and costs no shadow ray. For every other light a shadow
 // ray starts at the hit point moved off the surface along n by `shadow_offset`
-// lattice units and ends at the light (t in (0, 1)); any hit blocks.
+// lattice units and stops the same distance before the light; any hit on
+// t in [0, tmax] blocks. Stopping short keeps a light that sits on a surface
+// (a lamp on a wall) from being shadowed by that surface.
 //
 // The offset is scale-aware: the lattice spans the scene's bounds with about
 // 2^20 units whatever the world size or position, so an offset of
@@ -25,6 +27,7 @@
 #define LINESPACE_SHADING_H
 
 #include "portable.h"
+#include "ray_triangle.h"
 
 #define LS_SHADOW_OFFSET_FRACTION (1.0f / 65536.0f)
 #define LS_AMBIENT 0.1f
@@ -63,15 +66,18 @@ LS_FN ls_surface ls_surface_at(ls_vec3f a, ls_vec3f b, ls_vec3f c, ls_vec3f o, l
 }
 
 // Lambert factor n.l of `light` at the surface, and the shadow ray that decides
-// whether it is visible (origin, direction; the light is at t = 1). Returns 0
-// (and no ray is needed) when the light is behind the surface.
-LS_FN float ls_light_factor(ls_surface surf, ls_light light, LS_CONST ls_shading* s, ls_vec3f* shadow_origin,
-                            ls_vec3f* shadow_direction) {
+// whether it is visible (the light is at t = 1, the ray stops at tmax < 1).
+// Returns 0 (and no ray is needed) when the light is behind the surface.
+LS_FN float ls_light_factor(ls_surface surf, ls_light light, LS_CONST ls_shading* s, ls_ray* shadow) {
   ls_vec3f to_light_world = ls_normalize(ls_mul(ls_sub(light.position, surf.point), s->world_per_unit));
   float cosine = ls_dot(surf.normal_world, to_light_world);
   if (!(cosine > 0.0f)) return 0.0f;
-  *shadow_origin = ls_add(surf.point, ls_scale(surf.normal_grid, s->shadow_offset));
-  *shadow_direction = ls_sub(light.position, *shadow_origin);
+  // Start off the surface, aim at the light, stop shadow_offset before it.
+  shadow->o = ls_add(surf.point, ls_scale(surf.normal_grid, s->shadow_offset));
+  shadow->d = ls_sub(light.position, shadow->o);
+  float length = ls_sqrtf(ls_dot(shadow->d, shadow->d));
+  shadow->tmin = 0.0f;
+  shadow->tmax = length > 2.0f * s->shadow_offset ? 1.0f - s->shadow_offset / length : 0.5f;
   return cosine;
 }
 

@@ -1053,11 +1053,9 @@ StressCase patches_1(const Sizes& z) {
 }
 
 StressCase patches_max(const Sizes& z) {
-  // snap_to_lattice allows N up to 64, but the reference build's ShaftClipper
-  // keeps the planes of all 15 N^4 shafts (about 0.6 KB each): N = 16 needs
-  // 0.7 GB, 24 needs 4.3 GB, 32 needs 9.5 GB (56 s for one voxel), 64 would need
-  // about 150 GB. The largest N run here: 12 (small), 24 (full).
-  const int n = z.pick(12, 24);
+  // The largest N supported (kMaxPatches, limited by the reference build's
+  // memory for the shaft planes) in the full size; 12 in the small one.
+  const int n = z.pick(12, kMaxPatches);
   const Lattice L = lattice(1, n);
   const double s = L.s, T = L.T;
   CaseParts p{lattice_builder("patches_max", L, z.image),
@@ -1186,8 +1184,9 @@ std::vector<BadInput> bad_inputs() {
     s.triangles.clear();
     s.albedo.clear();
   });
-  scene_case("patches_0", "patches must be in 1..64", [](Scene& s) { s.patches = 0; });
-  scene_case("patches_65", "patches must be in 1..64", [](Scene& s) { s.patches = 65; });
+  scene_case("patches_0", fmt::format("patches must be in 1..{}", kMaxPatches), [](Scene& s) { s.patches = 0; });
+  scene_case(fmt::format("patches_{}", kMaxPatches + 1), fmt::format("patches must be in 1..{}", kMaxPatches),
+             [](Scene& s) { s.patches = kMaxPatches + 1; });
   scene_case("grid_too_fine", "too fine", [](Scene& s) {
     s.grid.per_axis = {300000, 1, 1};
     s.patches = 4;
@@ -1407,7 +1406,7 @@ struct ExactTriangles {
 
 // The segment [P, L] against every triangle. With ends_count false the
 // segment's own ends do not count (the ideal segment from a surface point to a
-// light); with ends_count true they do (a traced shadow ray, t in [0, 1]).
+// light); with ends_count true they do (a traced shadow ray, t in [0, tmax]).
 ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K::Point_3& P, const K::Point_3& L,
                           bool ends_count = false) {
   const K::Segment_3 seg(P, L);
@@ -1544,8 +1543,9 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       out.acne_by_light.resize(gs.lights.size(), 0);
       out.leaks_by_light.resize(gs.lights.size(), 0);
       for (size_t i = 0; i < gs.lights.size(); ++i) {
-        ls_vec3f so, sd;
-        if (ls_light_factor(surface, gs.lights[i], &gs.shading, &so, &sd) == 0.0f) continue;  // light behind: no ray
+        ls_ray shadow;
+        if (ls_light_factor(surface, gs.lights[i], &gs.shading, &shadow) == 0.0f) continue;  // light behind: no ray
+        const ls_vec3f so = shadow.o, sd = shadow.d;
         ++out.shadow_checked;
         const bool lit = (f.lit_lights[p] >> i) & 1u;
         // The traced shadow ray itself, exactly: is the tracer right about it?
@@ -1554,7 +1554,7 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
         const std::array<uint32_t, 4> ray_key{static_cast<uint32_t>(p), id, depth_bits, static_cast<uint32_t>(i)};
         auto rt = ex.ray_cache.find(ray_key);
         if (rt == ex.ray_cache.end())
-          rt = ex.ray_cache.emplace(ray_key, segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z), true)).first;
+          rt = ex.ray_cache.emplace(ray_key, segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true)).first;
         if ((rt->second == ShadowTruth::blocked && lit) || (rt->second == ShadowTruth::free && !lit)) {
           if (++out.shadow_rays_wrong <= 3)
             out.shadow_examples += fmt::format(" shadow ray wrong: {}, light {}, o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g}): "

@@ -31,7 +31,7 @@
 //     free, blocked (crosses a triangle's interior), or touching (meets a
 //     triangle only on its boundary, or runs inside its plane: a tie). Acne: free
 //     but the frame says shadowed. Leak: blocked but the frame says lit. The
-//     traced shadow ray itself (offset origin, t in [0, 1]) is judged exactly
+//     traced shadow ray itself (offset origin, t in [0, tmax]) is judged exactly
 //     too: where the frame contradicts it, the tracer is wrong (shadow_rays_wrong);
 //     elsewhere acne and leaks come from the shading's design.
 //   * Embree counts as proven wrong too where it has a hole and the method not.

@@ -264,10 +264,8 @@ __kernel void render_pixels(LS_STRUCTURE_ARGS, uint pixel_count, __global const 
       light.position = ls_load_vec3f(lights + 6 * i);
       light.color = ls_load_vec3f(lights + 6 * i + 3);
       ls_ray shadow;
-      const float factor = ls_light_factor(surface, light, shading, &shadow.o, &shadow.d);
+      const float factor = ls_light_factor(surface, light, shading, &shadow);
       if (factor == 0.0f) continue;
-      shadow.tmin = 0.0f;
-      shadow.tmax = 1.0f;
       if (ls_trace_occluded(&S, shadow, &c)) continue;
       lit |= 1u << i;
       light_sum = ls_add(light_sum, ls_scale(light.color, factor));
