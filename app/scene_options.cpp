@@ -27,7 +27,7 @@ GridRequest parse_grid(const std::string& text) {
 
 void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_size) {
   cmd->add_option("--grid", o.grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
-  cmd->add_option("--patches", o.patches, "Patches per voxel face edge (N)");
+  cmd->add_option("--patches", o.patches, "Patches per voxel face edge (N, 1..24)");
   if (with_size) cmd->add_option("--size", o.size, "Image size WxH (default from the scene, 850x850)");
 }
 

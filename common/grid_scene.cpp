@@ -35,7 +35,8 @@ ls_vec3f GridScene::to_grid(ls_vec3f world) const {
 
 GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int patches) {
   if (scene.triangles.empty()) throw Error("scene '" + scene.name + "' has no triangles");
-  if (patches < 1 || patches > 64) throw Error(fmt::format("patches must be in 1..64, got {}", patches));
+  if (patches < 1 || patches > kMaxPatches)
+    throw Error(fmt::format("patches must be in 1..{}, got {}", kMaxPatches, patches));
   // A scene made in code has not been through the loaders' checks: every index
   // in range, every used vertex and every light finite, one albedo per triangle.
   if (scene.albedo.size() != scene.triangles.size())

@@ -24,6 +24,12 @@
 
 namespace ls {
 
+// The largest patch count N per voxel face edge. The reference build keeps the
+// bounding planes of all 15 N^4 shafts of a voxel (about 0.6 KB each): N = 24
+// needs 4.3 GB, and every non-empty voxel holds 15 N^4 shaft entries (20 MB at
+// N = 24). Larger N is refused at load rather than failing mid-build.
+constexpr int kMaxPatches = 24;
+
 struct GridScene {
   ls_grid grid{};
   std::array<double, 3> world_lo{0, 0, 0};         // world point mapped to grid origin

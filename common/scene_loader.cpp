@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
+#include "grid_scene.h"  // kMaxPatches
 #include "scene.h"
 #include "scene_loader.h"
 
@@ -33,7 +34,6 @@ using json = nlohmann::json;
 
 // Limits of the scene file values (documented in scenes/README.md).
 constexpr int kMaxGrid = 1024;     // voxels along one axis
-constexpr int kMaxPatches = 16;    // N, patches per voxel face edge
 constexpr int kMaxImageSize = 16384;
 
 std::string lower(std::string s) {

@@ -584,8 +584,8 @@ TEST_CASE("scene: errors in scene files", "[scene]") {
     CHECK_THAT(key_error("\"grid\": [8, 0, 8]"), Contains("key 'grid[1]' must be between 1 and 1024"));
   }
   SECTION("bad patches") {
-    CHECK_THAT(key_error("\"patches\": 0"), Contains("key 'patches' must be between 1 and 16 (it is 0)"));
-    CHECK_THAT(key_error("\"patches\": 17"), Contains("key 'patches' must be between 1 and 16"));
+    CHECK_THAT(key_error("\"patches\": 0"), Contains("key 'patches' must be between 1 and 24 (it is 0)"));
+    CHECK_THAT(key_error("\"patches\": 25"), Contains("key 'patches' must be between 1 and 24"));
     CHECK_THAT(key_error("\"patches\": 2.5"), Contains("key 'patches' must be an integer"));
     CHECK_THAT(key_error("\"patches\": \"5\""), Contains("key 'patches' must be an integer"));
   }
