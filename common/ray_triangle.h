@@ -7,8 +7,18 @@
 // slip between two triangles that share an edge or vertex. When an edge
 // function is exactly zero it is recomputed in double (as in the paper), which
 // resolves rays through edges consistently.
-// Every operation is float (double for the fallback), in a fixed order, with
-// one correctly rounded division: the same bits on host and device.
+//
+// The edge functions decide *whether* the ray hits. The distance t of a hit is
+// then taken from the triangle's plane, in double:
+//   t = n.(a - o) / n.d,   n = (b - a) x (c - a)
+// The watertight test's own t = T / det loses most of its digits when the ray
+// grazes the triangle (det is a difference of nearly equal float products: a
+// ray at 1e-6 rad from the plane gave t with a relative error of 4e-3). With
+// lattice vertices (integers below 2^21) the edges and n are exact in double
+// and the quotient keeps about 1e-8 relative accuracy even there. A triangle
+// with no area (n = 0) keeps T / det.
+// Every operation is float or double, in a fixed order, with correctly rounded
+// divisions: the same bits on host and device.
 #ifndef LINESPACE_RAY_TRIANGLE_H
 #define LINESPACE_RAY_TRIANGLE_H
 
@@ -44,6 +54,19 @@ LS_FN ls_ray_shear ls_make_shear(ls_vec3f d) {
   return s;
 }
 
+// Distance along the ray to the plane of triangle (a, b, c), in double (see
+// the top of the file); `fallback` where the plane is undefined or parallel.
+LS_FN float ls_plane_distance(ls_ray ray, ls_vec3f a, ls_vec3f b, ls_vec3f c, float fallback) {
+  double ex = (double)b.x - (double)a.x, ey = (double)b.y - (double)a.y, ez = (double)b.z - (double)a.z;
+  double fx = (double)c.x - (double)a.x, fy = (double)c.y - (double)a.y, fz = (double)c.z - (double)a.z;
+  double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
+  double toward = nx * (double)ray.d.x + ny * (double)ray.d.y + nz * (double)ray.d.z;
+  if (toward == 0.0) return fallback;
+  double offset = nx * ((double)a.x - (double)ray.o.x) + ny * ((double)a.y - (double)ray.o.y) +
+                  nz * ((double)a.z - (double)ray.o.z);
+  return (float)(offset / toward);
+}
+
 // Intersect the ray with triangle (a, b, c). On a hit inside [ray.tmin, ray.tmax]
 // returns 1 and writes the distance to *t_hit.
 LS_FN int ls_intersect_triangle(ls_ray ray, ls_ray_shear s, ls_vec3f a, ls_vec3f b, ls_vec3f c, float* t_hit) {
@@ -77,7 +100,7 @@ LS_FN int ls_intersect_triangle(ls_ray ray, ls_ray_shear s, ls_vec3f a, ls_vec3f
     det = -det;
   }
   if (T < ray.tmin * det || T > ray.tmax * det) return 0;
-  *t_hit = T / det;
+  *t_hit = ls_plane_distance(ray, a, b, c, T / det);
   return *t_hit >= ray.tmin && *t_hit <= ray.tmax;
 }
 

@@ -1402,6 +1402,7 @@ struct ExactTriangles {
   std::vector<char> degenerate;
   std::map<std::pair<size_t, uint32_t>, std::vector<ShadowTruth>> cache;  // (pixel, hit id) -> per light
   std::map<std::array<uint32_t, 4>, ShadowTruth> ray_cache;  // (pixel, hit id, depth bits, light) -> traced ray's truth
+  std::map<std::pair<size_t, uint32_t>, double> t_cache;     // (pixel, hit id) -> exact t of the hit plane (NaN: none)
 };
 
 // The segment [P, L] against every triangle. With ends_count false the
@@ -1466,6 +1467,18 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
   const GridScene& gs = c.grid_scene;
   FrameCheck out;
   out.rays = c.rays.size();
+  if (!c.exact) {
+    c.exact = std::make_shared<StressExactCache>();
+    ExactTriangles& ex = c.exact->triangles;
+    for (size_t t = 0; t < gs.triangle_count(); ++t) {
+      const ls_vec3f* v = &gs.triangle_vertices[3 * t];
+      ex.box.push_back({std::min({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
+                        std::min({v[0].z, v[1].z, v[2].z}), std::max({v[0].x, v[1].x, v[2].x}),
+                        std::max({v[0].y, v[1].y, v[2].y}), std::max({v[0].z, v[1].z, v[2].z})});
+      ex.degenerate.push_back(collinear_triangle(v));
+    }
+  }
+  ExactTriangles& ex = c.exact->triangles;
   auto describe = [&](size_t p) {
     const Judgement j = judge(gs, c.rays[p], f.ids[p], e.ids[p]);
     return describe_ray(p, c.rays[p]) + ": method " + describe_hit(f.ids[p], f.depth[p]) + " (exact: " + to_string(j.va) +
@@ -1494,32 +1507,30 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       } else {
         ++out.ties;
       }
-    } else {
-      if (f.lit_lights[p] != e.lit_lights[p]) ++out.shadow_differ;
-      if (f.ids[p] != LS_NO_HIT) {
-        const double te = e.depth[p], tf = f.depth[p];
-        const double err = te > 0 ? std::fabs(tf - te) / te : std::fabs(tf - te);
-        if (err > out.worst_depth_rel_err) {
-          out.worst_depth_rel_err = err;
-          out.worst_depth_example = describe_ray(p, c.rays[p]) + ": method " + describe_hit(f.ids[p], f.depth[p]) +
-                                    ", Embree " + describe_hit(e.ids[p], e.depth[p]);
-        }
+    } else if (f.lit_lights[p] != e.lit_lights[p]) {
+      ++out.shadow_differ;
+    }
+    // Depth: the frame's t against the exact parameter where the ray meets the
+    // plane of the triangle it reports.
+    if (f.ids[p] != LS_NO_HIT) {
+      const auto key = std::make_pair(p, f.ids[p]);
+      auto it = ex.t_cache.find(key);
+      if (it == ex.t_cache.end()) {
+        K::FT t;
+        const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(f.ids[p])];
+        const bool plane = !ex.degenerate[f.ids[p]] && exact_hit_parameter(c.rays[p], v, t);
+        it = ex.t_cache.emplace(key, plane ? CGAL::to_double(t) : std::numeric_limits<double>::quiet_NaN()).first;
+      }
+      const double exact = it->second, traced = f.depth[p];
+      const double err = exact > 0 ? std::fabs(traced - exact) / exact : std::fabs(traced - exact);
+      if (err > out.worst_depth_rel_err) {  // false for NaN: no plane, no error
+        out.worst_depth_rel_err = err;
+        out.worst_depth_example = fmt::format("{}: method {}, exact t={:.17g}", describe_ray(p, c.rays[p]),
+                                              describe_hit(f.ids[p], f.depth[p]), exact);
       }
     }
   }
   if (c.check_shadows) {
-    if (!c.exact) {
-      c.exact = std::make_shared<StressExactCache>();
-      ExactTriangles& ex = c.exact->triangles;
-      for (size_t t = 0; t < gs.triangle_count(); ++t) {
-        const ls_vec3f* v = &gs.triangle_vertices[3 * t];
-        ex.box.push_back({std::min({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
-                          std::min({v[0].z, v[1].z, v[2].z}), std::max({v[0].x, v[1].x, v[2].x}),
-                          std::max({v[0].y, v[1].y, v[2].y}), std::max({v[0].z, v[1].z, v[2].z})});
-        ex.degenerate.push_back(collinear_triangle(v));
-      }
-    }
-    ExactTriangles& ex = c.exact->triangles;
     for (size_t p = 0; p < c.rays.size(); ++p) {
       const uint32_t id = f.ids[p];
       if (id == LS_NO_HIT) continue;

@@ -34,7 +34,9 @@
 //     traced shadow ray itself (offset origin, t in [0, tmax]) is judged exactly
 //     too: where the frame contradicts it, the tracer is wrong (shadow_rays_wrong);
 //     elsewhere acne and leaks come from the shading's design.
-//   * Embree counts as proven wrong too where it has a hole and the method not.
+//   * Embree counts as proven wrong too where it has a hole and the method not;
+//   * depth: every hit's t against the exact parameter where the ray meets the
+//     reported triangle's plane (worst relative error; float allows 2^-24).
 #ifndef LINESPACE_VALIDATION_STRESS_CASES_H
 #define LINESPACE_VALIDATION_STRESS_CASES_H
 
@@ -117,7 +119,8 @@ struct FrameCheck {
                                      // touches nothing but the pixel is shadowed). Acne and leaks with none of
                                      // these come from the shading (shadow offset, ray ending on the light).
   std::vector<uint64_t> acne_by_light, leaks_by_light;  // (pixel, light) pairs, per light
-  double worst_depth_rel_err = 0.0;  // max |t - t_embree| / t_embree where both hit the same triangle
+  double worst_depth_rel_err = 0.0;  // max |t - t_exact| / t_exact over the hits, t_exact the exact parameter
+                                     // where the ray meets the reported triangle's plane
   std::string examples;              // the first pixels the method is proven wrong on, described
   std::string embree_examples;       // the first pixels Embree is proven wrong on
   std::string hole_examples;         // the first holes
