@@ -23,6 +23,7 @@
 #include "reference/voxelize.h"
 #include "validation/embree_tracer.h"
 #include "validation/frame_metrics.h"
+#include "scene_summary.h"
 
 namespace ls {
 namespace {
@@ -73,12 +74,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
   if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
-  nlohmann::json result;
-  result["scene"] = scene.name;
-  result["triangles"] = gs.triangle_count();
-  result["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
-  result["patches"] = gs.grid.patches;
-  result["size"] = {gs.width, gs.height};
+  nlohmann::json result = scene_summary(scene.name, gs);
   result["frames"] = opt.frames;
   result["rows"] = nlohmann::json::array();
   result["builds"] = nlohmann::json::array();

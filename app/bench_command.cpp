@@ -19,6 +19,7 @@
 #include "common/error.h"
 #include "common/output_files.h"
 #include "scene_options.h"
+#include "scene_summary.h"
 
 namespace ls {
 namespace {
@@ -36,12 +37,7 @@ void run_bench(const BenchArgs& args) {
   const Scene scene = load_scene_with(args.scene, args.overrides);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
-  nlohmann::json out;
-  out["scene"] = scene.name;
-  out["triangles"] = gs.triangle_count();
-  out["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
-  out["patches"] = gs.grid.patches;
-  out["size"] = {gs.width, gs.height};
+  nlohmann::json out = scene_summary(scene.name, gs);
   out["frames"] = args.frames;
   out["runs"] = nlohmann::json::array();
 

@@ -20,6 +20,7 @@
 
 #include "commands.h"
 #include "scene_options.h"
+#include "scene_summary.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/output_files.h"
@@ -123,12 +124,8 @@ void run_dump(const DumpArgs& args) {
       float_buffers.push_back({"distancesBack", &sorted.distancesBack});
     }
   }
-  nlohmann::json index;
-  index["scene"] = scene.name;
-  index["triangles"] = gs.triangle_count();
-  index["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
+  nlohmann::json index = scene_summary(scene.name, gs);
   index["voxel_units"] = gs.grid.voxel_units;
-  index["patches"] = gs.grid.patches;
   index["structure"] = args.structure;
   if (with_line_space) index["shafts_per_voxel"] = line_space.shafts_per_voxel;
   index["sort"] = sort_method_name(sort);

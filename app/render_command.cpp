@@ -9,6 +9,7 @@
 #include "backend_factory.h"
 #include "commands.h"
 #include "scene_options.h"
+#include "scene_summary.h"
 #include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/frame.h"
@@ -41,8 +42,7 @@ void run_render(const RenderArgs& args) {
   if (!args.ids.empty()) write_ids(args.ids, frame.ids);
   if (!args.lit.empty()) write_ids(args.lit, frame.lit_lights);
   if (!args.json.empty()) {
-    nlohmann::json j;
-    j["scene"] = scene.name;
+    nlohmann::json j = scene_summary(scene.name, grid_scene);
     j["backend"] = args.options.backend;
     j["structure"] = args.options.backend == "embree" ? "bvh" : args.options.structure;
     j["sort"] = args.options.sort;
@@ -50,10 +50,6 @@ void run_render(const RenderArgs& args) {
     j["k"] = args.options.k;
     j["min_candidates"] = args.options.min_candidates;
     j["plane"] = args.options.plane;
-    j["triangles"] = grid_scene.triangle_count();
-    j["grid"] = {grid_scene.grid.res[0], grid_scene.grid.res[1], grid_scene.grid.res[2]};
-    j["patches"] = grid_scene.grid.patches;
-    j["size"] = {frame.width, frame.height};
     j["build_ms"] = built.total_build_ms();
     for (const auto& [step, ms] : built.build_ms) j["build_ms_by_step"][step] = ms;
     j["render_ms"] = frame.render_ms;

@@ -26,6 +26,14 @@ void GridScene::lattice_triangle(size_t t, ls_vec3l& a, ls_vec3l& b, ls_vec3l& c
   c = corner(triangles[t][2]);
 }
 
+std::vector<int32_t> GridScene::packed_lattice_triangles() const {
+  std::vector<int32_t> out;
+  out.reserve(9 * triangle_count());
+  for (const auto& tri : triangles)
+    for (uint32_t v : tri) out.insert(out.end(), lattice_vertices[v].begin(), lattice_vertices[v].end());
+  return out;
+}
+
 ls_vec3f GridScene::to_grid(ls_vec3f world) const {
   const double w[3] = {world.x, world.y, world.z};
   double g[3];

@@ -45,6 +45,8 @@ struct GridScene {
   size_t triangle_count() const { return triangles.size(); }
   // The lattice corners of triangle t, as int64 for the exact predicates.
   void lattice_triangle(size_t t, ls_vec3l& a, ls_vec3l& b, ls_vec3l& c) const;
+  // All lattice corners, 9 integers per triangle (a, b, c): the device's copy.
+  std::vector<int32_t> packed_lattice_triangles() const;
   ls_vec3f to_grid(ls_vec3f world) const;
 };
 

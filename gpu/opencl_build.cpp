@@ -13,18 +13,6 @@
 namespace ls {
 namespace {
 
-// Work-group size for the scan kernels: a power of two up to 256 that the
-// kernel and the device allow.
-size_t scan_group_size(const OpenClContext& ctx, const OpenClKernel& k) {
-  size_t allowed = 0;
-  cl_check(clGetKernelWorkGroupInfo(k.get(), ctx.device().device, CL_KERNEL_WORK_GROUP_SIZE, sizeof(allowed),
-                                    &allowed, nullptr),
-           "clGetKernelWorkGroupInfo(" + k.name() + ")");
-  size_t size = 1;
-  while (size * 2 <= std::min<size_t>(allowed, 256)) size *= 2;
-  return size;
-}
-
 // The scans of prefix_sum.cl.
 class DeviceScan {
  public:
@@ -33,7 +21,8 @@ class DeviceScan {
         segments_(ctx.kernel("prefix_sum.cl", "scan_segments")),
         totals_(ctx.kernel("prefix_sum.cl", "scan_totals")),
         add_(ctx.kernel("prefix_sum.cl", "add_segment_base")) {
-    group_ = std::min(scan_group_size(ctx, segments_), scan_group_size(ctx, totals_));
+    // Work-group size for the scan kernels: a power of two up to 256.
+    group_ = std::min(ctx.group_size(segments_, 256), ctx.group_size(totals_, 256));
   }
 
   // Exclusive prefix sums of each segment of seg_len of the n uint32 values of
@@ -78,21 +67,6 @@ class DeviceScan {
   size_t group_ = 1;
 };
 
-// 9 lattice integers per triangle, absolute grid space.
-std::vector<int32_t> lattice_triangles(const GridScene& scene) {
-  std::vector<int32_t> out(9 * scene.triangle_count());
-  for (size_t t = 0; t < scene.triangle_count(); ++t) {
-    ls_vec3l v[3];
-    scene.lattice_triangle(t, v[0], v[1], v[2]);
-    for (int i = 0; i < 3; ++i) {
-      out[9 * t + 3 * i + 0] = static_cast<int32_t>(v[i].x);
-      out[9 * t + 3 * i + 1] = static_cast<int32_t>(v[i].y);
-      out[9 * t + 3 * i + 2] = static_cast<int32_t>(v[i].z);
-    }
-  }
-  return out;
-}
-
 cl_uint checked_u32(uint64_t value, const char* what) {
   if (value > UINT32_MAX) throw Error(fmt::format("{} exceeds 2^32", what));
   return static_cast<cl_uint>(value);
@@ -112,7 +86,7 @@ VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
   if (voxels >= UINT32_MAX) throw Error("grid has too many voxels for 32-bit voxel ids");
   const cl_uint V = static_cast<cl_uint>(voxels);
   const cl_uint T = checked_u32(scene.triangle_count(), "triangle count");
-  const std::vector<int32_t> tri_host = lattice_triangles(scene);
+  const std::vector<int32_t> tri_host = scene.packed_lattice_triangles();
   ctx.require_memory(tri_host.size() * 4 + 3 * (voxels + 1) * 4, std::max<uint64_t>(tri_host.size() * 4, (V + 1) * 4),
                      "the voxel grid build");
 
@@ -199,7 +173,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
 
   // Memory that stays on the device for the whole build, and the least a chunk
   // of one voxel needs: checked before any work starts.
-  const std::vector<int32_t> tri_host = lattice_triangles(scene);
+  const std::vector<int32_t> tri_host = scene.packed_lattice_triangles();
   const uint64_t resident = tri_host.size() * 4 + (static_cast<uint64_t>(V) + 1) * 4 * 5 +
                             grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + (1u << 16);
   const uint64_t largest_words = (largest_count + 31) / 32;

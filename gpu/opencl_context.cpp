@@ -329,6 +329,15 @@ OpenClKernel OpenClContext::kernel(const std::string& file, const std::string& n
   return OpenClKernel(k, name);
 }
 
+size_t OpenClContext::group_size(const OpenClKernel& k, size_t cap) const {
+  size_t allowed = 0;
+  cl_check(clGetKernelWorkGroupInfo(k.get(), info_.device, CL_KERNEL_WORK_GROUP_SIZE, sizeof(allowed), &allowed, nullptr),
+           "clGetKernelWorkGroupInfo(" + k.name() + ")");
+  size_t size = 1;
+  while (size * 2 <= std::min(allowed, cap)) size *= 2;
+  return size;
+}
+
 void OpenClContext::require_memory(uint64_t bytes, uint64_t largest, const std::string& what) const {
   if (largest > info_.max_alloc)
     throw Error(fmt::format("OpenCL device {}: {} needs a buffer of {} bytes, more than its largest allocation "

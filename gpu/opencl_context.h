@@ -151,6 +151,10 @@ class OpenClContext {
   }
   void fill_zero(const OpenClBuffer& b);
 
+  // The largest power of two up to `cap` that kernel `k` allows as its
+  // work-group size on this device.
+  size_t group_size(const OpenClKernel& k, size_t cap) const;
+
   // Enqueue a 1D range of `global` work-items (local size chosen by the
   // runtime when `local` is 0; otherwise `global` is rounded up to a multiple).
   void run(const OpenClKernel& k, size_t global, size_t local = 0);

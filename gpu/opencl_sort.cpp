@@ -10,32 +10,9 @@
 namespace ls {
 namespace {
 
-// Work-group size of the sort kernel: 64 (or the largest power of two the
-// kernel allows below it). See the private memory note in sort_candidates.cl.
-size_t sort_group_size(const OpenClContext& ctx, const OpenClKernel& k) {
-  size_t allowed = 0;
-  cl_check(clGetKernelWorkGroupInfo(k.get(), ctx.device().device, CL_KERNEL_WORK_GROUP_SIZE, sizeof(allowed),
-                                    &allowed, nullptr),
-           "clGetKernelWorkGroupInfo(" + k.name() + ")");
-  size_t size = 1;
-  while (size * 2 <= std::min<size_t>(allowed, 64)) size *= 2;
-  return size;
-}
-
-// 9 lattice integers per triangle, absolute grid space (as opencl_build.cpp).
-std::vector<int32_t> lattice_triangles(const GridScene& scene) {
-  std::vector<int32_t> out(9 * scene.triangle_count());
-  for (size_t t = 0; t < scene.triangle_count(); ++t) {
-    ls_vec3l v[3];
-    scene.lattice_triangle(t, v[0], v[1], v[2]);
-    for (int i = 0; i < 3; ++i) {
-      out[9 * t + 3 * i + 0] = static_cast<int32_t>(v[i].x);
-      out[9 * t + 3 * i + 1] = static_cast<int32_t>(v[i].y);
-      out[9 * t + 3 * i + 2] = static_cast<int32_t>(v[i].z);
-    }
-  }
-  return out;
-}
+// Work-group size of the sort kernel: at most 64 (see the private memory note
+// in sort_candidates.cl).
+constexpr size_t kSortGroupCap = 64;
 
 cl_int device_method(SortMethod method) {
   switch (method) {
@@ -61,7 +38,7 @@ void opencl_prepare_sort(OpenClContext& ctx) {
   OpenClKernel sort = ctx.kernel("sort_candidates.cl", "sort_shafts");
   const OpenClBuffer dummy = ctx.buffer(8, "sort warm-up");
   init.args(cl_int{1}, cl_int{1}, cl_uint{0}, dummy);
-  const size_t init_group = sort_group_size(ctx, init), sort_group = sort_group_size(ctx, sort);
+  const size_t init_group = ctx.group_size(init, kSortGroupCap), sort_group = ctx.group_size(sort, kSortGroupCap);
   ctx.run(init, init_group, init_group);
   sort.args(cl_uint{0}, dummy, dummy, dummy, cl_uint{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1}, dummy, dummy,
             dummy, dummy, dummy, dummy, dummy, dummy);
@@ -101,7 +78,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   OpenClKernel size_kernel = ctx.kernel("sort_candidates.cl", "sort_shaft_size");
   OpenClKernel init = ctx.kernel("sort_candidates.cl", "init_sort_shafts");
   OpenClKernel sort = ctx.kernel("sort_candidates.cl", "sort_shafts");
-  const size_t group = sort_group_size(ctx, sort);
+  const size_t group = ctx.group_size(sort, kSortGroupCap);
 
   // The line spaces, in ascending voxel id (their lists are consecutive in lsCandList).
   std::vector<uint32_t> voxels;
@@ -118,7 +95,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
 
   // Memory for the whole sort, and the least a chunk of one line space needs,
   // checked before any work starts.
-  const std::vector<int32_t> tri_host = lattice_triangles(scene);
+  const std::vector<int32_t> tri_host = scene.packed_lattice_triangles();
   const uint64_t entry_bytes = two_lists ? 2 * (4 + 8 + 4) : 4 + 8 + 4;  // list, double key, float distance
   const uint64_t resident = tri_host.size() * 4 + static_cast<uint64_t>(S) * shaft_bytes + (1u << 16);
   uint64_t largest_voxel = 0;
@@ -140,7 +117,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   const cl_int patches = g.patches, units = g.voxel_units, rx = g.res[0], ry = g.res[1];
   const cl_int device_sort = device_method(method);
   init.args(patches, units, cl_uint{S}, geometry);
-  ctx.run(init, S, sort_group_size(ctx, init));
+  ctx.run(init, S, ctx.group_size(init, kSortGroupCap));
 
   const size_t entries = ls.lsCandList.size();
   sorted.lsCandList.resize(entries);
