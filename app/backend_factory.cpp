@@ -21,6 +21,13 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The host buffers a tracer refers to, kept alive as long as the backend.
+struct KeptBuffers {
+  std::shared_ptr<VoxelGridBuffers> grid;
+  std::shared_ptr<LineSpaceBuffers> line_space;
+  std::shared_ptr<SortedLineSpace> sorted;
+};
+
 // The OpenCL backend: build and sort on the device (gpu/opencl_build.h,
 // gpu/opencl_sort.h), trace whole frames on it (gpu/opencl_tracer.h), with
 // the same sorts and trace methods as the reference.
@@ -63,12 +70,7 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   const OpenClTracer* device_tracer = tracer.get();
   built.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
   built.tracer = std::move(tracer);
-  struct Keep {
-    std::shared_ptr<VoxelGridBuffers> grid;
-    std::shared_ptr<LineSpaceBuffers> line_space;
-    std::shared_ptr<SortedLineSpace> sorted;
-  };
-  built.buffers = std::make_shared<Keep>(Keep{grid, line_space, sorted});
+  built.buffers = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted});
   return built;
 }
 
@@ -145,12 +147,7 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     built.build_ms["sort"] = ms_since(sort_start);
   }
   built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space, sorted.get(), method);
-  struct Keep {
-    std::shared_ptr<VoxelGridBuffers> grid;
-    std::shared_ptr<LineSpaceBuffers> line_space;
-    std::shared_ptr<SortedLineSpace> sorted;
-  };
-  built.buffers = std::make_shared<Keep>(Keep{grid, line_space, sorted});
+  built.buffers = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted});
   return built;
 }
 

@@ -163,13 +163,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   if (nonempty * S > UINT32_MAX) throw Error("line space exceeds 2^32 shaft entries; use a coarser grid");
 
   // Size of the shaft table entries on this device.
-  cl_uint sat_bytes = 0;
-  {
-    const OpenClBuffer out = ctx.buffer(4, "ls_shaft_sat size");
-    sat_size.args(out);
-    ctx.run(sat_size, 1);
-    ctx.read(out, &sat_bytes, 4);
-  }
+  const cl_uint sat_bytes = ctx.run_for_value(sat_size);
 
   // Memory that stays on the device for the whole build, and the least a chunk
   // of one voxel needs: checked before any work starts.

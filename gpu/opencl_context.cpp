@@ -329,6 +329,15 @@ OpenClKernel OpenClContext::kernel(const std::string& file, const std::string& n
   return OpenClKernel(k, name);
 }
 
+cl_uint OpenClContext::run_for_value(OpenClKernel& k) {
+  const OpenClBuffer out = buffer(sizeof(cl_uint), k.name() + " result");
+  k.args(out);
+  run(k, 1);
+  cl_uint value = 0;
+  read(out, &value, sizeof value);
+  return value;
+}
+
 size_t OpenClContext::group_size(const OpenClKernel& k, size_t cap) const {
   size_t allowed = 0;
   cl_check(clGetKernelWorkGroupInfo(k.get(), info_.device, CL_KERNEL_WORK_GROUP_SIZE, sizeof(allowed), &allowed, nullptr),

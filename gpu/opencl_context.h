@@ -151,6 +151,10 @@ class OpenClContext {
   }
   void fill_zero(const OpenClBuffer& b);
 
+  // Runs the one-work-item kernel `k(uint* out)` and returns what it wrote:
+  // used to ask the device for sizeof of a struct the kernels share.
+  cl_uint run_for_value(OpenClKernel& k);
+
   // The largest power of two up to `cap` that kernel `k` allows as its
   // work-group size on this device.
   size_t group_size(const OpenClKernel& k, size_t cap) const;

@@ -85,13 +85,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   for (uint32_t v = 0; v < V; ++v)
     if (ls.has_line_space(v)) voxels.push_back(v);
 
-  cl_uint shaft_bytes = 0;
-  {
-    const OpenClBuffer out = ctx.buffer(4, "ls_sort_shaft size");
-    size_kernel.args(out);
-    ctx.run(size_kernel, 1);
-    ctx.read(out, &shaft_bytes, 4);
-  }
+  const cl_uint shaft_bytes = ctx.run_for_value(size_kernel);
 
   // Memory for the whole sort, and the least a chunk of one line space needs,
   // checked before any work starts.
