@@ -22,6 +22,8 @@
 #include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
 #include "stress.h"
+#include "validation/bad_inputs.h"
+#include "validation/stress_checks.h"
 
 namespace ls {
 

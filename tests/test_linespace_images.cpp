@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render_comparison.h"
+#include "validation/mesh_shapes.h"
 
 using namespace ls;
 
@@ -15,24 +16,7 @@ namespace {
 Scene sphere_on_floor(int subdivisions) {
   Scene s;
   s.name = "sphere_on_floor";
-  std::vector<std::array<ls_vec3f, 3>> faces;
-  const ls_vec3f X = ls_v3f(1, 0, 0), Y = ls_v3f(0, 1, 0), Z = ls_v3f(0, 0, 1);
-  const ls_vec3f nx = ls_v3f(-1, 0, 0), ny = ls_v3f(0, -1, 0), nz = ls_v3f(0, 0, -1);
-  const ls_vec3f octa[8][3] = {{X, Y, Z}, {Y, nx, Z}, {nx, ny, Z}, {ny, X, Z},
-                               {Y, X, nz}, {nx, Y, nz}, {ny, nx, nz}, {X, ny, nz}};
-  for (const auto& f : octa) faces.push_back({f[0], f[1], f[2]});
-  for (int level = 0; level < subdivisions; ++level) {
-    std::vector<std::array<ls_vec3f, 3>> finer;
-    for (const auto& f : faces) {
-      const ls_vec3f m01 = ls_normalize(ls_add(f[0], f[1])), m12 = ls_normalize(ls_add(f[1], f[2])),
-                     m20 = ls_normalize(ls_add(f[2], f[0]));
-      finer.push_back({f[0], m01, m20});
-      finer.push_back({m01, f[1], m12});
-      finer.push_back({m20, m12, f[2]});
-      finer.push_back({m01, m12, m20});
-    }
-    faces = finer;
-  }
+  std::vector<std::array<ls_vec3f, 3>> faces = unit_sphere_faces(subdivisions);
   faces.push_back({ls_v3f(-3, -1, -3), ls_v3f(-3, -1, 3), ls_v3f(3, -1, 3)});
   faces.push_back({ls_v3f(-3, -1, -3), ls_v3f(3, -1, 3), ls_v3f(3, -1, -3)});
   for (const auto& f : faces) {

@@ -20,6 +20,8 @@
 #include "gpu/opencl_context.h"
 #include "reference/trace_grid.h"
 #include "reference/voxelize.h"
+#include "validation/bad_inputs.h"
+#include "validation/stress_checks.h"
 
 using namespace ls;
 

@@ -1,0 +1,415 @@
+// stress_checks.cpp: the exact checks of a frame traced on a stress case
+// (stress_checks.h). Per pixel, with CGAL's exact kernel: the verdict of the
+// ray against the method's and Embree's triangles and the exact parameters of
+// the two hits, decide who is wrong; a ray through a closed mesh's inner body
+// that misses or hits beyond its entry is a hole; for each light the exact
+// segment from the hit point and the traced shadow ray are classified against
+// every triangle (cached per case: the same rays come back for every method).
+#include "stress_checks.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "common/shading.h"
+#include "validation/exact_ray_check.h"
+
+namespace ls {
+
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+
+K::Point_3 kp(ls_vec3f p) { return K::Point_3(p.x, p.y, p.z); }
+
+bool collinear_triangle(const ls_vec3f* p) {
+  return CGAL::collinear(kp(p[0]), kp(p[1]), kp(p[2]));
+}
+
+// Exact ray parameter where the ray meets the plane of triangle p (which it
+// meets, exact_ray_triangle says so); false for a degenerate triangle or a ray
+// in the plane.
+bool exact_hit_parameter(const ls_ray& r, const ls_vec3f* p, K::FT& t) {
+  if (collinear_triangle(p)) return false;
+  const K::Vector_3 n = CGAL::cross_product(kp(p[1]) - kp(p[0]), kp(p[2]) - kp(p[0]));
+  const K::Vector_3 d(r.d.x, r.d.y, r.d.z);
+  const K::FT den = n * d;
+  if (den == 0) return false;
+  t = (n * (kp(p[0]) - kp(r.o))) / den;
+  return true;
+}
+
+ExactVerdict verdict(const GridScene& gs, const ls_ray& r, uint32_t id) {
+  if (id == LS_NO_HIT) return ExactVerdict::miss;
+  const ls_vec3f* p = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
+  return exact_ray_triangle(r, p[0], p[1], p[2]);
+}
+
+// Distance between the ray's line and the segment [a, b] (double).
+double line_segment_distance(const ls_ray& r, ls_vec3f a, ls_vec3f b) {
+  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+  const double p[3] = {a.x, a.y, a.z}, e[3] = {(double)b.x - a.x, (double)b.y - a.y, (double)b.z - a.z};
+  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  double w[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+  const double dd = dot(d, d), de = dot(d, e), ee = dot(e, e), dw = dot(d, w), ew = dot(e, w);
+  // Minimise |p + s e - (o + t d)| over s in [0, 1], t free: t(s) = (dw + s de) / dd.
+  auto dist_at = [&](double s) {
+    const double t = (dw + s * de) / dd;
+    double q[3];
+    for (int k = 0; k < 3; ++k) q[k] = p[k] + s * e[k] - o[k] - t * d[k];
+    return std::sqrt(dot(q, q));
+  };
+  const double den = ee * dd - de * de;
+  double best = std::min(dist_at(0.0), dist_at(1.0));
+  if (ee > 0 && den > 0) {
+    const double s = std::clamp((de * dw - dd * ew) / den, 0.0, 1.0);
+    best = std::min(best, dist_at(s));
+  }
+  return best;
+}
+
+// The float resolution of a test of this ray against triangle p: a few ulps of
+// the magnitudes involved (the watertight test shears the translated vertices
+// in float, Embree does similar float work).
+double float_tolerance(const ls_ray& r, const ls_vec3f* p) {
+  double m = std::max({std::fabs(r.o.x), std::fabs(r.o.y), std::fabs(r.o.z)});
+  for (int i = 0; i < 3; ++i)
+    m = std::max({m, std::fabs((double)p[i].x - r.o.x), std::fabs((double)p[i].y - r.o.y), std::fabs((double)p[i].z - r.o.z)});
+  return m * (1.0 / 262144.0);  // 2^-18
+}
+
+// Does the ray's line pass within float resolution of the triangle's boundary?
+bool near_boundary(const GridScene& gs, const ls_ray& r, uint32_t id) {
+  const ls_vec3f* p = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
+  const double tol = float_tolerance(r, p);
+  for (int i = 0; i < 3; ++i)
+    if (line_segment_distance(r, p[i], p[(i + 1) % 3]) <= tol) return true;
+  return false;
+}
+
+// Which of two hits is proven wrong: the method (a) or Embree (b). Each side
+// is right, wrong, or wrong only within float resolution ("near": the ray
+// passes within a few ulps of an edge or vertex of the triangle in question,
+// or the two hit distances agree to a few ulps).
+enum class Side { right, near, wrong };
+struct Judgement {
+  Side a = Side::right, b = Side::right;
+  ExactVerdict va = ExactVerdict::miss, vb = ExactVerdict::miss;
+};
+Judgement judge(const GridScene& gs, const ls_ray& r, uint32_t a, uint32_t b) {
+  Judgement j;
+  j.va = verdict(gs, r, a);
+  j.vb = verdict(gs, r, b);
+  const bool ha = a != LS_NO_HIT, hb = b != LS_NO_HIT;
+  auto worse = [](Side& s, Side v) { s = static_cast<int>(v) > static_cast<int>(s) ? v : s; };
+  // A claimed hit the ray misses; a miss where the other's triangle is met in its interior.
+  if (ha && j.va == ExactVerdict::miss) worse(j.a, near_boundary(gs, r, a) ? Side::near : Side::wrong);
+  if (!ha && j.vb == ExactVerdict::interior) worse(j.a, near_boundary(gs, r, b) ? Side::near : Side::wrong);
+  if (hb && j.vb == ExactVerdict::miss) worse(j.b, near_boundary(gs, r, b) ? Side::near : Side::wrong);
+  if (!hb && j.va == ExactVerdict::interior) worse(j.b, near_boundary(gs, r, a) ? Side::near : Side::wrong);
+  if (ha && hb && j.va != ExactVerdict::miss && j.vb != ExactVerdict::miss) {
+    K::FT ta, tb;
+    const bool ka = exact_hit_parameter(r, &gs.triangle_vertices[3 * static_cast<size_t>(a)], ta);
+    const bool kb = exact_hit_parameter(r, &gs.triangle_vertices[3 * static_cast<size_t>(b)], tb);
+    if (ka && kb) {
+      // The farther hit missed the nearer triangle; wrong unless that one is met only on its boundary.
+      const double da = CGAL::to_double(ta), db = CGAL::to_double(tb);
+      const bool close = std::fabs(da - db) <= (1.0 / 262144.0) * std::max(std::fabs(da), std::fabs(db));
+      if (tb < ta && j.vb == ExactVerdict::interior) worse(j.a, close || near_boundary(gs, r, b) ? Side::near : Side::wrong);
+      if (ta < tb && j.va == ExactVerdict::interior) worse(j.b, close || near_boundary(gs, r, a) ? Side::near : Side::wrong);
+    }
+  }
+  return j;
+}
+
+// [t0, t1] of the ray's line inside the body; false when it misses it.
+bool body_interval(const ClosedBody& body, const ls_ray& r, double& t0, double& t1) {
+  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+  if (body.ball) {
+    double oc[3], a = 0, bq = 0, c = 0;
+    for (int k = 0; k < 3; ++k) {
+      oc[k] = o[k] - body.centre[k];
+      a += d[k] * d[k];
+      bq += oc[k] * d[k];
+      c += oc[k] * oc[k];
+    }
+    c -= body.radius * body.radius;
+    const double disc = bq * bq - a * c;
+    if (!(disc > 0)) return false;
+    const double root = std::sqrt(disc);
+    t0 = (-bq - root) / a;
+    t1 = (-bq + root) / a;
+    return true;
+  }
+  t0 = -1e300;
+  t1 = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0) {
+      if (body.lo[k] == body.hi[k] || o[k] < body.lo[k] || o[k] > body.hi[k]) return false;  // in a flat body's plane: no crossing
+      continue;
+    }
+    double ta = (body.lo[k] - o[k]) / d[k], tb = (body.hi[k] - o[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
+std::string describe_ray(size_t p, const ls_ray& r) {
+  return fmt::format("ray {} o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g})", p, r.o.x, r.o.y, r.o.z, r.d.x, r.d.y,
+                     r.d.z);
+}
+
+std::string describe_hit(uint32_t id, float t) {
+  return id == LS_NO_HIT ? std::string("miss") : fmt::format("id {} t={:.9g}", id, t);
+}
+
+// Per pixel: does the frame see through a closed mesh there?
+std::vector<char> find_holes(const StressCase& c, const Frame& f) {
+  std::vector<char> holes(c.rays.size(), 0);
+  for (size_t p = 0; p < c.rays.size(); ++p) {
+    const bool miss = f.ids[p] == LS_NO_HIT;
+    bool hole = false;
+    for (const ClosedBody& body : c.closed) {
+      if (body.origins_inside) {
+        hole |= miss;
+        continue;
+      }
+      double t0, t1;
+      if (!body_interval(body, c.rays[p], t0, t1) || t1 < 0) continue;
+      if (t0 <= 0) hole |= miss;                                   // starts inside: must hit
+      else hole |= miss || static_cast<double>(f.depth[p]) > t0 * (1 + 1e-5);  // saw through the surface
+    }
+    holes[p] = hole;
+  }
+  return holes;
+}
+
+// The exact shadow truth of the segment from P to a light.
+enum class ShadowTruth { free, blocked, touching };
+
+struct ExactTriangles {
+  std::vector<std::array<double, 6>> box;  // lo, hi
+  std::vector<char> degenerate;
+  std::map<std::pair<size_t, uint32_t>, std::vector<ShadowTruth>> cache;  // (pixel, hit id) -> per light
+  std::map<std::array<uint32_t, 4>, ShadowTruth> ray_cache;  // (pixel, hit id, depth bits, light) -> traced ray's truth
+  std::map<std::pair<size_t, uint32_t>, double> t_cache;     // (pixel, hit id) -> exact t of the hit plane (NaN: none)
+};
+
+// The segment [P, L] against every triangle. With ends_count false the
+// segment's own ends do not count (the ideal segment from a surface point to a
+// light); with ends_count true they do (a traced shadow ray, t in [0, tmax]).
+ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K::Point_3& P, const K::Point_3& L,
+                          bool ends_count = false) {
+  const K::Segment_3 seg(P, L);
+  double lo[3], hi[3];
+  const CGAL::Bbox_3 sb = seg.bbox();
+  lo[0] = sb.xmin() - 1; lo[1] = sb.ymin() - 1; lo[2] = sb.zmin() - 1;
+  hi[0] = sb.xmax() + 1; hi[1] = sb.ymax() + 1; hi[2] = sb.zmax() + 1;
+  ShadowTruth truth = ShadowTruth::free;
+  for (size_t t = 0; t < gs.triangle_count(); ++t) {
+    const auto& b = ex.box[t];
+    if (b[0] > hi[0] || b[3] < lo[0] || b[1] > hi[1] || b[4] < lo[1] || b[2] > hi[2] || b[5] < lo[2]) continue;
+    const ls_vec3f* p = &gs.triangle_vertices[3 * t];
+    const K::Point_3 a = kp(p[0]), bb = kp(p[1]), c = kp(p[2]);
+    if (ex.degenerate[t]) {
+      // No interior: any contact is with its boundary.
+      for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) {
+        const bool contact = e.is_degenerate() ? seg.has_on(e.source()) : CGAL::do_intersect(seg, e);
+        if (contact && (ends_count || !(e.is_degenerate() && (e.source() == P || e.source() == L))))
+          truth = ShadowTruth::touching;
+      }
+      continue;
+    }
+    const K::Triangle_3 tri(a, bb, c);
+    if (!CGAL::do_intersect(seg, tri)) continue;
+    const auto result = CGAL::intersection(seg, tri);
+    if (!result) continue;
+    if (const K::Point_3* q = boost::get<K::Point_3>(&*result)) {
+      if (!ends_count && (*q == P || *q == L)) continue;  // the segment's own ends (the hit point, a light on a surface)
+      if (ends_count) {
+        // A crossing within float resolution of the traced ray's ends is a tie:
+        // the tracer computes t in float and compares it with 0 and 1.
+        const double along = std::sqrt(CGAL::to_double(CGAL::squared_distance(P, *q)) /
+                                       CGAL::to_double(CGAL::squared_distance(P, L)));
+        if (along < 1.0 / 262144.0 || along > 1.0 - 1.0 / 262144.0) {
+          truth = ShadowTruth::touching;
+          continue;
+        }
+      }
+      bool on_edge = false;
+      for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) on_edge |= e.has_on(*q);
+      if (!on_edge) return ShadowTruth::blocked;
+      truth = ShadowTruth::touching;
+    } else {
+      truth = ShadowTruth::touching;  // the segment runs inside the triangle's plane
+    }
+  }
+  return truth;
+}
+
+}  // namespace
+
+struct StressExactCache {
+  ExactTriangles triangles;
+};
+
+FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
+  const GridScene& gs = c.grid_scene;
+  FrameCheck out;
+  out.rays = c.rays.size();
+  if (!c.exact) {
+    c.exact = std::make_shared<StressExactCache>();
+    ExactTriangles& ex = c.exact->triangles;
+    for (size_t t = 0; t < gs.triangle_count(); ++t) {
+      const ls_vec3f* v = &gs.triangle_vertices[3 * t];
+      ex.box.push_back({std::min({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
+                        std::min({v[0].z, v[1].z, v[2].z}), std::max({v[0].x, v[1].x, v[2].x}),
+                        std::max({v[0].y, v[1].y, v[2].y}), std::max({v[0].z, v[1].z, v[2].z})});
+      ex.degenerate.push_back(collinear_triangle(v));
+    }
+  }
+  ExactTriangles& ex = c.exact->triangles;
+  auto describe = [&](size_t p) {
+    const Judgement j = judge(gs, c.rays[p], f.ids[p], e.ids[p]);
+    return describe_ray(p, c.rays[p]) + ": method " + describe_hit(f.ids[p], f.depth[p]) + " (exact: " + to_string(j.va) +
+           "), Embree " + describe_hit(e.ids[p], e.depth[p]) + " (exact: " + to_string(j.vb) + ");";
+  };
+  // Holes: the ray passes through a closed mesh's inner body, so the exact
+  // answer is a hit on that mesh no later than the body's entry.
+  const std::vector<char> holes = find_holes(c, f), truth_holes = &f == &e ? holes : find_holes(c, e);
+  for (size_t p = 0; p < c.rays.size(); ++p)
+    if (holes[p] && ++out.holes <= 3)
+      out.hole_examples += " " + describe_ray(p, c.rays[p]) + ": " + describe_hit(f.ids[p], f.depth[p]) + ";";
+  for (size_t p = 0; p < c.rays.size(); ++p) {
+    if (f.ids[p] != e.ids[p]) {
+      ++out.differ_from_embree;
+      Judgement j = judge(gs, c.rays[p], f.ids[p], e.ids[p]);
+      if (holes[p] && !truth_holes[p]) j.a = Side::wrong;
+      if (truth_holes[p] && !holes[p]) j.b = Side::wrong;
+      if (j.a == Side::wrong) {
+        ++out.method_proven_wrong;
+        if (out.method_proven_wrong <= 3) out.examples += " " + describe(p);
+      } else if (j.b == Side::wrong) {
+        ++out.embree_proven_wrong;
+        if (out.embree_proven_wrong <= 3) out.embree_examples += " " + describe(p);
+      } else if (j.a == Side::near || j.b == Side::near) {
+        ++out.near_ties;
+      } else {
+        ++out.ties;
+      }
+    } else if (f.lit_lights[p] != e.lit_lights[p]) {
+      ++out.shadow_differ;
+    }
+    // Depth: the frame's t against the exact parameter where the ray meets the
+    // plane of the triangle it reports.
+    if (f.ids[p] != LS_NO_HIT) {
+      const auto key = std::make_pair(p, f.ids[p]);
+      auto it = ex.t_cache.find(key);
+      if (it == ex.t_cache.end()) {
+        K::FT t;
+        const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(f.ids[p])];
+        const bool plane = !ex.degenerate[f.ids[p]] && exact_hit_parameter(c.rays[p], v, t);
+        it = ex.t_cache.emplace(key, plane ? CGAL::to_double(t) : std::numeric_limits<double>::quiet_NaN()).first;
+      }
+      const double exact = it->second, traced = f.depth[p];
+      const double err = exact > 0 ? std::fabs(traced - exact) / exact : std::fabs(traced - exact);
+      if (err > out.worst_depth_rel_err) {  // false for NaN: no plane, no error
+        out.worst_depth_rel_err = err;
+        out.worst_depth_example = fmt::format("{}: method {}, exact t={:.17g}", describe_ray(p, c.rays[p]),
+                                              describe_hit(f.ids[p], f.depth[p]), exact);
+      }
+    }
+  }
+  if (c.check_shadows) {
+    for (size_t p = 0; p < c.rays.size(); ++p) {
+      const uint32_t id = f.ids[p];
+      if (id == LS_NO_HIT) continue;
+      const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
+      const ls_ray& r = c.rays[p];
+      // The renderer's own shading decisions for this hit (frame.cpp).
+      const ls_surface surface = ls_surface_at(v[0], v[1], v[2], r.o, r.d, f.depth[p], &gs.shading);
+      auto key = std::make_pair(p, id);
+      auto it = ex.cache.find(key);
+      if (it == ex.cache.end()) {
+        std::vector<ShadowTruth> truths(gs.lights.size(), ShadowTruth::touching);
+        K::FT t;
+        if (!ex.degenerate[id] && exact_hit_parameter(r, v, t)) {
+          const K::Point_3 P = kp(r.o) + K::Vector_3(r.d.x, r.d.y, r.d.z) * t;
+          for (size_t i = 0; i < gs.lights.size(); ++i) truths[i] = segment_truth(gs, ex, P, kp(gs.lights[i].position));
+        }
+        it = ex.cache.emplace(key, truths).first;
+      }
+      bool acne = false, leak = false;
+      int acne_seen = 0, leaks_seen = 0;
+      out.acne_by_light.resize(gs.lights.size(), 0);
+      out.leaks_by_light.resize(gs.lights.size(), 0);
+      for (size_t i = 0; i < gs.lights.size(); ++i) {
+        ls_ray shadow;
+        if (ls_light_factor(surface, gs.lights[i], &gs.shading, &shadow) == 0.0f) continue;  // light behind: no ray
+        const ls_vec3f so = shadow.o, sd = shadow.d;
+        ++out.shadow_checked;
+        const bool lit = (f.lit_lights[p] >> i) & 1u;
+        // The traced shadow ray itself, exactly: is the tracer right about it?
+        uint32_t depth_bits;
+        std::memcpy(&depth_bits, &f.depth[p], sizeof depth_bits);
+        const std::array<uint32_t, 4> ray_key{static_cast<uint32_t>(p), id, depth_bits, static_cast<uint32_t>(i)};
+        auto rt = ex.ray_cache.find(ray_key);
+        if (rt == ex.ray_cache.end())
+          rt = ex.ray_cache.emplace(ray_key, segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true)).first;
+        if ((rt->second == ShadowTruth::blocked && lit) || (rt->second == ShadowTruth::free && !lit)) {
+          if (++out.shadow_rays_wrong <= 3)
+            out.shadow_examples += fmt::format(" shadow ray wrong: {}, light {}, o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g}): "
+                                               "traced {}, exact {};", describe_ray(p, r), i, so.x, so.y, so.z, sd.x, sd.y,
+                                               sd.z, lit ? "lit" : "shadowed", lit ? "blocked" : "free");
+        }
+        switch (it->second[i]) {
+          case ShadowTruth::free:
+            acne |= !lit;
+            out.acne_by_light[i] += !lit;
+            if (!lit && out.acne + acne_seen++ < 3)
+              out.shadow_examples += fmt::format(" acne: {}: {}, light {}, shadow ray o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g});",
+                                                 describe_ray(p, r), describe_hit(id, f.depth[p]), i, so.x, so.y, so.z, sd.x, sd.y, sd.z);
+            break;
+          case ShadowTruth::blocked:
+            leak |= lit;
+            out.leaks_by_light[i] += lit;
+            if (lit && out.leaks + leaks_seen++ < 3)
+              out.shadow_examples += fmt::format(" leak: {}: {}, light {}, shadow ray o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g});",
+                                                 describe_ray(p, r), describe_hit(id, f.depth[p]), i, so.x, so.y, so.z, sd.x, sd.y, sd.z);
+            break;
+          case ShadowTruth::touching: ++out.shadow_ties; break;
+        }
+      }
+      out.acne += acne;
+      out.leaks += leak;
+    }
+  }
+  return out;
+}
+
+BaseComparison compare_with_base(const StressCase& c, const Frame& f, const Frame& base) {
+  BaseComparison out;
+  const size_t n = std::min(c.camera_rays, base.ids.size());
+  for (size_t p = 0; p < n; ++p) {
+    if (f.ids[p] != base.ids[p]) {
+      ++out.differ;
+      continue;
+    }
+    if (f.ids[p] == LS_NO_HIT) continue;
+    const double t = f.depth[p] / c.base_scale, tb = base.depth[p];
+    out.worst_depth_rel_err = std::max(out.worst_depth_rel_err, tb > 0 ? std::fabs(t - tb) / tb : std::fabs(t - tb));
+  }
+  return out;
+}
+
+}  // namespace ls
