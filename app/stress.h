@@ -8,7 +8,9 @@
 // compared byte for byte with the reference's, and renders the grid and the
 // line space (the unsorted exact methods) from them; its other methods go
 // through build_backend. Each (case, backend, method) gives one row
-// (stress_cases.h, FrameCheck) with "pass" for the exact methods.
+// (stress_checks.h, FrameCheck) with "pass" for the exact methods: nothing
+// proven wrong, no holes, no acne, no leaks, no shadow ray answered wrong,
+// OpenCL buffers and frames identical to the reference's.
 #ifndef LINESPACE_APP_STRESS_H
 #define LINESPACE_APP_STRESS_H
 

@@ -89,6 +89,7 @@ nlohmann::json row_of(const StressCase& c, const std::string& backend, const Str
                         {"leaks", k.leaks},
                         {"acne", k.acne},
                         {"shadow_ties", k.shadow_ties},
+                        {"shadow_offset_ties", k.shadow_offset_ties},
                         {"shadow_checked", k.shadow_checked},
                         {"shadow_rays_wrong", k.shadow_rays_wrong},
                         {"worst_depth_rel_err", k.worst_depth_rel_err},
@@ -111,7 +112,8 @@ nlohmann::json row_of(const StressCase& c, const std::string& backend, const Str
 
 bool row_passes(const nlohmann::json& row) {
   bool pass = row["method_proven_wrong"].get<uint64_t>() == 0 && row["holes"].get<uint64_t>() == 0 &&
-              row["shadow_rays_wrong"].get<uint64_t>() == 0;
+              row["shadow_rays_wrong"].get<uint64_t>() == 0 &&
+              row["acne"].get<uint64_t>() == 0 && row["leaks"].get<uint64_t>() == 0;
   if (row.contains("buffers_identical")) pass = pass && row["buffers_identical"].get<bool>();
   if (row.contains("differ_from_reference")) pass = pass && row["differ_from_reference"].get<uint64_t>() == 0;
   return pass;

@@ -48,6 +48,8 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
     CHECK(u(r, "method_proven_wrong") == 0);
     CHECK(u(r, "holes") == 0);
     CHECK(u(r, "shadow_rays_wrong") == 0);
+    CHECK(u(r, "acne") == 0);
+    CHECK(u(r, "leaks") == 0);
     // Every hit distance within one float ulp of the exact plane parameter.
     CHECK(r["worst_depth_rel_err"].get<double>() <= 0x1p-23);
     CHECK(u(r, "differ_from_embree") == u(r, "embree_proven_wrong") + u(r, "ties") + u(r, "near_ties"));

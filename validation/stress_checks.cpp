@@ -208,8 +208,10 @@ struct ExactTriangles {
 // The segment [P, L] against every triangle. With ends_count false the
 // segment's own ends do not count (the ideal segment from a surface point to a
 // light); with ends_count true they do (a traced shadow ray, t in [0, tmax]).
+// With `deciders` every triangle the segment crosses or touches is listed
+// (and the scan does not stop at the first crossing).
 ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K::Point_3& P, const K::Point_3& L,
-                          bool ends_count = false) {
+                          bool ends_count = false, std::vector<size_t>* deciders = nullptr) {
   const K::Segment_3 seg(P, L);
   double lo[3], hi[3];
   const CGAL::Bbox_3 sb = seg.bbox();
@@ -225,8 +227,10 @@ ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K
       // No interior: any contact is with its boundary.
       for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) {
         const bool contact = e.is_degenerate() ? seg.has_on(e.source()) : CGAL::do_intersect(seg, e);
-        if (contact && (ends_count || !(e.is_degenerate() && (e.source() == P || e.source() == L))))
+        if (contact && (ends_count || !(e.is_degenerate() && (e.source() == P || e.source() == L)))) {
           truth = ShadowTruth::touching;
+          if (deciders) deciders->push_back(t);
+        }
       }
       continue;
     }
@@ -242,19 +246,45 @@ ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K
         const double along = std::sqrt(CGAL::to_double(CGAL::squared_distance(P, *q)) /
                                        CGAL::to_double(CGAL::squared_distance(P, L)));
         if (along < 1.0 / 262144.0 || along > 1.0 - 1.0 / 262144.0) {
-          truth = ShadowTruth::touching;
+          if (truth != ShadowTruth::blocked) truth = ShadowTruth::touching;
+          if (deciders) deciders->push_back(t);
           continue;
         }
       }
       bool on_edge = false;
       for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) on_edge |= e.has_on(*q);
-      if (!on_edge) return ShadowTruth::blocked;
-      truth = ShadowTruth::touching;
+      if (deciders) deciders->push_back(t);
+      if (!on_edge) {
+        if (!deciders) return ShadowTruth::blocked;
+        truth = ShadowTruth::blocked;
+      } else if (truth != ShadowTruth::blocked) {
+        truth = ShadowTruth::touching;
+      }
     } else {
-      truth = ShadowTruth::touching;  // the segment runs inside the triangle's plane
+      if (truth != ShadowTruth::blocked) truth = ShadowTruth::touching;  // the segment runs inside the triangle's plane
+      if (deciders) deciders->push_back(t);
     }
   }
   return truth;
+}
+
+// Whether the boundary of one of the `deciders` passes within `reach` of the
+// segment [P, L]. The traced shadow ray runs within the shadow offset of the
+// ideal segment from start to end, so their answers can only differ because of
+// a triangle whose boundary passes that close: the offset cannot decide there.
+bool boundary_within(const GridScene& gs, const std::vector<size_t>& deciders, const K::Point_3& P,
+                     const K::Point_3& L, double reach) {
+  const K::Segment_3 seg(P, L);
+  const K::FT reach2 = K::FT(reach) * K::FT(reach);
+  for (size_t t : deciders) {
+    const ls_vec3f* p = &gs.triangle_vertices[3 * t];
+    const K::Point_3 a = kp(p[0]), b = kp(p[1]), c = kp(p[2]);
+    for (const K::Segment_3& e : {K::Segment_3(a, b), K::Segment_3(b, c), K::Segment_3(c, a)}) {
+      const K::FT d2 = e.is_degenerate() ? CGAL::squared_distance(seg, e.source()) : CGAL::squared_distance(seg, e);
+      if (d2 <= reach2) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -340,13 +370,13 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       const ls_surface surface = ls_surface_at(v[0], v[1], v[2], r.o, r.d, f.depth[p], &gs.shading);
       auto key = std::make_pair(p, id);
       auto it = ex.cache.find(key);
+      K::FT t_exact;
+      const bool has_point = !ex.degenerate[id] && exact_hit_parameter(r, v, t_exact);
+      const K::Point_3 P = has_point ? kp(r.o) + K::Vector_3(r.d.x, r.d.y, r.d.z) * t_exact : K::Point_3(0, 0, 0);
       if (it == ex.cache.end()) {
         std::vector<ShadowTruth> truths(gs.lights.size(), ShadowTruth::touching);
-        K::FT t;
-        if (!ex.degenerate[id] && exact_hit_parameter(r, v, t)) {
-          const K::Point_3 P = kp(r.o) + K::Vector_3(r.d.x, r.d.y, r.d.z) * t;
+        if (has_point)
           for (size_t i = 0; i < gs.lights.size(); ++i) truths[i] = segment_truth(gs, ex, P, kp(gs.lights[i].position));
-        }
         it = ex.cache.emplace(key, truths).first;
       }
       bool acne = false, leak = false;
@@ -372,7 +402,27 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
                                                "traced {}, exact {};", describe_ray(p, r), i, so.x, so.y, so.z, sd.x, sd.y,
                                                sd.z, lit ? "lit" : "shadowed", lit ? "blocked" : "free");
         }
-        switch (it->second[i]) {
+        // Acne or leak, unless the offset ray cannot decide: the deciding
+        // triangles' boundary passes within the shadow offset (plus float
+        // resolution of the shadow ray's origin) of the ideal segment.
+        const ShadowTruth ideal = it->second[i];
+        if ((ideal == ShadowTruth::free && !lit) || (ideal == ShadowTruth::blocked && lit)) {
+          const K::Point_3 light = kp(gs.lights[i].position);
+          std::vector<size_t> deciders;
+          if (ideal == ShadowTruth::free)
+            segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true, &deciders);
+          else
+            segment_truth(gs, ex, P, light, false, &deciders);
+          const double magnitude = std::max({std::fabs(so.x), std::fabs(so.y), std::fabs(so.z),
+                                             std::fabs(gs.lights[i].position.x), std::fabs(gs.lights[i].position.y),
+                                             std::fabs(gs.lights[i].position.z)});
+          const double reach = gs.shading.shadow_offset + magnitude * 0x1p-18;
+          if (boundary_within(gs, deciders, P, light, reach)) {
+            ++out.shadow_offset_ties;
+            continue;
+          }
+        }
+        switch (ideal) {
           case ShadowTruth::free:
             acne |= !lit;
             out.acne_by_light[i] += !lit;

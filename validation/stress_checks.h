@@ -24,8 +24,13 @@
 //     triangle only on its boundary, or runs inside its plane: a tie). Acne: free
 //     but the frame says shadowed. Leak: blocked but the frame says lit. The
 //     traced shadow ray itself (offset origin, t in [0, tmax]) is judged exactly
-//     too: where the frame contradicts it, the tracer is wrong (shadow_rays_wrong);
-//     elsewhere acne and leaks come from the shading's design.
+//     too: where the frame contradicts it, the tracer is wrong (shadow_rays_wrong).
+//     Where the traced ray is answered right but differs from the ideal segment,
+//     the shadow offset decided. The traced ray stays within the offset of the
+//     ideal segment from start to end, so that can only happen near a triangle
+//     whose boundary passes within the offset of the segment: those pairs are
+//     offset ties (shadow_offset_ties, a shadow border moved by at most the
+//     offset); the rest are acne and leaks.
 //   * Embree counts as proven wrong too where it has a hole and the method not;
 //   * depth: every hit's t against the exact parameter where the ray meets the
 //     reported triangle's plane (worst relative error; float allows 2^-24).
@@ -59,6 +64,9 @@ struct FrameCheck {
   uint64_t holes = 0, leaks = 0, acne = 0;
   uint64_t shadow_ties = 0;          // (pixel, light) pairs whose exact shadow segment only touches
   uint64_t shadow_checked = 0;       // (pixel, light) pairs judged for acne and leaks
+  uint64_t shadow_offset_ties = 0;   // (pixel, light) pairs shadowed or lit against the ideal segment where a
+                                     // deciding triangle's boundary passes within the shadow offset (plus float
+                                     // resolution) of it: the offset ray cannot decide; neither acne nor leak
   uint64_t shadow_rays_wrong = 0;    // (pixel, light) pairs where the traced shadow ray itself is answered wrong
                                      // (exact: it crosses a triangle's interior but the pixel is lit, or it
                                      // touches nothing but the pixel is shadowed). Acne and leaks with none of
