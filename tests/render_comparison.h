@@ -9,62 +9,93 @@
 #include "app/backend_factory.h"
 #include "common/camera_rays.h"
 #include "common/frame.h"
+#include "common/shading.h"
 #include "common/scene_loader.h"
 #include "validation/exact_ray_check.h"
+#include "validation/hit_judgement.h"
 
 namespace ls {
 
 struct Comparison {
   size_t pixels = 0;
-  size_t id_differs = 0;      // primary-hit primitive differs
-  size_t tie_differs = 0;     // ... of which both hits lie at the same depth (a shared edge or vertex)
-  size_t edge_differs = 0;    // ... of which the exact check puts the ray on the boundary of a hit triangle
-  size_t explained = 0;       // ties, boundary cases, or the second backend proven wrong
-  size_t first_wrong = 0;     // ... of which the exact check says the first backend is wrong
-  size_t second_wrong = 0;    // ... and the second backend is wrong
+  size_t id_differs = 0;      // primary-hit primitive differs; each such pixel is judged (hit_judgement.h):
+  size_t ties = 0;            // ... neither side wrong: a shared edge or vertex, or the same distance
+  size_t near_ties = 0;       // ... a side wrong only within float resolution
+  size_t first_wrong = 0;     // ... the exact check proves the first frame wrong
+  size_t second_wrong = 0;    // ... and the second
   size_t shadow_differs = 0;  // both hit the same primitive, but lit/shadowed state differs
+  size_t shadow_ties = 0;     // ... of which each side's own shadow ray is a tie (it touches a boundary) or
+                              //     answered right (the two rays start at slightly different hit points)
+  size_t shadow_first_wrong = 0, shadow_second_wrong = 0;  // ... a side's own shadow ray answered wrong
   size_t rgb_differs = 0;
   std::string non_ties;       // the first differing pixels that are no ties, described
   double agreement() const { return pixels ? 1.0 - static_cast<double>(id_differs) / pixels : 1.0; }
 };
 
-// Exact verdict on the triangle `id` for the ray (miss for LS_NO_HIT).
-inline ExactVerdict verdict(const GridScene& gs, const ls_ray& ray, uint32_t id) {
-  if (id == LS_NO_HIT) return ExactVerdict::miss;
-  const ls_vec3f* p = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
-  return exact_ray_triangle(ray, p[0], p[1], p[2]);
+// Exact answer for a traced shadow ray: 0 free, 1 blocked (meets a triangle's
+// interior), 2 touching (meets triangles only on their boundary: a tie).
+inline int exact_shadow_ray(const GridScene& gs, const ls_ray& ray) {
+  const ls_vec3f end = ls_add(ray.o, ls_scale(ray.d, ray.tmax));
+  const float lo[3] = {std::fmin(ray.o.x, end.x) - 1, std::fmin(ray.o.y, end.y) - 1, std::fmin(ray.o.z, end.z) - 1};
+  const float hi[3] = {std::fmax(ray.o.x, end.x) + 1, std::fmax(ray.o.y, end.y) + 1, std::fmax(ray.o.z, end.z) + 1};
+  int truth = 0;
+  for (size_t t = 0; t < gs.triangle_count(); ++t) {
+    const ls_vec3f* p = &gs.triangle_vertices[3 * t];
+    bool outside = false;
+    for (int k = 0; k < 3; ++k) {
+      const float a = ls_comp(p[0], k), b = ls_comp(p[1], k), c = ls_comp(p[2], k);
+      outside |= std::fmax(a, std::fmax(b, c)) < lo[k] || std::fmin(a, std::fmin(b, c)) > hi[k];
+    }
+    if (outside) continue;
+    const ExactVerdict v = exact_ray_triangle(ray, p[0], p[1], p[2]);
+    if (v == ExactVerdict::interior) return 1;
+    if (v == ExactVerdict::boundary) truth = 2;
+  }
+  return truth;
 }
 
-// Compare two frames of the same rays. Each pixel whose ids differ is
-// classified: a tie (both at the same depth), a ray through the boundary of
-// either hit triangle (exact check), and which side the exact check proves wrong
-// (it claims a hit on a triangle the ray misses, or misses where the other's
-// triangle is hit in its interior).
+// Whether `frame`'s lit state for light i at pixel p contradicts the exact
+// answer for its own shadow ray (rebuilt from its hit as common/frame.cpp does).
+inline bool shadow_answer_wrong(const GridScene& gs, const ls_ray& ray, const Frame& frame, size_t p, size_t i) {
+  const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(frame.ids[p])];
+  const ls_surface surface = ls_surface_at(v[0], v[1], v[2], ray.o, ray.d, frame.depth[p], &gs.shading);
+  ls_ray shadow;
+  if (ls_light_factor(surface, gs.lights[i], &gs.shading, &shadow) == 0.0f) return false;  // no shadow ray
+  const bool lit = (frame.lit_lights[p] >> i) & 1u;
+  const int truth = exact_shadow_ray(gs, shadow);
+  return (truth == 1 && lit) || (truth == 0 && !lit);
+}
+
+// Compare two frames of the same rays, judging every pixel whose ids differ
+// and every shadow state that differs.
 inline Comparison compare_frames(const GridScene& gs, const std::vector<ls_ray>& rays, const Frame& a, const Frame& b) {
   Comparison c;
   c.pixels = a.ids.size();
   for (size_t p = 0; p < c.pixels; ++p) {
     if (a.ids[p] != b.ids[p]) {
       ++c.id_differs;
-      const float da = a.depth[p], db = b.depth[p];
-      const ExactVerdict va = verdict(gs, rays[p], a.ids[p]), vb = verdict(gs, rays[p], b.ids[p]);
-      c.edge_differs += va == ExactVerdict::boundary || vb == ExactVerdict::boundary;
-      const bool a_wrong =
-          (a.ids[p] != LS_NO_HIT && va == ExactVerdict::miss) || (a.ids[p] == LS_NO_HIT && vb == ExactVerdict::interior);
-      const bool b_wrong =
-          (b.ids[p] != LS_NO_HIT && vb == ExactVerdict::miss) || (b.ids[p] == LS_NO_HIT && va == ExactVerdict::interior);
-      c.first_wrong += a_wrong;
-      c.second_wrong += b_wrong;
-      const bool tie = std::isfinite(da) && std::isfinite(db) && std::fabs(da - db) <= 1e-5f * std::fmax(da, db);
-      const bool edge = va == ExactVerdict::boundary || vb == ExactVerdict::boundary;
-      c.tie_differs += tie;
-      c.explained += tie || edge || b_wrong;
-      if (!(tie || edge) && c.id_differs - c.explained <= 5)
+      const HitJudgement j = judge_hits(gs, rays[p], a.ids[p], b.ids[p]);
+      c.first_wrong += j.a == HitSide::wrong;
+      c.second_wrong += j.b == HitSide::wrong;
+      const bool tie = j.a == HitSide::right && j.b == HitSide::right;
+      c.ties += tie;
+      c.near_ties += !tie && j.a != HitSide::wrong && j.b != HitSide::wrong;
+      if (!tie && c.id_differs - c.ties <= 5)
         c.non_ties += " pixel " + std::to_string(p) + ": id " + std::to_string(a.ids[p]) + " at t=" +
-                      std::to_string(da) + " (exact: " + to_string(va) + ") vs id " + std::to_string(b.ids[p]) +
-                      " at t=" + std::to_string(db) + " (exact: " + to_string(vb) + ");";
+                      std::to_string(a.depth[p]) + " (exact: " + to_string(j.va) + ") vs id " +
+                      std::to_string(b.ids[p]) + " at t=" + std::to_string(b.depth[p]) + " (exact: " +
+                      to_string(j.vb) + ");";
     } else if (a.lit_lights[p] != b.lit_lights[p]) {
       ++c.shadow_differs;
+      bool a_wrong = false, b_wrong = false;
+      for (size_t i = 0; i < gs.lights.size(); ++i) {
+        if (((a.lit_lights[p] ^ b.lit_lights[p]) >> i & 1u) == 0) continue;
+        a_wrong |= shadow_answer_wrong(gs, rays[p], a, p, i);
+        b_wrong |= shadow_answer_wrong(gs, rays[p], b, p, i);
+      }
+      c.shadow_first_wrong += a_wrong;
+      c.shadow_second_wrong += b_wrong;
+      c.shadow_ties += !a_wrong && !b_wrong;
     }
     for (int k = 0; k < 3; ++k)
       if (a.rgb[3 * p + k] != b.rgb[3 * p + k]) {

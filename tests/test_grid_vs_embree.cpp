@@ -1,7 +1,8 @@
 // The reference voxel grid against Embree on whole images: the primary-hit ids
-// must agree on at least 99.99% of the pixels, and every difference must be a
-// ray through an edge or vertex (a tie between two triangles at the same depth,
-// or a ray the exact check puts on a hit triangle's boundary).
+// must agree on at least 99.99% of the pixels, the exact judgement of every
+// differing pixel (validation/hit_judgement.h) may never prove the grid wrong,
+// and where only the shadow state differs the grid's own shadow ray must be
+// answered right.
 #include <catch2/catch.hpp>
 
 #include "render_comparison.h"
@@ -12,23 +13,31 @@ namespace {
 void check_agreement(const std::string& scene, int size) {
   const Comparison c = compare_backends(scene, size, RenderOptions{"reference", "grid"}, RenderOptions{"embree", "grid"});
   WARN(scene << " at " << size << "x" << size << ": " << c.id_differs << " of " << c.pixels
-             << " pixels differ in id from Embree (" << c.tie_differs << " ties at the same depth, " << c.edge_differs
-             << " through a triangle's edge or vertex by the exact check; exact check: grid wrong on " << c.first_wrong
-             << ", Embree wrong on " << c.second_wrong << "), "
-             << c.shadow_differs << " differ in shadow state, " << c.rgb_differs << " in colour;" << c.non_ties);
+             << " pixels differ in id from Embree (" << c.ties << " ties at an edge or vertex or at the same depth, "
+             << c.near_ties << " within float resolution; proven wrong: grid " << c.first_wrong << ", Embree "
+             << c.second_wrong << "), " << c.shadow_differs << " differ in shadow state (" << c.shadow_ties
+             << " ties; shadow ray answered wrong: grid " << c.shadow_first_wrong << ", Embree "
+             << c.shadow_second_wrong << "), " << c.rgb_differs << " in colour;" << c.non_ties);
   CHECK(c.agreement() >= 0.9999);
-  CHECK(c.explained == c.id_differs);
   CHECK(c.first_wrong == 0);
+  CHECK(c.shadow_first_wrong == 0);
 }
+
+// The thesis' five scenes at their full 850 x 850 (about 9 s for all five);
+// a mesh that is not under ../shared/scenes is skipped with a warning.
+void check_scene(const std::string& name, const std::string& mesh) {
+  const std::string scene = checkout_scene(name, mesh);
+  if (scene.empty()) {
+    WARN(mesh << " not found under ../shared/scenes: skipped");
+    return;
+  }
+  check_agreement(scene, 850);
+}
+
 }  // namespace
 
 TEST_CASE("grid and Embree agree on the Cornell box", "[grid][embree]") { check_agreement("cornell", 850); }
-
-TEST_CASE("grid and Embree agree on the teapot", "[grid][embree]") {
-  const std::string scene = checkout_scene("teapot", "teapot.obj");
-  if (scene.empty()) {
-    WARN("teapot.obj not found under ../shared/scenes: skipped");
-    return;
-  }
-  check_agreement(scene, 400);
-}
+TEST_CASE("grid and Embree agree on the teapot", "[grid][embree]") { check_scene("teapot", "teapot.obj"); }
+TEST_CASE("grid and Embree agree on the bunny", "[grid][embree]") { check_scene("bunny", "bun_zipper.ply"); }
+TEST_CASE("grid and Embree agree on the dragon", "[grid][embree]") { check_scene("dragon", "dragon_vrip_res2.ply"); }
+TEST_CASE("grid and Embree agree on the sponza", "[grid][embree]") { check_scene("sponza", "sponza_dabrovic.obj"); }

@@ -51,11 +51,12 @@ void check_equal_to_grid(const Scene& scene) {
   CHECK(c.shadow_differs == 0);
   CHECK(c.rgb_differs == 0);
   const Comparison e = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"embree", "grid"});
-  WARN(scene.name << ": line space vs Embree: " << e.id_differs << " ids (" << e.explained
-                  << " at edges or vertices or proven Embree errors), " << e.shadow_differs << " shadow states differ");
+  WARN(scene.name << ": line space vs Embree: " << e.id_differs << " ids (" << e.ties << " ties, " << e.near_ties
+                  << " near ties, " << e.second_wrong << " proven Embree errors), " << e.shadow_differs
+                  << " shadow states differ");
   CHECK(e.agreement() >= 0.9999);
-  CHECK(e.explained == e.id_differs);
   CHECK(e.first_wrong == 0);
+  CHECK(e.shadow_first_wrong == 0);
 }
 
 }  // namespace

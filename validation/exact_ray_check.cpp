@@ -1,17 +1,14 @@
 // exact_ray_check.cpp: CGAL decides ray-triangle incidence exactly.
 #include "exact_ray_check.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
+#include "validation/exact_kernel.h"
+
 namespace ls {
-namespace {
 
-using K = CGAL::Exact_predicates_exact_constructions_kernel;
-
-K::Point_3 point(ls_vec3f p) { return K::Point_3(p.x, p.y, p.z); }
-
-}  // namespace
+using exact::K;
+using exact::point;
 
 ExactVerdict exact_ray_triangle(const ls_ray& ray, ls_vec3f a, ls_vec3f b, ls_vec3f c) {
   const K::Point_3 o = point(ray.o);

@@ -7,7 +7,6 @@
 // every triangle (cached per case: the same rays come back for every method).
 #include "stress_checks.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -20,115 +19,17 @@
 #include <fmt/format.h>
 
 #include "common/shading.h"
+#include "validation/exact_kernel.h"
 #include "validation/exact_ray_check.h"
+#include "validation/hit_judgement.h"
 
 namespace ls {
 
 namespace {
 
-using K = CGAL::Exact_predicates_exact_constructions_kernel;
-
-K::Point_3 kp(ls_vec3f p) { return K::Point_3(p.x, p.y, p.z); }
-
-bool collinear_triangle(const ls_vec3f* p) {
-  return CGAL::collinear(kp(p[0]), kp(p[1]), kp(p[2]));
-}
-
-// Exact ray parameter where the ray meets the plane of triangle p (which it
-// meets, exact_ray_triangle says so); false for a degenerate triangle or a ray
-// in the plane.
-bool exact_hit_parameter(const ls_ray& r, const ls_vec3f* p, K::FT& t) {
-  if (collinear_triangle(p)) return false;
-  const K::Vector_3 n = CGAL::cross_product(kp(p[1]) - kp(p[0]), kp(p[2]) - kp(p[0]));
-  const K::Vector_3 d(r.d.x, r.d.y, r.d.z);
-  const K::FT den = n * d;
-  if (den == 0) return false;
-  t = (n * (kp(p[0]) - kp(r.o))) / den;
-  return true;
-}
-
-ExactVerdict verdict(const GridScene& gs, const ls_ray& r, uint32_t id) {
-  if (id == LS_NO_HIT) return ExactVerdict::miss;
-  const ls_vec3f* p = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
-  return exact_ray_triangle(r, p[0], p[1], p[2]);
-}
-
-// Distance between the ray's line and the segment [a, b] (double).
-double line_segment_distance(const ls_ray& r, ls_vec3f a, ls_vec3f b) {
-  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
-  const double p[3] = {a.x, a.y, a.z}, e[3] = {(double)b.x - a.x, (double)b.y - a.y, (double)b.z - a.z};
-  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-  double w[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
-  const double dd = dot(d, d), de = dot(d, e), ee = dot(e, e), dw = dot(d, w), ew = dot(e, w);
-  // Minimise |p + s e - (o + t d)| over s in [0, 1], t free: t(s) = (dw + s de) / dd.
-  auto dist_at = [&](double s) {
-    const double t = (dw + s * de) / dd;
-    double q[3];
-    for (int k = 0; k < 3; ++k) q[k] = p[k] + s * e[k] - o[k] - t * d[k];
-    return std::sqrt(dot(q, q));
-  };
-  const double den = ee * dd - de * de;
-  double best = std::min(dist_at(0.0), dist_at(1.0));
-  if (ee > 0 && den > 0) {
-    const double s = std::clamp((de * dw - dd * ew) / den, 0.0, 1.0);
-    best = std::min(best, dist_at(s));
-  }
-  return best;
-}
-
-// The float resolution of a test of this ray against triangle p: a few ulps of
-// the magnitudes involved (the watertight test shears the translated vertices
-// in float, Embree does similar float work).
-double float_tolerance(const ls_ray& r, const ls_vec3f* p) {
-  double m = std::max({std::fabs(r.o.x), std::fabs(r.o.y), std::fabs(r.o.z)});
-  for (int i = 0; i < 3; ++i)
-    m = std::max({m, std::fabs((double)p[i].x - r.o.x), std::fabs((double)p[i].y - r.o.y), std::fabs((double)p[i].z - r.o.z)});
-  return m * (1.0 / 262144.0);  // 2^-18
-}
-
-// Does the ray's line pass within float resolution of the triangle's boundary?
-bool near_boundary(const GridScene& gs, const ls_ray& r, uint32_t id) {
-  const ls_vec3f* p = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
-  const double tol = float_tolerance(r, p);
-  for (int i = 0; i < 3; ++i)
-    if (line_segment_distance(r, p[i], p[(i + 1) % 3]) <= tol) return true;
-  return false;
-}
-
-// Which of two hits is proven wrong: the method (a) or Embree (b). Each side
-// is right, wrong, or wrong only within float resolution ("near": the ray
-// passes within a few ulps of an edge or vertex of the triangle in question,
-// or the two hit distances agree to a few ulps).
-enum class Side { right, near, wrong };
-struct Judgement {
-  Side a = Side::right, b = Side::right;
-  ExactVerdict va = ExactVerdict::miss, vb = ExactVerdict::miss;
-};
-Judgement judge(const GridScene& gs, const ls_ray& r, uint32_t a, uint32_t b) {
-  Judgement j;
-  j.va = verdict(gs, r, a);
-  j.vb = verdict(gs, r, b);
-  const bool ha = a != LS_NO_HIT, hb = b != LS_NO_HIT;
-  auto worse = [](Side& s, Side v) { s = static_cast<int>(v) > static_cast<int>(s) ? v : s; };
-  // A claimed hit the ray misses; a miss where the other's triangle is met in its interior.
-  if (ha && j.va == ExactVerdict::miss) worse(j.a, near_boundary(gs, r, a) ? Side::near : Side::wrong);
-  if (!ha && j.vb == ExactVerdict::interior) worse(j.a, near_boundary(gs, r, b) ? Side::near : Side::wrong);
-  if (hb && j.vb == ExactVerdict::miss) worse(j.b, near_boundary(gs, r, b) ? Side::near : Side::wrong);
-  if (!hb && j.va == ExactVerdict::interior) worse(j.b, near_boundary(gs, r, a) ? Side::near : Side::wrong);
-  if (ha && hb && j.va != ExactVerdict::miss && j.vb != ExactVerdict::miss) {
-    K::FT ta, tb;
-    const bool ka = exact_hit_parameter(r, &gs.triangle_vertices[3 * static_cast<size_t>(a)], ta);
-    const bool kb = exact_hit_parameter(r, &gs.triangle_vertices[3 * static_cast<size_t>(b)], tb);
-    if (ka && kb) {
-      // The farther hit missed the nearer triangle; wrong unless that one is met only on its boundary.
-      const double da = CGAL::to_double(ta), db = CGAL::to_double(tb);
-      const bool close = std::fabs(da - db) <= (1.0 / 262144.0) * std::max(std::fabs(da), std::fabs(db));
-      if (tb < ta && j.vb == ExactVerdict::interior) worse(j.a, close || near_boundary(gs, r, b) ? Side::near : Side::wrong);
-      if (ta < tb && j.va == ExactVerdict::interior) worse(j.b, close || near_boundary(gs, r, a) ? Side::near : Side::wrong);
-    }
-  }
-  return j;
-}
+using exact::K;
+using exact::collinear_triangle;
+using exact::point;
 
 // [t0, t1] of the ray's line inside the body; false when it misses it.
 bool body_interval(const ClosedBody& body, const ls_ray& r, double& t0, double& t1) {
@@ -222,7 +123,7 @@ ShadowTruth segment_truth(const GridScene& gs, const ExactTriangles& ex, const K
     const auto& b = ex.box[t];
     if (b[0] > hi[0] || b[3] < lo[0] || b[1] > hi[1] || b[4] < lo[1] || b[2] > hi[2] || b[5] < lo[2]) continue;
     const ls_vec3f* p = &gs.triangle_vertices[3 * t];
-    const K::Point_3 a = kp(p[0]), bb = kp(p[1]), c = kp(p[2]);
+    const K::Point_3 a = point(p[0]), bb = point(p[1]), c = point(p[2]);
     if (ex.degenerate[t]) {
       // No interior: any contact is with its boundary.
       for (const K::Segment_3& e : {K::Segment_3(a, bb), K::Segment_3(bb, c), K::Segment_3(c, a)}) {
@@ -278,7 +179,7 @@ bool boundary_within(const GridScene& gs, const std::vector<size_t>& deciders, c
   const K::FT reach2 = K::FT(reach) * K::FT(reach);
   for (size_t t : deciders) {
     const ls_vec3f* p = &gs.triangle_vertices[3 * t];
-    const K::Point_3 a = kp(p[0]), b = kp(p[1]), c = kp(p[2]);
+    const K::Point_3 a = point(p[0]), b = point(p[1]), c = point(p[2]);
     for (const K::Segment_3& e : {K::Segment_3(a, b), K::Segment_3(b, c), K::Segment_3(c, a)}) {
       const K::FT d2 = e.is_degenerate() ? CGAL::squared_distance(seg, e.source()) : CGAL::squared_distance(seg, e);
       if (d2 <= reach2) return true;
@@ -310,7 +211,7 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
   }
   ExactTriangles& ex = c.exact->triangles;
   auto describe = [&](size_t p) {
-    const Judgement j = judge(gs, c.rays[p], f.ids[p], e.ids[p]);
+    const HitJudgement j = judge_hits(gs, c.rays[p], f.ids[p], e.ids[p]);
     return describe_ray(p, c.rays[p]) + ": method " + describe_hit(f.ids[p], f.depth[p]) + " (exact: " + to_string(j.va) +
            "), Embree " + describe_hit(e.ids[p], e.depth[p]) + " (exact: " + to_string(j.vb) + ");";
   };
@@ -323,16 +224,16 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
   for (size_t p = 0; p < c.rays.size(); ++p) {
     if (f.ids[p] != e.ids[p]) {
       ++out.differ_from_embree;
-      Judgement j = judge(gs, c.rays[p], f.ids[p], e.ids[p]);
-      if (holes[p] && !truth_holes[p]) j.a = Side::wrong;
-      if (truth_holes[p] && !holes[p]) j.b = Side::wrong;
-      if (j.a == Side::wrong) {
+      HitJudgement j = judge_hits(gs, c.rays[p], f.ids[p], e.ids[p]);
+      if (holes[p] && !truth_holes[p]) j.a = HitSide::wrong;
+      if (truth_holes[p] && !holes[p]) j.b = HitSide::wrong;
+      if (j.a == HitSide::wrong) {
         ++out.method_proven_wrong;
         if (out.method_proven_wrong <= 3) out.examples += " " + describe(p);
-      } else if (j.b == Side::wrong) {
+      } else if (j.b == HitSide::wrong) {
         ++out.embree_proven_wrong;
         if (out.embree_proven_wrong <= 3) out.embree_examples += " " + describe(p);
-      } else if (j.a == Side::near || j.b == Side::near) {
+      } else if (j.a == HitSide::near || j.b == HitSide::near) {
         ++out.near_ties;
       } else {
         ++out.ties;
@@ -348,7 +249,7 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       if (it == ex.t_cache.end()) {
         K::FT t;
         const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(f.ids[p])];
-        const bool plane = !ex.degenerate[f.ids[p]] && exact_hit_parameter(c.rays[p], v, t);
+        const bool plane = !ex.degenerate[f.ids[p]] && exact::hit_parameter(c.rays[p], v, t);
         it = ex.t_cache.emplace(key, plane ? CGAL::to_double(t) : std::numeric_limits<double>::quiet_NaN()).first;
       }
       const double exact = it->second, traced = f.depth[p];
@@ -371,12 +272,12 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       auto key = std::make_pair(p, id);
       auto it = ex.cache.find(key);
       K::FT t_exact;
-      const bool has_point = !ex.degenerate[id] && exact_hit_parameter(r, v, t_exact);
-      const K::Point_3 P = has_point ? kp(r.o) + K::Vector_3(r.d.x, r.d.y, r.d.z) * t_exact : K::Point_3(0, 0, 0);
+      const bool has_point = !ex.degenerate[id] && exact::hit_parameter(r, v, t_exact);
+      const K::Point_3 P = has_point ? point(r.o) + K::Vector_3(r.d.x, r.d.y, r.d.z) * t_exact : K::Point_3(0, 0, 0);
       if (it == ex.cache.end()) {
         std::vector<ShadowTruth> truths(gs.lights.size(), ShadowTruth::touching);
         if (has_point)
-          for (size_t i = 0; i < gs.lights.size(); ++i) truths[i] = segment_truth(gs, ex, P, kp(gs.lights[i].position));
+          for (size_t i = 0; i < gs.lights.size(); ++i) truths[i] = segment_truth(gs, ex, P, point(gs.lights[i].position));
         it = ex.cache.emplace(key, truths).first;
       }
       bool acne = false, leak = false;
@@ -395,7 +296,7 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
         const std::array<uint32_t, 4> ray_key{static_cast<uint32_t>(p), id, depth_bits, static_cast<uint32_t>(i)};
         auto rt = ex.ray_cache.find(ray_key);
         if (rt == ex.ray_cache.end())
-          rt = ex.ray_cache.emplace(ray_key, segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true)).first;
+          rt = ex.ray_cache.emplace(ray_key, segment_truth(gs, ex, point(so), point(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true)).first;
         if ((rt->second == ShadowTruth::blocked && lit) || (rt->second == ShadowTruth::free && !lit)) {
           if (++out.shadow_rays_wrong <= 3)
             out.shadow_examples += fmt::format(" shadow ray wrong: {}, light {}, o=({:.9g}, {:.9g}, {:.9g}) d=({:.9g}, {:.9g}, {:.9g}): "
@@ -407,10 +308,10 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
         // resolution of the shadow ray's origin) of the ideal segment.
         const ShadowTruth ideal = it->second[i];
         if ((ideal == ShadowTruth::free && !lit) || (ideal == ShadowTruth::blocked && lit)) {
-          const K::Point_3 light = kp(gs.lights[i].position);
+          const K::Point_3 light = point(gs.lights[i].position);
           std::vector<size_t> deciders;
           if (ideal == ShadowTruth::free)
-            segment_truth(gs, ex, kp(so), kp(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true, &deciders);
+            segment_truth(gs, ex, point(so), point(so) + K::Vector_3(sd.x, sd.y, sd.z) * K::FT(shadow.tmax), true, &deciders);
           else
             segment_truth(gs, ex, P, light, false, &deciders);
           const double magnitude = std::max({std::fabs(so.x), std::fabs(so.y), std::fabs(so.z),
