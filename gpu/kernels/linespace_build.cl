@@ -1,4 +1,5 @@
 #pragma OPENCL FP_CONTRACT OFF
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
 // linespace_build.cl: thesis §3.2.2, the line space of every non-empty voxel,
 // in parallel; mirrors reference/linespace_build.cpp pass for pass:
 //   1. offset_LS (mark_nonempty, prefix sum, assign_line_spaces): the non-empty
@@ -31,6 +32,8 @@
 // w of shaft s; and W words per hull at hull_bits[hull_base[k] + h * W + w].
 // Hulls: h = pair * N^2 + local a for the rows, 15 N^2 + pair * N^2 + local b
 // for the columns.
+// (fp64 is enabled because linespace_layout.h brings in ray_triangle.h, whose
+// tracing helpers use double; this file's own arithmetic is integer.)
 #include "grid_layout.h"
 #include "linespace_layout.h"
 #include "shaft_index.h"
