@@ -19,6 +19,7 @@ typedef uint ls_u32;
 // static inline: C99 inline rules would leave an external definition missing
 // on compilers that decide not to inline a function.
 #define LS_FN static inline
+#define LS_RARE_FN static inline
 #define LS_GLOBAL __global
 #define LS_CONST __constant
 #define ls_sqrtf(x) sqrt(x)
@@ -31,6 +32,9 @@ typedef int64_t ls_i64;
 typedef int32_t ls_i32;
 typedef uint32_t ls_u32;
 #define LS_FN inline
+// A function called rarely from a hot loop: kept out of line on the host so
+// that the loop's common path stays small (the result is the same).
+#define LS_RARE_FN __attribute__((noinline)) inline
 #define LS_GLOBAL
 #define LS_CONST const
 inline float ls_sqrtf(float x) { return std::sqrt(x); }

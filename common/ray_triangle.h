@@ -56,7 +56,7 @@ LS_FN ls_ray_shear ls_make_shear(ls_vec3f d) {
 
 // Distance along the ray to the plane of triangle (a, b, c), in double (see
 // the top of the file); `fallback` where the plane is undefined or parallel.
-LS_FN float ls_plane_distance(ls_ray ray, ls_vec3f a, ls_vec3f b, ls_vec3f c, float fallback) {
+LS_RARE_FN float ls_plane_distance(ls_ray ray, ls_vec3f a, ls_vec3f b, ls_vec3f c, float fallback) {
   double ex = (double)b.x - (double)a.x, ey = (double)b.y - (double)a.y, ez = (double)b.z - (double)a.z;
   double fx = (double)c.x - (double)a.x, fy = (double)c.y - (double)a.y, fz = (double)c.z - (double)a.z;
   double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
