@@ -24,7 +24,6 @@
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/output_files.h"
-#include "common/scene_loader.h"
 #include "gpu/opencl_build.h"
 #include "gpu/opencl_sort.h"
 #include "reference/linespace_build.h"
@@ -39,10 +38,9 @@ struct DumpArgs {
   std::string backend = "reference";
   std::string structure = "linespace";
   std::string device;
-  std::string grid;
+  SceneOverrides overrides;  // --grid, --patches
   std::string folder;
   std::string sort = "none";
-  int patches = 0;
 };
 
 // One little-endian float32 per element (the bits as they are).
@@ -53,7 +51,6 @@ void write_floats(const std::string& path, const std::vector<float>& values) {
   write_ids(path, bits);
 }
 
-
 void run_dump(const DumpArgs& args) {
   if (args.backend != "reference" && args.backend != "opencl")
     throw Error("unknown backend '" + args.backend + "' for dump (choose reference or opencl)");
@@ -62,9 +59,7 @@ void run_dump(const DumpArgs& args) {
   if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
   const SortMethod sort = parse_sort_method(args.sort);
   if (sort != SortMethod::none && args.structure != "linespace") throw Error("--sort needs --structure linespace");
-  Scene scene = load_scene(args.scene);
-  if (!args.grid.empty()) scene.grid = parse_grid(args.grid);
-  if (args.patches != 0) scene.patches = args.patches;
+  const Scene scene = load_scene_with(args.scene, args.overrides);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
   // Build with the chosen backend, timing each step (OpenCL: the context and
@@ -159,8 +154,7 @@ void add_dump_command(CLI::App& app) {
   cmd->add_option("--structure", args->structure, "grid | linespace (the grid's buffers, or all)")
       ->capture_default_str();
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
-  cmd->add_option("--grid", args->grid, "Voxels along the longest axis (R) or per axis (RXxRYxRZ)");
-  cmd->add_option("--patches", args->patches, "Patches per voxel face edge (N)");
+  add_scene_options(cmd, args->overrides, /*with_size=*/false);
   cmd->add_option("--sort", args->sort,
                   "none | intersection | projection | mean-projection: also write the sorted lists and distances")
       ->capture_default_str();
