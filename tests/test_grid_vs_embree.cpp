@@ -41,3 +41,14 @@ TEST_CASE("grid and Embree agree on the teapot", "[grid][embree]") { check_scene
 TEST_CASE("grid and Embree agree on the bunny", "[grid][embree]") { check_scene("bunny", "bun_zipper.ply"); }
 TEST_CASE("grid and Embree agree on the dragon", "[grid][embree]") { check_scene("dragon", "dragon_vrip_res2.ply"); }
 TEST_CASE("grid and Embree agree on the sponza", "[grid][embree]") { check_scene("sponza", "sponza_dabrovic.obj"); }
+
+// The full Stanford dragon (871k triangles) as a bare mesh: automatic grid,
+// framed camera, light at the camera.
+TEST_CASE("grid and Embree agree on the full dragon", "[grid][embree]") {
+  const std::string mesh = std::string(LINESPACE_SHARED_SCENES) + "/dragon_full_draco11.ply";
+  if (!std::filesystem::exists(mesh)) {
+    WARN("dragon_full_draco11.ply not found under ../shared/scenes: skipped");
+    return;
+  }
+  check_agreement(mesh, 850);
+}
