@@ -53,9 +53,14 @@ add_library(linespace_common STATIC ${COMMON_SOURCES})
 target_include_directories(linespace_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(linespace_common PUBLIC OpenMeshCore nlohmann_json::nlohmann_json fmt::fmt
                       OpenImageIO::OpenImageIO)
-target_compile_definitions(linespace_common PUBLIC
+# The checkout's paths reach only the files that use them (the scene search
+# path, the plot script, the tests), so every other object is the same in any
+# checkout (a compiler cache such as ccache can share it).
+set(LINESPACE_PATH_DEFINITIONS
   LINESPACE_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"
   LINESPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_source_files_properties(common/scene_loader.cpp app/accuracy.cpp
+  PROPERTIES COMPILE_DEFINITIONS "${LINESPACE_PATH_DEFINITIONS}")
 
 # reference/: the readable single-threaded implementation (CGAL only where it clips).
 file(GLOB REFERENCE_SOURCES CONFIGURE_DEPENDS reference/*.cpp)
@@ -99,7 +104,8 @@ enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(linespace_tests ${TEST_SOURCES})
 target_link_libraries(linespace_tests PRIVATE linespace_app Catch2::Catch2)
-target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>")
+target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>"
+                           ${LINESPACE_PATH_DEFINITIONS})
 add_dependencies(linespace_tests linespace)
 include(Catch)
 catch_discover_tests(linespace_tests)
@@ -111,4 +117,5 @@ add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp
 target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
 add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
 target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)
-target_compile_definitions(linespace_stress_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>")
+target_compile_definitions(linespace_stress_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>"
+                           ${LINESPACE_PATH_DEFINITIONS})

@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
 # build.sh: set up, configure and build linespace on Debian 12; `build.sh test` also runs the tests.
 #
-#   bash build.sh          install missing packages (as root) or print the apt-get line, configure, build
+#   bash build.sh          install missing packages (as root) or print the apt-get line, make the
+#                          Python environment build/venv (NVIDIA FLIP from PyPI), configure, build
 #   bash build.sh test     the same, then run every test with ctest
+#
+# Every package is installed without its recommends, exactly as named here, so this list must hold
+# everything a bare Debian 12 needs (checked by ../shared/tools/fresh-machine-check). Debian 12's
+# OpenImageIO CMake config references the tools of openimageio-tools (iconvert, ...), so configure
+# fails without them.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make libembree-dev libcgal-dev libgmp-dev libmpfr-dev libopenmesh-dev libopenimageio-dev
-          catch2 ocl-icd-opencl-dev opencl-headers pocl-opencl-icd nlohmann-json3-dev libcli11-dev libfmt-dev
-          python3-matplotlib)
+          openimageio-tools catch2 ocl-icd-opencl-dev opencl-headers pocl-opencl-icd nlohmann-json3-dev
+          libcli11-dev libfmt-dev python3-matplotlib python3-venv)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -23,6 +29,16 @@ if [ ${#missing[@]} -gt 0 ]; then
     echo "  apt-get install ${missing[*]}" >&2
     exit 1
   fi
+fi
+
+# NVIDIA FLIP (the accuracy report's perceptual error) is not packaged by Debian: a virtual
+# environment from Debian's own python3 holds it (PyPI's flip-evaluator, pinned).
+flip_version=1.7
+if [ ! -x build/venv/bin/flip ] || ! build/venv/bin/pip show -q flip-evaluator 2>/dev/null | grep -qx "Version: $flip_version" ; then
+  echo "build.sh: installing flip-evaluator $flip_version into build/venv"
+  mkdir -p build
+  /usr/bin/python3 -m venv build/venv
+  build/venv/bin/pip install -q --disable-pip-version-check "flip-evaluator==$flip_version"
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
