@@ -108,7 +108,9 @@ target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FI
                            ${LINESPACE_PATH_DEFINITIONS})
 add_dependencies(linespace_tests linespace)
 include(Catch)
-catch_discover_tests(linespace_tests)
+# A test case that lacks an input (a mesh, an OpenCL device) exits with 77:
+# ctest reports it as skipped, not passed (tests/test_inputs.h).
+catch_discover_tests(linespace_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # The stress suite alone (issue 6, tests/test_stress.cpp) with only the sources
 # it needs, for the sanitizer run of CI (.ci/run): a sanitizer build of every

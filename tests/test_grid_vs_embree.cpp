@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "render_comparison.h"
+#include "test_inputs.h"
 
 using namespace ls;
 
@@ -24,13 +25,10 @@ void check_agreement(const std::string& scene, int size) {
 }
 
 // The thesis' five scenes at their full 850 x 850 (about 9 s for all five);
-// a mesh that is not under ../shared/scenes is skipped with a warning.
+// a scene whose mesh is not under ../shared/scenes is skipped (tests/test_inputs.h).
 void check_scene(const std::string& name, const std::string& mesh) {
   const std::string scene = checkout_scene(name, mesh);
-  if (scene.empty()) {
-    WARN(mesh << " not found under ../shared/scenes: skipped");
-    return;
-  }
+  LS_SKIP_UNLESS(!scene.empty(), mesh << " under ../shared/scenes");
   check_agreement(scene, 850);
 }
 
@@ -45,10 +43,7 @@ TEST_CASE("grid and Embree agree on the sponza", "[grid][embree]") { check_scene
 // The full Stanford dragon (871k triangles) as a bare mesh: automatic grid,
 // framed camera, light at the camera.
 TEST_CASE("grid and Embree agree on the full dragon", "[grid][embree]") {
-  const std::string mesh = std::string(LINESPACE_SHARED_SCENES) + "/dragon_full_draco11.ply";
-  if (!std::filesystem::exists(mesh)) {
-    WARN("dragon_full_draco11.ply not found under ../shared/scenes: skipped");
-    return;
-  }
+  const std::string mesh = ls::test::shared_scene_file("dragon_full_draco11.ply");
+  LS_SKIP_UNLESS(!mesh.empty(), "dragon_full_draco11.ply under ../shared/scenes");
   check_agreement(mesh, 850);
 }

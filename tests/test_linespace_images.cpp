@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render_comparison.h"
+#include "test_inputs.h"
 #include "validation/mesh_shapes.h"
 
 using namespace ls;
@@ -73,10 +74,7 @@ TEST_CASE("line space image equals the grid image on the Cornell box", "[linespa
 
 TEST_CASE("line space image equals the grid image on the teapot", "[linespace][image]") {
   const std::string path = checkout_scene("teapot", "teapot.obj");
-  if (path.empty()) {
-    WARN("teapot.obj not found under ../shared/scenes: skipped");
-    return;
-  }
+  LS_SKIP_UNLESS(!path.empty(), "teapot.obj under ../shared/scenes");
   Scene scene = load_scene(path);
   scene.width = scene.height = 300;
   check_equal_to_grid(scene);

@@ -24,6 +24,7 @@
 #include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
 #include "render_comparison.h"
+#include "test_inputs.h"
 #include "test_scenes.h"
 
 using namespace ls;
@@ -42,12 +43,9 @@ std::shared_ptr<OpenClContext> device() {
   return ctx;
 }
 
-#define REQUIRE_OPENCL_OR_SKIP()                                              \
-  const std::shared_ptr<OpenClContext> ctx = device();                        \
-  if (!ctx) {                                                                 \
-    WARN("no OpenCL platform or device: OpenCL equivalence test skipped");    \
-    return;                                                                   \
-  }
+#define REQUIRE_OPENCL_OR_SKIP()                 \
+  const std::shared_ptr<OpenClContext> ctx = device(); \
+  LS_SKIP_UNLESS(ctx, "an OpenCL platform and device")
 
 // Equal buffers, or a failure naming the buffer, the first differing index and both values.
 template <class T>
@@ -293,10 +291,7 @@ TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[op
 TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   const std::string path = checkout_scene("teapot", "teapot.obj");
-  if (path.empty()) {
-    WARN("teapot.obj not found under ../shared/scenes: skipped");
-    return;
-  }
+  LS_SKIP_UNLESS(!path.empty(), "teapot.obj under ../shared/scenes");
   const GridScene gs = snapped(path, 8, 3, 128);
   const Built built = check_builds(*ctx, "teapot", gs);
   Scene scene = load_scene(path);
@@ -372,10 +367,7 @@ TEST_CASE("OpenCL sort in many small chunks equals the reference", "[opencl]") {
 TEST_CASE("OpenCL sorts equal the reference on the bunny at a reduced grid", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   const std::string path = checkout_scene("bunny", "bun_zipper.ply");
-  if (path.empty()) {
-    WARN("bun_zipper.ply not found under ../shared/scenes: skipped");
-    return;
-  }
+  LS_SKIP_UNLESS(!path.empty(), "bun_zipper.ply under ../shared/scenes");
   const GridScene gs = snapped(path, 6, 2, 64);
   const VoxelGridBuffers grid = voxelize(gs);
   const LineSpaceBuffers ls = build_line_space(gs, grid);

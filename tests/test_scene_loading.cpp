@@ -2,8 +2,8 @@
 //
 // Bad inputs are written to a fresh temporary folder; each must give an
 // ls::Error whose one-line message names the problem. The shared test meshes
-// (../shared/scenes) are loaded with their exact triangle counts when they are
-// there, and skipped with a warning when they are not.
+// (../shared/scenes) are loaded with their exact triangle counts, one test case
+// each, skipped when a mesh is not there (tests/test_inputs.h).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -23,6 +23,7 @@
 #include "common/error.h"
 #include "common/scene.h"
 #include "common/scene_loader.h"
+#include "test_inputs.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -119,13 +120,6 @@ void check_well_formed(const ls::Scene& s) {
   CHECK(bad_albedo == 0);
 }
 
-fs::path shared_scenes() { return fs::path(LINESPACE_SHARED_SCENES); }
-
-bool have_shared(const std::string& file) {
-  if (fs::exists(shared_scenes() / file)) return true;
-  WARN("skipped: " << (shared_scenes() / file).string() << " is not there");
-  return false;
-}
 
 // A binary little-endian PLY with float positions and int indices.
 std::string binary_ply(const std::vector<std::array<float, 3>>& vertices, const std::vector<std::array<int, 3>>& faces) {
@@ -185,59 +179,70 @@ TEST_CASE("scene: built-in Cornell box", "[scene]") {
 // ---------------------------------------------------------------------------
 // Meshes that load.
 
-TEST_CASE("scene: shared meshes load with their exact triangle counts", "[scene]") {
-  struct Expected {
-    const char* file;
-    size_t triangles;
-  };
-  const Expected meshes[] = {{"CornellBox-Original.obj", 36},   {"teapot.obj", 6320},
-                             {"bun_zipper.ply", 69451},         {"dragon_vrip_res2.ply", 202520},
-                             {"dragon_full_draco11.ply", 871306}, {"sponza_dabrovic.obj", 66447}};
-  for (const Expected& m : meshes) {
-    if (!have_shared(m.file)) continue;
-    INFO(m.file);
-    ls::Scene s = ls::load_scene((shared_scenes() / m.file).string());
-    CHECK(s.triangles.size() == m.triangles);
-    check_well_formed(s);
-    CHECK(s.grid.is_automatic());
-  }
+namespace {
 
-  // The McGuire Cornell box: material colours come through (8 bits each).
-  if (have_shared("CornellBox-Original.obj")) {
-    ls::Scene s = ls::load_scene((shared_scenes() / "CornellBox-Original.obj").string());
-    bool found_red = false;
-    for (const ls_vec3f& a : s.albedo)
-      if (std::fabs(a.x - 0.63f) < 1.0f / 255 && std::fabs(a.y - 0.065f) < 1.0f / 255) found_red = true;
-    CHECK(found_red);
-  }
+// One test case per shared mesh, so a missing mesh is one skipped test.
+void check_shared_mesh(const std::string& file, size_t triangles) {
+  const std::string path = ls::test::shared_scene_file(file);
+  LS_SKIP_UNLESS(!path.empty(), file << " under ../shared/scenes");
+  ls::Scene s = ls::load_scene(path);
+  CHECK(s.triangles.size() == triangles);
+  check_well_formed(s);
+  CHECK(s.grid.is_automatic());
 }
 
-TEST_CASE("scene: the scene files of scenes/ load", "[scene]") {
-  struct Expected {
-    const char* file;
-    const char* mesh;
-    size_t triangles;
-    int grid;
-  };
-  const Expected scenes[] = {{"teapot.json", "teapot.obj", 6320, 24},
-                             {"bunny.json", "bun_zipper.ply", 69451, 32},
-                             {"dragon.json", "dragon_vrip_res2.ply", 202520, 48},
-                             {"sponza.json", "sponza_dabrovic.obj", 66447, 48}};
-  for (const Expected& e : scenes) {
-    if (!have_shared(e.mesh)) continue;
-    INFO(e.file);
-    ls::Scene s = ls::load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + e.file);
-    CHECK(s.triangles.size() == e.triangles);
-    CHECK(s.grid.longest_axis == e.grid);
-    CHECK(s.patches == 5);
-    CHECK(s.width == 850);
-    CHECK(s.height == 850);
-    CHECK(!s.lights.empty());
-    // The camera looks at a point inside the bounds.
-    ls::Bounds b = ls::scene_bounds(s);
-    const float t[3] = {s.camera.target.x, s.camera.target.y, s.camera.target.z};
-    for (int k = 0; k < 3; ++k) CHECK((t[k] >= b.lo[k] && t[k] <= b.hi[k]));
-  }
+}  // namespace
+
+TEST_CASE("scene: CornellBox-Original.obj loads with its materials", "[scene]") {
+  check_shared_mesh("CornellBox-Original.obj", 36);
+  const std::string path = ls::test::shared_scene_file("CornellBox-Original.obj");
+  if (path.empty()) return;  // skipped above
+  // The McGuire Cornell box: material colours come through (8 bits each).
+  ls::Scene s = ls::load_scene(path);
+  bool found_red = false;
+  for (const ls_vec3f& a : s.albedo)
+    if (std::fabs(a.x - 0.63f) < 1.0f / 255 && std::fabs(a.y - 0.065f) < 1.0f / 255) found_red = true;
+  CHECK(found_red);
+}
+TEST_CASE("scene: teapot.obj loads with 6,320 triangles", "[scene]") { check_shared_mesh("teapot.obj", 6320); }
+TEST_CASE("scene: bun_zipper.ply loads with 69,451 triangles", "[scene]") { check_shared_mesh("bun_zipper.ply", 69451); }
+TEST_CASE("scene: dragon_vrip_res2.ply loads with 202,520 triangles", "[scene]") {
+  check_shared_mesh("dragon_vrip_res2.ply", 202520);
+}
+TEST_CASE("scene: dragon_full_draco11.ply loads with 871,306 triangles", "[scene]") {
+  check_shared_mesh("dragon_full_draco11.ply", 871306);
+}
+TEST_CASE("scene: sponza_dabrovic.obj loads with 66,447 triangles", "[scene]") {
+  check_shared_mesh("sponza_dabrovic.obj", 66447);
+}
+
+namespace {
+
+// One test case per scene file of scenes/, skipped when its mesh is missing.
+void check_scene_file(const std::string& file, const std::string& mesh, size_t triangles, int grid) {
+  LS_SKIP_UNLESS(!ls::test::shared_scene_file(mesh).empty(), mesh << " under ../shared/scenes");
+  ls::Scene s = ls::load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + file);
+  CHECK(s.triangles.size() == triangles);
+  CHECK(s.grid.longest_axis == grid);
+  CHECK(s.patches == 5);
+  CHECK(s.width == 850);
+  CHECK(s.height == 850);
+  CHECK(!s.lights.empty());
+  // The camera looks at a point inside the bounds.
+  ls::Bounds b = ls::scene_bounds(s);
+  const float t[3] = {s.camera.target.x, s.camera.target.y, s.camera.target.z};
+  for (int k = 0; k < 3; ++k) CHECK((t[k] >= b.lo[k] && t[k] <= b.hi[k]));
+}
+
+}  // namespace
+
+TEST_CASE("scene: scenes/teapot.json loads", "[scene]") { check_scene_file("teapot.json", "teapot.obj", 6320, 24); }
+TEST_CASE("scene: scenes/bunny.json loads", "[scene]") { check_scene_file("bunny.json", "bun_zipper.ply", 69451, 32); }
+TEST_CASE("scene: scenes/dragon.json loads", "[scene]") {
+  check_scene_file("dragon.json", "dragon_vrip_res2.ply", 202520, 48);
+}
+TEST_CASE("scene: scenes/sponza.json loads", "[scene]") {
+  check_scene_file("sponza.json", "sponza_dabrovic.obj", 66447, 48);
 }
 
 TEST_CASE("scene: OBJ materials give per-triangle albedo", "[scene]") {
@@ -417,7 +422,7 @@ TEST_CASE("scene: meshes are searched next to the scene, then LINESPACE_SCENE_PA
   CHECK_THAT(message, Contains("mesh 'elsewhere.obj' not found"));
   CHECK_THAT(message, Contains((scenes.path / "elsewhere.obj").string()));
   CHECK_THAT(message, Contains("/nonexistent/folder/elsewhere.obj"));
-  CHECK_THAT(message, Contains((shared_scenes() / "elsewhere.obj").lexically_normal().string()));
+  CHECK_THAT(message, Contains((fs::path(LINESPACE_SHARED_SCENES) / "elsewhere.obj").lexically_normal().string()));
 
   // The scene's own folder comes first.
   scenes.write("elsewhere.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");

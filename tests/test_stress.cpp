@@ -22,6 +22,7 @@
 #include "reference/voxelize.h"
 #include "validation/bad_inputs.h"
 #include "validation/stress_checks.h"
+#include "test_inputs.h"
 
 using namespace ls;
 
@@ -159,10 +160,7 @@ TEST_CASE("stress: every exact method survives every hard case, the approximate 
 }
 
 TEST_CASE("stress: OpenCL buffers and frames equal the reference on every hard case", "[stress][opencl]") {
-  if (list_opencl_devices().empty()) {
-    WARN("no OpenCL platform or device: OpenCL stress test skipped");
-    return;
-  }
+  LS_SKIP_UNLESS(!list_opencl_devices().empty(), "an OpenCL platform and device");
   StressOptions o;
   o.backend = "all";
   o.size = StressSize::small;

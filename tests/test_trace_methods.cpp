@@ -110,12 +110,10 @@ TEST_CASE("accuracy metrics on a tiny frame with a known answer", "[trace][accur
 #include "app/accuracy.h"
 #include "common/scene_loader.h"
 #include "gpu/opencl_context.h"
+#include "test_inputs.h"
 
 TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accuracy][opencl]") {
-  if (list_opencl_devices().empty()) {
-    WARN("no OpenCL device: skipped");
-    return;
-  }
+  LS_SKIP_UNLESS(!list_opencl_devices().empty(), "an OpenCL platform and device");
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 48;
   AccuracyOptions options;
