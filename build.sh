@@ -38,7 +38,12 @@ if [ ! -x build/venv/bin/flip ] || ! build/venv/bin/pip show -q flip-evaluator 2
   echo "build.sh: installing flip-evaluator $flip_version into build/venv"
   mkdir -p build
   /usr/bin/python3 -m venv build/venv
-  build/venv/bin/pip install -q --disable-pip-version-check "flip-evaluator==$flip_version"
+  # Without PyPI (offline, or TLS to it not verifiable) everything else still works: the accuracy
+  # report's `flip` stays null with a warning, and the FLIP test skips (fails under CI).
+  if ! build/venv/bin/pip install -q --disable-pip-version-check "flip-evaluator==$flip_version"; then
+    echo "build.sh: warning: flip-evaluator could not be installed from PyPI; the accuracy report" \
+         "will have no FLIP column until build.sh runs again with PyPI reachable" >&2
+  fi
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
