@@ -9,8 +9,8 @@
 #include "backend_factory.h"
 #include "commands.h"
 #include "scene_options.h"
+#include "scene_rays.h"
 #include "scene_summary.h"
-#include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/output_files.h"
@@ -27,12 +27,12 @@ struct RenderArgs {
 };
 
 void run_render(const RenderArgs& args) {
-  // Load the scene and apply the command-line overrides.
-  const Scene scene = load_scene_with(args.scene, args.overrides);
-
-  // Snap onto the lattice, make the rays, build the structure, trace.
-  const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
-  const std::vector<ls_ray> rays = primary_rays(scene.camera, grid_scene);
+  // Load the scene with the command-line overrides, snap it onto the lattice
+  // and make the rays; build the structure, trace.
+  const SceneRays frame_setup = load_scene_rays(args.scene, args.overrides);
+  const Scene& scene = frame_setup.scene;
+  const GridScene& grid_scene = frame_setup.grid_scene;
+  const std::vector<ls_ray>& rays = frame_setup.rays;
   BuiltBackend built = build_backend(grid_scene, args.options);
   const Frame frame = built.render(grid_scene, rays);
 

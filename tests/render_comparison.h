@@ -12,17 +12,17 @@
 #include "common/shading.h"
 #include "common/scene_loader.h"
 #include "validation/exact_ray_check.h"
-#include "validation/hit_judgement.h"
+#include "validation/frame_judgement.h"
 
 namespace ls {
 
 struct Comparison {
   size_t pixels = 0;
-  size_t id_differs = 0;      // primary-hit primitive differs; each such pixel is judged (hit_judgement.h):
+  size_t id_differs = 0;      // primary-hit primitive differs; each such pixel is judged (frame_judgement.h):
   size_t ties = 0;            // ... neither side wrong: a shared edge or vertex, or the same distance
   size_t near_ties = 0;       // ... a side wrong only within float resolution
   size_t first_wrong = 0;     // ... the exact check proves the first frame wrong
-  size_t second_wrong = 0;    // ... and the second
+  size_t second_wrong = 0;    // ... and the second (a pixel where both are wrong counts in both)
   size_t shadow_differs = 0;  // both hit the same primitive, but lit/shadowed state differs
   size_t shadow_ties = 0;     // ... of which each side's own shadow ray is a tie (it touches a boundary) or
                               //     answered right (the two rays start at slightly different hit points)
@@ -74,17 +74,16 @@ inline Comparison compare_frames(const GridScene& gs, const std::vector<ls_ray>&
   for (size_t p = 0; p < c.pixels; ++p) {
     if (a.ids[p] != b.ids[p]) {
       ++c.id_differs;
-      const HitJudgement j = judge_hits(gs, rays[p], a.ids[p], b.ids[p]);
-      c.first_wrong += j.a == HitSide::wrong;
-      c.second_wrong += j.b == HitSide::wrong;
-      const bool tie = j.a == HitSide::right && j.b == HitSide::right;
-      c.ties += tie;
-      c.near_ties += !tie && j.a != HitSide::wrong && j.b != HitSide::wrong;
-      if (!tie && c.id_differs - c.ties <= 5)
+      const PixelJudgement j = judge_pixel(gs, rays[p], a.ids[p], b.ids[p]);
+      c.first_wrong += j.a_wrong;
+      c.second_wrong += j.b_wrong;
+      c.ties += j.tie;
+      c.near_ties += j.near_tie;
+      if (!j.tie && c.id_differs - c.ties <= 5)
         c.non_ties += " pixel " + std::to_string(p) + ": id " + std::to_string(a.ids[p]) + " at t=" +
-                      std::to_string(a.depth[p]) + " (exact: " + to_string(j.va) + ") vs id " +
+                      std::to_string(a.depth[p]) + " (exact: " + to_string(j.hits.va) + ") vs id " +
                       std::to_string(b.ids[p]) + " at t=" + std::to_string(b.depth[p]) + " (exact: " +
-                      to_string(j.vb) + ");";
+                      to_string(j.hits.vb) + ");";
     } else if (a.lit_lights[p] != b.lit_lights[p]) {
       ++c.shadow_differs;
       bool a_wrong = false, b_wrong = false;

@@ -1,0 +1,16 @@
+// scene_rays.cpp: see scene_rays.h.
+#include "scene_rays.h"
+
+#include "common/camera_rays.h"
+
+namespace ls {
+
+SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides) {
+  SceneRays s;
+  s.scene = load_scene_with(argument, overrides);
+  s.grid_scene = snap_to_lattice(s.scene, s.scene.grid, s.scene.patches);
+  s.rays = primary_rays(s.scene.camera, s.grid_scene);
+  return s;
+}
+
+}  // namespace ls
