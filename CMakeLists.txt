@@ -61,6 +61,9 @@ set(LINESPACE_PATH_DEFINITIONS
   LINESPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_source_files_properties(common/scene_loader.cpp app/accuracy.cpp
   PROPERTIES COMPILE_DEFINITIONS "${LINESPACE_PATH_DEFINITIONS}")
+# NVIDIA FLIP, installed by build.sh into the build's venv ($LINESPACE_FLIP overrides it).
+set_source_files_properties(validation/flip_metric.cpp
+  PROPERTIES COMPILE_DEFINITIONS LINESPACE_FLIP_DEFAULT="${CMAKE_BINARY_DIR}/venv/bin/flip")
 
 # reference/: the readable single-threaded implementation (CGAL only where it clips).
 file(GLOB REFERENCE_SOURCES CONFIGURE_DEPENDS reference/*.cpp)

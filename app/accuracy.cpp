@@ -22,6 +22,8 @@
 #include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
 #include "validation/embree_tracer.h"
+#include "validation/flip_metric.h"
+#include "validation/frame_judgement.h"
 #include "validation/frame_metrics.h"
 #include "scene_summary.h"
 
@@ -114,6 +116,12 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                                 {"bytes", total_bytes(t.buffer_bytes())}});
   }
 
+  // FLIP is optional: without it the rows still come, with "flip": null.
+  const bool with_flip = flip_available();
+  if (!with_flip)
+    std::fprintf(stderr, "linespace: warning: NVIDIA FLIP not found at '%s' (set LINESPACE_FLIP, or run "
+                         "`bash build.sh`, which installs it in build/venv): no FLIP column\n", flip_program().c_str());
+
   // The truth, then every row against it.
   double truth_ms = 0;
   const Frame truth = timed_frames(gs, rays, embree, opt.frames, truth_ms);
@@ -137,7 +145,8 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   };
   const std::unique_ptr<Tracer> grid_tracer = make_tracer(false, nullptr, {LS_TRACE_CLOSEST, 2, 1, 0});
   for (const RowSpec& spec : specs) {
-    std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), row_name(spec).c_str());
+    const std::string name = row_name(spec);
+    std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), name.c_str());
     double render_ms = truth_ms;
     Frame frame;
     if (spec.structure == "embree") {
@@ -154,7 +163,16 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       frame = timed_frames(gs, rays, *tracer, opt.frames, render_ms);
     }
     const FrameError e = frame_error(frame, truth);
-    nlohmann::json row = {{"name", row_name(spec)},
+    // Judge every pixel whose id differs from the truth exactly, so that ties
+    // and float-resolution differences are told from proven errors.
+    start = std::chrono::steady_clock::now();
+    const FrameJudgement judged = judge_frames(gs, rays, frame.ids, truth.ids);
+    const double judge_ms = ms_since(start);
+    const std::string flip_map =
+        opt.images.empty() || spec.structure == "embree" ? "" : opt.images + "/" + name + "_flip.png";
+    nlohmann::json flip = nullptr;
+    if (with_flip) flip = mean_flip(frame.width, frame.height, truth.rgb, frame.rgb, flip_map);
+    nlohmann::json row = {{"name", name},
                           {"structure", spec.structure},
                           {"sort", spec.sort},
                           {"trace", spec.trace},
@@ -169,16 +187,22 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                           {"hole_pct", e.pct(e.holes)},
                           {"false_hit_pct", e.pct(e.false_hits)},
                           {"shadow_wrong_pct", e.pct(e.shadow_wrong)},
+                          {"ids_ties", judged.ties},
+                          {"ids_near_ties", judged.near_ties},
+                          {"ids_proven_wrong", judged.a_proven_wrong},
+                          {"ids_truth_proven_wrong", judged.b_proven_wrong},
+                          {"proven_wrong_pct", e.pct(judged.a_proven_wrong)},
+                          {"judge_ms", judge_ms},
                           {"depth_rel_err", e.depth_rel_err},
                           {"rmse", e.rmse},
-                          {"psnr", e.psnr}};
+                          {"psnr", e.psnr},
+                          {"flip", flip}};
     if (spec.structure == "embree") row["triangle_tests_per_ray"] = nullptr;  // Embree does not report them
     result["rows"].push_back(row);
     if (!opt.images.empty()) {
-      write_image(opt.images + "/" + row_name(spec) + ".png", frame.width, frame.height, frame.rgb);
+      write_image(opt.images + "/" + name + ".png", frame.width, frame.height, frame.rgb);
       if (spec.structure != "embree")
-        write_image(opt.images + "/" + row_name(spec) + "_diff.png", frame.width, frame.height,
-                    difference_image(frame, truth));
+        write_image(opt.images + "/" + name + "_diff.png", frame.width, frame.height, difference_image(frame, truth));
     }
   }
 

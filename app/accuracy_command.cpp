@@ -18,7 +18,8 @@ namespace {
 
 const char* kColumns[] = {"name", "structure", "sort", "trace", "k", "plane", "render_ms", "rays_per_s",
                           "triangle_tests_per_ray", "wrong_id_pct", "hole_pct", "false_hit_pct", "shadow_wrong_pct",
-                          "depth_rel_err", "rmse", "psnr", "pareto"};
+                          "ids_ties", "ids_near_ties", "ids_proven_wrong", "ids_truth_proven_wrong",
+                          "proven_wrong_pct", "judge_ms", "depth_rel_err", "rmse", "psnr", "flip", "pareto"};
 
 std::string to_csv(const nlohmann::json& result) {
   std::ostringstream out;
@@ -99,7 +100,8 @@ std::string report_markdown(const std::vector<nlohmann::json>& results, const st
       {"first-nk", false, "first n/k"}, {"first-nk", true, "first n/k, plane"}, {"first-hit", false, "first hit"}};
   table = 6;
   for (const auto& [trace, plane, title] : methods) {
-    md << fmt::format("\n## Table {}: {} (fps, change against the unsorted line space, wrong-id % / holes %)\n\n| Scene |", table++, title);
+    md << fmt::format("\n## Table {}: {} (fps, change against the unsorted line space, wrong-id % / holes %, "
+                      "proven wrong %, mean FLIP)\n\n| Scene |", table++, title);
     for (const char* sort : sorts) md << " " << sort << " |";
     md << "\n|---|---:|---:|---:|\n";
     for (const auto& r : results) {
@@ -110,8 +112,11 @@ std::string report_markdown(const std::vector<nlohmann::json>& results, const st
       for (const char* sort : sorts) {
         const nlohmann::json* row = find_row(r, sort, trace, plane);
         const double ms = (*row)["render_ms"];
-        md << fmt::format(" {:.1f} ({:+.0f}%) err {:.2f} / {:.2f} |", 1000.0 / ms, 100.0 * (unsorted_ms / ms - 1),
-                          (*row)["wrong_id_pct"].get<double>(), (*row)["hole_pct"].get<double>());
+        const auto& flip = (*row)["flip"];
+        md << fmt::format(" {:.1f} ({:+.0f}%) err {:.2f} / {:.2f}, proven {:.2f}, FLIP {} |", 1000.0 / ms,
+                          100.0 * (unsorted_ms / ms - 1), (*row)["wrong_id_pct"].get<double>(),
+                          (*row)["hole_pct"].get<double>(), (*row)["proven_wrong_pct"].get<double>(),
+                          flip.is_null() ? std::string("-") : fmt::format("{:.4f}", flip.get<double>()));
       }
       md << "\n";
     }
@@ -126,7 +131,8 @@ std::string report_markdown(const std::vector<nlohmann::json>& results, const st
       if (row["pareto"].get<bool>())
         md << fmt::format(" {} ({:.0f} ms, {:.3f}%);", row["name"].get<std::string>(), row["render_ms"].get<double>(),
                           row["wrong_id_pct"].get<double>());
-    md << "\n\nDifference images (red: wrong id, blue: hole, yellow: false hit, magenta: wrong shadow) are in `"
+    md << "\n\nDifference images (red: wrong id, blue: hole, yellow: false hit, magenta: wrong shadow) and FLIP "
+          "error maps (`*_flip.png`, where FLIP is installed) are in `"
        << scene << "/`, e.g. ![first candidate](" << scene << "/intersection_first-candidate_diff.png)\n\n";
   }
   return md.str();

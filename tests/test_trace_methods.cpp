@@ -1,10 +1,13 @@
 // Tests of the trace methods on sorted lists and of the accuracy metrics.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "common/trace_methods.h"
 #include "test_scenes.h"
+#include "validation/flip_metric.h"
 #include "validation/frame_metrics.h"
 
 using namespace ls;
@@ -134,4 +137,56 @@ TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accurac
   }
   for (size_t i = 0; i < reference["builds"].size(); ++i)
     CHECK(reference["builds"][i]["bytes"] == opencl["builds"][i]["bytes"]);
+}
+
+TEST_CASE("accuracy rows: exact judgement of wrong ids and FLIP", "[accuracy]") {
+  // FLIP (build/venv, made by build.sh) must be there under CI; elsewhere its checks are skipped.
+  const char* ci = std::getenv("CI");
+  const bool flip = flip_available();
+  if (!flip && ci && std::string(ci) == "true") FAIL("NVIDIA FLIP not found at " << flip_program() << " (bash build.sh installs it)");
+  if (!flip) WARN("NVIDIA FLIP not found at " << flip_program() << ": FLIP checks skipped");
+
+  Scene scene = load_scene("cornell");
+  scene.width = scene.height = 48;
+  AccuracyOptions options;
+  options.frames = 1;
+  const nlohmann::json result = run_accuracy(scene, options);
+  REQUIRE(result["rows"].size() == 21);
+  bool approximate_flip_seen = false, approximate_proven_seen = false;
+  for (const auto& r : result["rows"]) {
+    INFO(r["name"]);
+    const double pixels = 48.0 * 48.0;
+    const double wrong = std::round(r["wrong_id_pct"].get<double>() * pixels / 100.0);
+    // Every wrong id is judged: a tie, a near tie, or proven wrong (on one side or both).
+    const double judged = r["ids_ties"].get<double>() + r["ids_near_ties"].get<double>() +
+                          r["ids_proven_wrong"].get<double>() + r["ids_truth_proven_wrong"].get<double>();
+    CHECK(r["ids_proven_wrong"].get<double>() <= wrong);
+    CHECK(judged >= wrong);
+    const bool exact = r["structure"] != "linespace" || r["trace"] == "closest";
+    if (exact) {
+      CHECK(r["ids_proven_wrong"] == 0);
+      if (flip) CHECK(r["flip"] == 0.0);
+    } else {
+      approximate_proven_seen |= r["ids_proven_wrong"].get<double>() > 0;
+      if (flip && wrong > 0) approximate_flip_seen |= r["flip"].get<double>() > 0;
+    }
+    if (!flip) CHECK(r["flip"].is_null());
+  }
+  CHECK(approximate_proven_seen);
+  if (flip) CHECK(approximate_flip_seen);
+}
+
+TEST_CASE("accuracy runs without FLIP and leaves its column empty", "[accuracy]") {
+  const char* before = std::getenv("LINESPACE_FLIP");
+  const std::string saved = before ? before : "";
+  ::setenv("LINESPACE_FLIP", "/nonexistent/flip", 1);
+  Scene scene = load_scene("cornell");
+  scene.width = scene.height = 16;
+  AccuracyOptions options;
+  options.frames = 1;
+  const nlohmann::json result = run_accuracy(scene, options);
+  if (before) ::setenv("LINESPACE_FLIP", saved.c_str(), 1);
+  else ::unsetenv("LINESPACE_FLIP");
+  REQUIRE(result["rows"].size() == 21);
+  for (const auto& r : result["rows"]) CHECK(r["flip"].is_null());
 }
