@@ -132,7 +132,7 @@ TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accurac
     const auto &r = reference["rows"][i], &o = opencl["rows"][i];
     INFO(r["name"]);
     for (const char* key : {"wrong_id_pct", "hole_pct", "false_hit_pct", "shadow_wrong_pct", "depth_rel_err", "rmse",
-                            "triangle_tests_per_ray"})
+                            "triangle_tests_per_ray", "ids_ties", "ids_near_ties", "ids_proven_wrong", "flip"})
       CHECK(r[key] == o[key]);
   }
   for (size_t i = 0; i < reference["builds"].size(); ++i)
