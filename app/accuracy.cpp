@@ -94,7 +94,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   }
   std::fprintf(stderr, "accuracy %s: building (%s)\n", scene.name.c_str(), opt.backend.c_str());
   auto start = std::chrono::steady_clock::now();
-  const EmbreeTracer embree(gs);
+  // The truth: Embree's hits, their distances from the hit triangles' planes
+  // as our tracers take them (validation/embree_tracer.h).
+  const EmbreeTracer embree(gs, EmbreeHitDistance::plane);
   const double embree_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
   const VoxelGridBuffers grid = on_device ? opencl_voxelize(*ctx, gs) : voxelize(gs);

@@ -137,20 +137,22 @@ TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accurac
     CHECK(reference["builds"][i]["bytes"] == opencl["builds"][i]["bytes"]);
 }
 
-TEST_CASE("accuracy rows: exact judgement of wrong ids and FLIP", "[accuracy]") {
-  // FLIP (build/venv, made by build.sh) must be there under CI; elsewhere its checks are skipped.
-  const char* ci = std::getenv("CI");
-  const bool flip = flip_available();
-  if (!flip && ci && std::string(ci) == "true") FAIL("NVIDIA FLIP not found at " << flip_program() << " (bash build.sh installs it)");
-  if (!flip) WARN("NVIDIA FLIP not found at " << flip_program() << ": FLIP checks skipped");
-
+namespace {
+// The accuracy rows of the Cornell box at 48 x 48, one frame each.
+nlohmann::json small_cornell_accuracy() {
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 48;
   AccuracyOptions options;
   options.frames = 1;
-  const nlohmann::json result = run_accuracy(scene, options);
+  return run_accuracy(scene, options);
+}
+bool is_exact_row(const nlohmann::json& r) { return r["structure"] != "linespace" || r["trace"] == "closest"; }
+}  // namespace
+
+TEST_CASE("accuracy rows: exact judgement of wrong ids", "[accuracy]") {
+  const nlohmann::json result = small_cornell_accuracy();
   REQUIRE(result["rows"].size() == 21);
-  bool approximate_flip_seen = false, approximate_proven_seen = false;
+  bool approximate_proven_seen = false;
   for (const auto& r : result["rows"]) {
     INFO(r["name"]);
     const double pixels = 48.0 * 48.0;
@@ -160,18 +162,28 @@ TEST_CASE("accuracy rows: exact judgement of wrong ids and FLIP", "[accuracy]") 
                           r["ids_proven_wrong"].get<double>() + r["ids_truth_proven_wrong"].get<double>();
     CHECK(r["ids_proven_wrong"].get<double>() <= wrong);
     CHECK(judged >= wrong);
-    const bool exact = r["structure"] != "linespace" || r["trace"] == "closest";
-    if (exact) {
+    if (is_exact_row(r))
       CHECK(r["ids_proven_wrong"] == 0);
-      if (flip) CHECK(r["flip"] == 0.0);
-    } else {
+    else
       approximate_proven_seen |= r["ids_proven_wrong"].get<double>() > 0;
-      if (flip && wrong > 0) approximate_flip_seen |= r["flip"].get<double>() > 0;
-    }
-    if (!flip) CHECK(r["flip"].is_null());
   }
   CHECK(approximate_proven_seen);
-  if (flip) CHECK(approximate_flip_seen);
+}
+
+TEST_CASE("accuracy rows: FLIP is 0 for exact methods and positive where ids are wrong", "[accuracy]") {
+  // FLIP is in build/venv, made by build.sh (tests/test_inputs.h: skipped without it, failed under CI).
+  LS_SKIP_UNLESS(flip_available(), "NVIDIA FLIP at " << flip_program() << " (bash build.sh installs it)");
+  const nlohmann::json result = small_cornell_accuracy();
+  REQUIRE(result["rows"].size() == 21);
+  bool approximate_flip_seen = false;
+  for (const auto& r : result["rows"]) {
+    INFO(r["name"]);
+    if (is_exact_row(r))
+      CHECK(r["flip"] == 0.0);
+    else if (r["wrong_id_pct"].get<double>() > 0)
+      approximate_flip_seen |= r["flip"].get<double>() > 0;
+  }
+  CHECK(approximate_flip_seen);
 }
 
 TEST_CASE("accuracy runs without FLIP and leaves its column empty", "[accuracy]") {

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "common/error.h"
+#include "common/ray_triangle.h"
 
 namespace ls {
 namespace {
@@ -34,7 +35,7 @@ RTCRay to_embree_ray(const ls_ray& r) {
 
 }  // namespace
 
-EmbreeTracer::EmbreeTracer(const GridScene& gs) {
+EmbreeTracer::EmbreeTracer(const GridScene& gs, EmbreeHitDistance distance) : grid_scene_(&gs), distance_(distance) {
   // 1. A device, with errors routed to one place.
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw Error("Embree: could not create a device");
@@ -89,6 +90,10 @@ Hit EmbreeTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) const 
   if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
     hit.t = rh.ray.tfar;
     hit.primitive = rh.hit.primID;
+    if (distance_ == EmbreeHitDistance::plane) {
+      const ls_vec3f* v = &grid_scene_->triangle_vertices[3 * static_cast<size_t>(hit.primitive)];
+      hit.t = ls_plane_distance(ray, v[0], v[1], v[2], hit.t);
+    }
   }
   return hit;
 }
