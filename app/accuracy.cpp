@@ -74,7 +74,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
   if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
-  nlohmann::json result = scene_summary(scene.name, gs);
+  nlohmann::json result = scene_summary(scene, gs);
   result["frames"] = opt.frames;
   result["rows"] = nlohmann::json::array();
   result["builds"] = nlohmann::json::array();

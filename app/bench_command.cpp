@@ -37,7 +37,7 @@ void run_bench(const BenchArgs& args) {
   const Scene scene = load_scene_with(args.scene, args.overrides);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
-  nlohmann::json out = scene_summary(scene.name, gs);
+  nlohmann::json out = scene_summary(scene, gs);
   out["frames"] = args.frames;
   out["runs"] = nlohmann::json::array();
 

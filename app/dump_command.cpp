@@ -119,7 +119,7 @@ void run_dump(const DumpArgs& args) {
       float_buffers.push_back({"distancesBack", &sorted.distancesBack});
     }
   }
-  nlohmann::json index = scene_summary(scene.name, gs);
+  nlohmann::json index = scene_summary(scene, gs);
   index["voxel_units"] = gs.grid.voxel_units;
   index["structure"] = args.structure;
   if (with_line_space) index["shafts_per_voxel"] = line_space.shafts_per_voxel;

@@ -42,7 +42,7 @@ void run_render(const RenderArgs& args) {
   if (!args.ids.empty()) write_ids(args.ids, frame.ids);
   if (!args.lit.empty()) write_ids(args.lit, frame.lit_lights);
   if (!args.json.empty()) {
-    nlohmann::json j = scene_summary(scene.name, grid_scene);
+    nlohmann::json j = scene_summary(scene, grid_scene);
     j["backend"] = args.options.backend;
     j["structure"] = args.options.backend == "embree" ? "bvh" : args.options.structure;
     j["sort"] = args.options.sort;

@@ -1,6 +1,7 @@
 // scene_options.cpp: parse --grid, --size and --patches and apply them to a scene.
 #include "scene_options.h"
 
+#include <cstdio>
 #include <regex>
 
 #include "common/error.h"
@@ -43,6 +44,8 @@ Scene load_scene_with(const std::string& argument, const SceneOverrides& o) {
     scene.height = std::stoi(m[2]);
   }
   if (o.patches != 0) scene.patches = o.patches;
+  // The scene is usable: say what the loader worked around.
+  for (const LoadWarning& w : scene.warnings) std::fprintf(stderr, "warning: %s\n", w.message.c_str());
   return scene;
 }
 

@@ -21,6 +21,7 @@ struct SceneOverrides {
 void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_size = true);
 
 // load_scene(argument) with the overrides applied; ls::Error on bad values.
+// Prints the scene's load warnings on stderr, one line each ("warning: ...").
 Scene load_scene_with(const std::string& argument, const SceneOverrides& overrides);
 
 // "--grid 32" or "--grid 32x16x8".

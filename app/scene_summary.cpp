@@ -3,13 +3,17 @@
 
 namespace ls {
 
-nlohmann::json scene_summary(const std::string& name, const GridScene& scene) {
+nlohmann::json scene_summary(const Scene& scene, const GridScene& grid_scene) {
   nlohmann::json j;
-  j["scene"] = name;
-  j["triangles"] = scene.triangle_count();
-  j["grid"] = {scene.grid.res[0], scene.grid.res[1], scene.grid.res[2]};
-  j["patches"] = scene.grid.patches;
-  j["size"] = {scene.width, scene.height};
+  j["scene"] = scene.name;
+  j["triangles"] = grid_scene.triangle_count();
+  j["grid"] = {grid_scene.grid.res[0], grid_scene.grid.res[1], grid_scene.grid.res[2]};
+  j["patches"] = grid_scene.grid.patches;
+  j["size"] = {grid_scene.width, grid_scene.height};
+  // One entry per kind of problem the loader worked around (load_warning.h).
+  j["warnings"] = nlohmann::json::array();
+  for (const LoadWarning& w : scene.warnings)
+    j["warnings"].push_back({{"kind", w.kind}, {"count", w.count}, {"message", w.message}});
   return j;
 }
 

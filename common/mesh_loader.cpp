@@ -6,21 +6,26 @@
 //
 //   1. A census of the file, written here independently of OpenMesh, counts
 //      vertices, faces and the triangles a fan triangulation makes of them
-//      (a polygon with k corners gives k - 2), and rejects what OpenMesh would
-//      drop or misread without a word: unreadable or non-finite coordinates in
-//      text formats, out-of-range or repeated vertex indices, faces with fewer
-//      than three corners, a missing material library.
+//      (a polygon with k distinct corners gives k - 2), and rejects what
+//      cannot be rendered faithfully or what OpenMesh would misread:
+//      unreadable or non-finite coordinates in text formats, out-of-range
+//      vertex indices, faces with fewer than three corners. What can be
+//      rendered is counted as a warning instead (load_warning.h): a missing
+//      material library or material, a face that repeats a corner (the repeat
+//      is removed; a face left with fewer than three corners is dropped), a
+//      statement the loader does not read.
 //   2. OpenMesh reads the file through CheckingImporter, a thin layer over its
-//      own importer. It triangulates each polygon itself (OpenMesh's own fan
-//      loses a triangle when only an early one of the fan is refused), and
-//      records each triangle on the file's vertices (OpenMesh adds a
-//      non-manifold face on fresh copies of its vertices; the copies are not
-//      used), the file face it comes from, and whether it got a colour.
+//      own importer. It removes repeated corners and triangulates each polygon
+//      itself (OpenMesh's own fan loses a triangle when only an early one of
+//      the fan is refused), and records each triangle on the file's vertices
+//      (OpenMesh adds a non-manifold face on fresh copies of its vertices; the
+//      copies are not used), the file face it comes from, and whether it got a
+//      colour.
 //   3. The counts of both are compared; any difference is an ls::Error that
 //      says how many of how many were refused or lost.
 //
 // OpenMesh's own messages (omerr, omlog, omout) are switched off while it reads;
-// every problem is reported through ls::Error instead.
+// every problem is reported through ls::Error or the scene's warnings instead.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -80,13 +85,22 @@ std::optional<MeshFormat> format_of(const std::string& path) {
   return std::nullopt;
 }
 
-// Every mesh error is one line that starts with the file. Text quoted from a
-// broken file may hold control characters; they are shown as '?'.
-[[noreturn]] void fail(const std::string& path, const std::string& problem) {
+// Every mesh error and warning is one line that starts with the file. Text
+// quoted from a broken file may hold control characters; they are shown as '?'.
+std::string mesh_message(const std::string& path, const std::string& problem) {
   std::string message = fmt::format("mesh '{}': {}", path, problem);
   for (char& c : message)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  throw Error(message);
+  return message;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem) {
+  throw Error(mesh_message(path, problem));
+}
+
+// "1 face", "3 faces".
+std::string count_of(size_t n, const char* one, const char* many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
 }
 
 // ---------------------------------------------------------------------------
@@ -158,41 +172,88 @@ void for_each_line(std::string_view text, Visit visit) {
   }
 }
 
-// Check the corners of one face: at least three, each in [0, vertex_count),
-// none twice. `face_label` names the face for the message, e.g. "face 3 (line 7)".
-// `numbering_base` is 1 for OBJ (whose indices count from 1), else 0.
-void check_face_corners(const std::string& path, const std::vector<long long>& corners,
-                        long long vertex_count, const std::string& face_label, int numbering_base) {
-  if (corners.size() < 3)
-    fail(path, fmt::format("{} has {} corner(s); a face needs at least 3", face_label, corners.size()));
-  for (size_t i = 0; i < corners.size(); ++i) {
-    if (corners[i] < 0 || corners[i] >= vertex_count)
-      fail(path, fmt::format("{} refers to vertex {}, but the file has {} vertices", face_label,
-                             corners[i] + numbering_base, vertex_count));
-    for (size_t j = 0; j < i; ++j)
-      if (corners[i] == corners[j])
-        fail(path, fmt::format("{} uses vertex {} twice (OpenMesh refuses such faces)", face_label,
-                               corners[i] + numbering_base));
-  }
-}
-
 // ---------------------------------------------------------------------------
 // The census: what the file holds, counted independently of OpenMesh.
+
+// How often one kind of recoverable problem occurs, and where first.
+struct Tally {
+  size_t count = 0;
+  std::string first;  // e.g. "face 3 (line 7)"
+  void add(const std::string& where) {
+    if (count++ == 0) first = where;
+  }
+};
 
 struct Census {
   std::optional<size_t> vertices;   // vertex records (unknown for STL: OpenMesh merges corners)
   size_t faces = 0;                 // face records: polygons or STL facets
-  std::optional<size_t> triangles;  // sum over faces of (corners - 2); unknown for binary OFF
+  std::optional<size_t> triangles;  // sum over kept faces of (distinct corners - 2); unknown for binary OFF
+
+  // Recoverable problems (warnings).
+  Tally repeated_corner;   // faces with a corner twice that keep 3 or more distinct corners
+  Tally degenerate_face;   // faces with fewer than 3 distinct corners: dropped
+  Tally missing_library;   // OBJ mtllib files that are not there
+  Tally undefined_material;  // OBJ usemtl names that no material library defines
+  Tally unsupported;       // statements (OBJ) or header lines (PLY) that are not read
+  std::vector<std::pair<std::string, size_t>> unsupported_keywords;  // keyword, count; in order of appearance
+
+  // OBJ: per face OpenMesh passes on (3 or more distinct corners), whether its
+  // usemtl names a material of the file's own libraries. OpenMesh's OBJ reader
+  // is one object for the whole program and keeps the materials of the files
+  // it read before: a face whose material is not defined here could get the
+  // colour of another file's material of that name.
+  std::vector<char> face_has_material;
+
+  void add_unsupported(std::string_view keyword, const std::string& where) {
+    unsupported.add(where);
+    for (auto& [k, n] : unsupported_keywords)
+      if (k == keyword) {
+        ++n;
+        return;
+      }
+    unsupported_keywords.emplace_back(std::string(keyword), 1);
+  }
 };
 
+// Check the corners of one face and count it: at least three corners, each in
+// [0, vertex_count). A corner used twice is removed (all but its first use, as
+// OpenMesh's OBJ reader does); a face left with fewer than three distinct
+// corners is dropped. `face_label` names the face, e.g. "face 3 (line 7)";
+// `numbering_base` is 1 for OBJ (whose indices count from 1), else 0.
+void count_face(const std::string& path, const std::vector<long long>& corners, long long vertex_count,
+                const std::string& face_label, int numbering_base, Census& census) {
+  if (corners.size() < 3)
+    fail(path, fmt::format("{} has {} corner(s); a face needs at least 3", face_label, corners.size()));
+  size_t distinct = 0;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    if (corners[i] < 0 || corners[i] >= vertex_count)
+      fail(path, fmt::format("{} refers to vertex {}, but the file has {} vertices", face_label,
+                             corners[i] + numbering_base, vertex_count));
+    distinct += std::find(corners.begin(), corners.begin() + i, corners[i]) == corners.begin() + i;
+  }
+  census.triangles = census.triangles.value_or(0);
+  if (distinct < 3) {
+    census.degenerate_face.add(face_label);
+    return;
+  }
+  if (distinct < corners.size()) census.repeated_corner.add(face_label);
+  *census.triangles += distinct - 2;
+}
+
 // OBJ: `v` lines are vertices, `f` lines faces (indices from 1; negative ones
-// count back from the last vertex so far). `mtllib` must name a file next to
-// the mesh; `usemtl` must then name one of its materials.
+// count back from the last vertex so far). `mtllib` names a file next to the
+// mesh, `usemtl` one of its materials; faces whose material is not there get
+// the default albedo (OpenMesh gives them no colour). The statements that
+// OpenMesh reads or that do not change the image (texture coordinates,
+// normals: shading is flat; groups, objects, smoothing and merging groups)
+// are taken silently; any other is ignored and counted (lines, points,
+// free-form curves and surfaces, the obsolete `fo`, ...).
 Census census_obj(const std::string& path, std::string_view text) {
+  static const std::set<std::string_view> kRead = {"v", "vt", "vn", "vp", "f", "g", "o", "s", "mg", "mtllib", "usemtl"};
   Census census;
   long long vertex_count = 0;
   std::set<std::string> materials;
-  bool has_material_library = false;
+  bool in_material = false;  // the current usemtl names a material of this file's libraries
   // A face may refer to a vertex defined later (OpenMesh reads all vertices
   // first), so the largest index is checked once the whole file is read.
   long long largest_index = 0;
@@ -235,27 +296,33 @@ Census census_obj(const std::string& path, std::string_view text) {
         corners.push_back(resolved - 1);
       }
       // Range is checked at the end of the file; count and repeats now.
-      check_face_corners(path, corners, std::numeric_limits<long long>::max(), label, 1);
-      census.triangles = census.triangles.value_or(0) + corners.size() - 2;
+      const size_t dropped_before = census.degenerate_face.count;
+      count_face(path, corners, std::numeric_limits<long long>::max(), label, 1, census);
+      if (census.degenerate_face.count == dropped_before) census.face_has_material.push_back(in_material);
     } else if (keyword == "mtllib") {
       // OpenMesh takes the rest of the line as one file name, next to the mesh.
       std::string name(trim(line.substr(keyword.size())));
       fs::path library = fs::path(path).parent_path() / name;
       std::ifstream in(library);
-      if (!in)
-        fail(path, fmt::format("material library '{}' (line {}) not found at {}", name, line_number,
-                               library.string()));
-      has_material_library = true;
+      if (!in) {
+        census.missing_library.add(fmt::format("'{}' on line {}, looked for at {}", name, line_number, library.string()));
+        return;
+      }
       std::string mtl_line;
       while (std::getline(in, mtl_line)) {
         std::vector<std::string_view> mtl_tokens = tokens_of(mtl_line);
         if (mtl_tokens.size() >= 2 && mtl_tokens[0] == "newmtl") materials.insert(std::string(mtl_tokens[1]));
       }
     } else if (keyword == "usemtl") {
-      // Without any mtllib a material name is only a label (default albedo).
-      if (has_material_library && (tokens.size() < 2 || !materials.count(std::string(tokens[1]))))
-        fail(path, fmt::format("material '{}' (line {}) is not defined in the material library",
-                               tokens.size() < 2 ? "" : std::string(tokens[1]), line_number));
+      // A material no library read so far defines (OpenMesh's rule). After a
+      // missing library the names are not checked: they may be defined there,
+      // and that warning already covers their faces.
+      in_material = tokens.size() >= 2 && materials.count(std::string(tokens[1]));
+      if (census.missing_library.count == 0 && !in_material)
+        census.undefined_material.add(
+            fmt::format("'{}' on line {}", tokens.size() < 2 ? "" : std::string(tokens[1]), line_number));
+    } else if (!kRead.count(keyword)) {
+      census.add_unsupported(keyword, fmt::format("'{}' on line {}", keyword, line_number));
     }
   });
 
@@ -397,6 +464,7 @@ Census census_ply(const std::string& path, std::string_view text) {
   // position after the token before "end_header" (after the whole line for a
   // comment) and skips 12 bytes ("\nend_header\n", 14 with CR LF) from there.
   size_t openmesh_mark = 0;
+  Census census;
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
@@ -454,8 +522,16 @@ Census census_ply(const std::string& path, std::string_view text) {
       }
       if (!ok) fail(path, fmt::format("header line {}: cannot read property '{}'", line_number, trim(line)));
       elements.back().properties.push_back(p);
-    } else {
+    } else if (std::any_of(t.begin(), t.end(), [](std::string_view w) {
+                 return w == "element" || w == "property" || w == "format" || w == "end_header" ||
+                        w == "comment" || w == "obj_info";
+               })) {
+      // A malformed line of the header: OpenMesh reads the header word by
+      // word, so a keyword in it would start something else.
       fail(path, fmt::format("header line {}: unexpected '{}'", line_number, trim(line)));
+    } else {
+      // A line of no keyword OpenMesh knows: it skips its words.
+      census.add_unsupported(t[0], fmt::format("'{}' on header line {}", trim(line), line_number));
     }
   }
   if (body_start == std::string_view::npos) fail(path, "the PLY header has no 'end_header' line");
@@ -469,7 +545,6 @@ Census census_ply(const std::string& path, std::string_view text) {
                  "last header line directly (no comment, blank line or trailing space before it)");
   }
 
-  Census census;
   PlyBodyReader reader(path, text.substr(body_start), ascii, format == "binary_big_endian");
   long long vertex_count = -1;
   auto is_corner_list = [](const PlyProperty& p) {
@@ -512,9 +587,8 @@ Census census_ply(const std::string& path, std::string_view text) {
           std::vector<long long> corners;
           for (long long k = 0; k < n; ++k)
             corners.push_back(reader.integer(p.value_size, p.value_is_float, p.value_is_signed));
-          check_face_corners(path, corners, vertex_count, reader.where(), 0);
+          count_face(path, corners, vertex_count, reader.where(), 0, census);
           ++census.faces;
-          census.triangles = census.triangles.value_or(0) + corners.size() - 2;
         } else if (is_vertex && ascii && (p.name == "x" || p.name == "y" || p.name == "z")) {
           // In ascii files OpenMesh cannot read "nan" or "inf": the rest of the
           // file would be misread, so such a coordinate is an error even on a
@@ -600,27 +674,28 @@ Census census_off(const std::string& path, std::string_view text) {
       if (!index) fail(path, fmt::format("{} has an unreadable vertex index '{}'", label, t[1 + c]));
       corners.push_back(*index);
     }
-    check_face_corners(path, corners, *nv, label, 0);
-    census.triangles = census.triangles.value_or(0) + corners.size() - 2;
+    count_face(path, corners, *nv, label, 0, census);
   }
   return census;
 }
 
 // STL: binary when the size is exactly 84 + 50 * facets (OpenMesh's own test),
 // else ascii "solid ... facet ... vertex x y z ... endfacet". OpenMesh merges
-// corners at equal positions, so a facet with two equal corners would be
-// refused as a face that uses one vertex twice; and a non-finite corner would
-// upset the ordering it merges by.
+// corners at equal positions, so a facet with two equal corners uses one
+// vertex twice: OpenMesh skips it, and it is counted as a dropped face. A
+// non-finite corner would upset the ordering it merges by.
 Census census_stl(const std::string& path, std::string_view text) {
   Census census;
+  census.triangles = 0;
   using Corners = std::array<std::array<float, 3>, 3>;
   auto check_facet = [&](const Corners& c, size_t facet) {
     for (const auto& corner : c)
       for (float x : corner)
         if (!std::isfinite(x)) fail(path, fmt::format("facet {} has a non-finite corner coordinate", facet));
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
-      fail(path, fmt::format("facet {} has two corners at the same position (OpenMesh merges them "
-                             "and refuses the facet)", facet));
+      census.degenerate_face.add(fmt::format("facet {}", facet));
+    else
+      ++*census.triangles;
   };
 
   // Binary: 80-byte header, little-endian facet count, 50 bytes per facet
@@ -630,7 +705,6 @@ Census census_stl(const std::string& path, std::string_view text) {
     for (int b = 3; b >= 0; --b) n = (n << 8) | static_cast<unsigned char>(text[80 + b]);
     if (84 + 50 * static_cast<uint64_t>(n) == text.size()) {
       census.faces = n;
-      census.triangles = n;
       for (uint32_t f = 0; f < n; ++f) {
         Corners c;
         const char* corner_bytes = text.data() + 84 + 50 * static_cast<size_t>(f) + 12;
@@ -671,7 +745,6 @@ Census census_stl(const std::string& path, std::string_view text) {
       ++census.faces;
     }
   }
-  census.triangles = census.faces;
   return census;
 }
 
@@ -692,15 +765,26 @@ class CheckingImporter : public OpenMesh::IO::ImporterT<Mesh> {
   OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override { return mark(Base::add_vertex(p)); }
   OpenMesh::VertexHandle add_vertex() override { return mark(Base::add_vertex()); }
 
-  // One polygon of the file: add its fan (v0, vi, vi+1) triangle by triangle,
+  // One polygon of the file: remove repeated corners (all but the first use
+  // of a vertex, as OpenMesh's OBJ reader does before it gets here; the PLY
+  // and OFF readers pass them on), drop the polygon if fewer than three
+  // corners are left, else add its fan (v0, vi, vi+1) triangle by triangle,
   // the same triangles in the same order as OpenMesh's own fan. Returns the
   // last triangle, as OpenMesh does, so a reader that sets a colour on the
   // returned face reaches the whole polygon (see set_color below).
-  OpenMesh::FaceHandle add_face(const VHandles& polygon) override {
+  OpenMesh::FaceHandle add_face(const VHandles& file_polygon) override {
     size_t face_index = polygons++;
-    polygon_first_triangle_ = mesh_.n_faces();
+    polygon_first_triangle_ = polygon_end_triangle_ = mesh_.n_faces();
     OpenMesh::FaceHandle last;
-    if (polygon.size() < 3) return last;
+    VHandles& polygon = polygon_;
+    polygon.clear();
+    for (OpenMesh::VertexHandle v : file_polygon)
+      if (std::find(polygon.begin(), polygon.end(), v) == polygon.end()) polygon.push_back(v);
+    if (polygon.size() < 3) {
+      if (file_polygon.size() >= 3 && dropped_polygons++ == 0) first_dropped_face = face_index;
+      return last;
+    }
+    if (polygon.size() < file_polygon.size() && repaired_polygons++ == 0) first_repaired_face = face_index;
     expected_triangles += polygon.size() - 2;
     for (size_t i = 1; i + 1 < polygon.size(); ++i) {
       std::array<OpenMesh::VertexHandle, 3> corners{polygon[0], polygon[i], polygon[i + 1]};
@@ -717,7 +801,7 @@ class CheckingImporter : public OpenMesh::IO::ImporterT<Mesh> {
       // corners; the triangle recorded here keeps the vertices of the file.
       OpenMesh::FaceHandle f = Base::add_face(VHandles(corners.begin(), corners.end()));
       if (!f.is_valid()) {
-        note_refusal(face_index, "uses one vertex twice");
+        note_refusal(face_index, "was refused by OpenMesh");
         continue;
       }
       triangles.push_back({static_cast<uint32_t>(corners[0].idx()), static_cast<uint32_t>(corners[1].idx()),
@@ -741,14 +825,17 @@ class CheckingImporter : public OpenMesh::IO::ImporterT<Mesh> {
 
   // What the reader did.
   size_t file_vertices = 0;
-  size_t polygons = 0;
+  size_t polygons = 0;           // add_face calls (OBJ and STL readers skip faces without 3 distinct corners)
+  size_t dropped_polygons = 0;   // polygons with fewer than 3 distinct corners (PLY and OFF readers)
+  size_t repaired_polygons = 0;  // polygons that repeat a corner but keep 3 distinct ones (PLY and OFF)
+  size_t first_dropped_face = 0, first_repaired_face = 0;
   size_t expected_triangles = 0;
   size_t refused_triangles = 0;
   size_t first_refusal_face = 0;     // the file face (from 0) of the first refused triangle
   std::string first_refusal_reason;
   std::vector<char> is_file_vertex;                // per mesh vertex: added by the reader
   std::vector<std::array<uint32_t, 3>> triangles;  // on file vertices, in mesh face order
-  std::vector<uint32_t> triangle_face;             // the file face each triangle comes from (from 0)
+  std::vector<uint32_t> triangle_face;             // the polygon (from 0) each triangle comes from
   std::vector<ls_vec3f> color;                     // per triangle, valid where has_color
   std::vector<char> has_color;
 
@@ -785,6 +872,7 @@ class CheckingImporter : public OpenMesh::IO::ImporterT<Mesh> {
   }
 
   Mesh& mesh_;
+  VHandles polygon_;  // the corners of the current polygon, each once (kept to reuse its memory)
   size_t polygon_first_triangle_ = 0, polygon_end_triangle_ = 0;
 };
 
@@ -807,6 +895,47 @@ class QuietOpenMesh {
  private:
   bool err_, log_, out_;
 };
+
+// The warnings of a loaded mesh, one per kind of problem the census counted.
+std::vector<LoadWarning> warnings_of(const std::string& path, MeshFormat format, const Census& census) {
+  std::vector<LoadWarning> warnings;
+  auto add = [&](const char* kind, const Tally& tally, const std::string& text) {
+    if (tally.count > 0) warnings.push_back({kind, tally.count, mesh_message(path, text)});
+  };
+  // "(face 3 (line 7))" for one, "(first: face 3 (line 7))" for more.
+  auto where = [](const Tally& tally) { return fmt::format("({}{})", tally.count == 1 ? "" : "first: ", tally.first); };
+  const Tally& library = census.missing_library;
+  add("missing_material_library", library,
+      fmt::format("{} not found {}: the faces of {} materials get the default albedo",
+                  count_of(library.count, "material library", "material libraries"), where(library),
+                  library.count == 1 ? "its" : "their"));
+  const Tally& material = census.undefined_material;
+  add("undefined_material", material,
+      fmt::format("{} {} a material that no material library defines {}: {} faces get the default albedo",
+                  count_of(material.count, "usemtl statement", "usemtl statements"), material.count == 1 ? "names" : "name",
+                  where(material), material.count == 1 ? "its" : "their"));
+  const Tally& unsupported = census.unsupported;
+  std::string keywords;
+  for (const auto& [keyword, n] : census.unsupported_keywords)
+    keywords += fmt::format("{}{} {}x", keywords.empty() ? "" : ", ", keyword, n);
+  add("unsupported_statement", unsupported,
+      fmt::format("{} of a kind the loader does not read ({}; {}{}): ignored",
+                  format == MeshFormat::PLY ? count_of(unsupported.count, "header line", "header lines")
+                                            : count_of(unsupported.count, "statement", "statements"),
+                  keywords, unsupported.count == 1 ? "" : "first: ", unsupported.first));
+  const Tally& repeated = census.repeated_corner;
+  add("repeated_corner", repeated,
+      fmt::format("{} {} a vertex more than once {}: the repeated corners were removed",
+                  count_of(repeated.count, "face", "faces"), repeated.count == 1 ? "uses" : "use", where(repeated)));
+  const Tally& degenerate = census.degenerate_face;
+  add("degenerate_face", degenerate,
+      format == MeshFormat::STL
+          ? fmt::format("{} two corners at the same position {}: dropped, no triangle index",
+                        count_of(degenerate.count, "facet has", "facets have"), where(degenerate))
+          : fmt::format("{} fewer than 3 distinct corners {}: dropped, no triangle index",
+                        count_of(degenerate.count, "face has", "faces have"), where(degenerate)));
+  return warnings;
+}
 
 }  // namespace
 
@@ -857,11 +986,25 @@ void load_mesh(const std::string& path, Scene& scene, ls_vec3f default_albedo) {
   }
   if (!read_ok) fail(path, fmt::format("OpenMesh could not read it as a {} file (malformed?)", format_name(*format)));
 
-  // 3. Compare with the census: nothing may be missing.
+  // Where the census did not look at the faces (binary OFF), the dropped and
+  // repaired faces are those the importer saw.
+  if (!census.triangles) {
+    if (importer.dropped_polygons > 0)
+      census.degenerate_face = {importer.dropped_polygons, face_name(importer.first_dropped_face)};
+    if (importer.repaired_polygons > 0)
+      census.repeated_corner = {importer.repaired_polygons, face_name(importer.first_repaired_face)};
+  }
+
+  // 3. Compare with the census: nothing may be missing. The faces compared are
+  // the kept ones: some readers skip a face without three distinct corners,
+  // others pass it on and the importer drops it.
   if (census.vertices && importer.file_vertices != *census.vertices)
     fail(path, fmt::format("OpenMesh read {} of the {} vertices in the file", importer.file_vertices, *census.vertices));
-  if (importer.polygons != census.faces)
-    fail(path, fmt::format("OpenMesh read {} of the {} faces in the file", importer.polygons, census.faces));
+  const size_t kept_faces = census.faces - census.degenerate_face.count;
+  if (importer.polygons - importer.dropped_polygons != kept_faces)
+    fail(path, fmt::format("OpenMesh read {} of the {} faces in the file{}", importer.polygons - importer.dropped_polygons,
+                           kept_faces,
+                           census.degenerate_face.count ? " that have 3 distinct corners" : ""));
   size_t expected = census.triangles.value_or(importer.expected_triangles);
   if (importer.refused_triangles > 0)
     fail(path, fmt::format("{} of {} triangles were refused by OpenMesh (first: {} {})", importer.refused_triangles,
@@ -870,7 +1013,12 @@ void load_mesh(const std::string& path, Scene& scene, ls_vec3f default_albedo) {
     fail(path, fmt::format("{} of {} triangles were lost by OpenMesh", expected - importer.triangles.size(), expected));
   if (importer.triangles.size() > expected)
     fail(path, fmt::format("OpenMesh made {} triangles of a file that has {}", importer.triangles.size(), expected));
-  if (importer.triangles.empty()) fail(path, "contains no triangles");
+  if (importer.triangles.empty())
+    fail(path, census.degenerate_face.count == census.faces
+                   ? fmt::format("contains no triangles ({} fewer than 3 distinct corners)",
+                                 census.faces == 1 ? std::string("its one face has")
+                                                   : fmt::format("all {} faces have", census.faces))
+                   : "contains no triangles");
 
   // Every vertex a triangle uses must be finite.
   auto position = [&](uint32_t v) {
@@ -903,8 +1051,13 @@ void load_mesh(const std::string& path, Scene& scene, ls_vec3f default_albedo) {
   for (size_t t = 0; t < importer.triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) scene.triangles[t][k] = new_index[importer.triangles[t][k]];
     bool coloured = t < importer.has_color.size() && importer.has_color[t];
+    if (*format == MeshFormat::OBJ) {
+      const uint32_t face = importer.triangle_face[t];
+      coloured = coloured && face < census.face_has_material.size() && census.face_has_material[face];
+    }
     scene.albedo[t] = coloured ? importer.color[t] : default_albedo;
   }
+  scene.warnings = warnings_of(path, *format, census);
 }
 
 }  // namespace ls

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "load_warning.h"
 #include "portable.h"
 
 namespace ls {
@@ -47,6 +48,7 @@ struct Scene {
   GridRequest grid;
   int patches = 5;
   int width = 850, height = 850;
+  std::vector<LoadWarning> warnings;               // problems of the files the loader worked around
 };
 
 // World-space bounding box of the scene's vertices.

@@ -1,5 +1,7 @@
 // The command line on bad input: one line on stderr naming the problem, exit
-// status 1, and no output file left behind.
+// status 1, and no output file left behind; on a mesh with problems the loader
+// works around: one warning line per kind, exit status 0, and the warnings in
+// the JSON output.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -8,7 +10,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 namespace {
@@ -44,6 +48,20 @@ int line_count(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
   return n;
+}
+
+// The lines of `s` that start with `prefix`.
+std::vector<std::string> lines_starting(const std::string& s, const std::string& prefix) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) out.push_back(line);
+  return out;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
 }
 
 void check_fails(const std::string& arguments, const std::string& mentions) {
@@ -90,6 +108,63 @@ TEST_CASE("render writes the image, ids and statistics", "[cli]") {
   for (const char* key : {"\"scene\"", "\"backend\"", "\"structure\"", "\"triangles\"", "\"grid\"", "\"build_ms\"",
                           "\"render_ms\"", "\"rays\"", "\"triangle_tests\"", "\"bytes\""})
     CHECK(ss.str().find(key) != std::string::npos);
+  CHECK(ss.str().find("\"warnings\": []") != std::string::npos);  // nothing to work around in the built-in scene
+  CHECK(lines_starting(r.err, "warning:").empty());
   const Result same = run_linespace("compare " + (dir / "c.ids").string() + " " + (dir / "c.ids").string());
   CHECK(same.status == 0);
+}
+
+TEST_CASE("render goes on with one warning line per kind of recoverable problem", "[cli]") {
+  const fs::path dir = scratch();
+
+  // A mesh downloaded without its material library.
+  write_file(dir / "house.obj",
+             "mtllib missing.mtl\nv -1 0 -1\nv 1 0 -1\nv 1 2 -1\nv -1 2 -1\nv 0 3 -1\n"
+             "usemtl walls\nf 1 2 3 4\nusemtl roof\nf 4 3 5\n");
+  fs::remove(dir / "house.png");
+  fs::remove(dir / "house.json");
+  const Result r = run_linespace("render " + (dir / "house.obj").string() + " --size 32x32 -o " +
+                                 (dir / "house.png").string() + " --json " + (dir / "house.json").string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(fs::exists(dir / "house.png"));
+  const std::vector<std::string> warnings = lines_starting(r.err, "warning: ");
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "warning: mesh '" + (dir / "house.obj").string() + "': 1 material library not found " +
+                           "('missing.mtl' on line 1, looked for at " + (dir / "missing.mtl").string() +
+                           "): the faces of its materials get the default albedo");
+  const nlohmann::json j = read_json(dir / "house.json");
+  CHECK(j["triangles"] == 3);
+  REQUIRE(j["warnings"].size() == 1);
+  CHECK(j["warnings"][0]["kind"] == "missing_material_library");
+  CHECK(j["warnings"][0]["count"] == 1);
+  CHECK(j["warnings"][0]["message"] == warnings[0].substr(9));
+
+  // Every kind at once: each printed once, with its count, and listed in the JSON in the same order.
+  write_file(dir / "mixed.obj",
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+             "usemtl nowhere\nf 1 2 3\nf 2 4 4 3\nf 1 1 2\nf 2 2 2\nl 1 2\nl 2 3\nl 3 4\n");
+  const Result m = run_linespace("render " + (dir / "mixed.obj").string() + " --size 16x16 -o " +
+                                 (dir / "mixed.png").string() + " --json " + (dir / "mixed.json").string());
+  INFO(m.err);
+  REQUIRE(m.status == 0);
+  const std::vector<std::string> lines = lines_starting(m.err, "warning: ");
+  REQUIRE(lines.size() == 4);
+  const nlohmann::json k = read_json(dir / "mixed.json");
+  CHECK(k["triangles"] == 2);
+  REQUIRE(k["warnings"].size() == 4);
+  const std::pair<const char*, int> expected[] = {
+      {"undefined_material", 1}, {"unsupported_statement", 3}, {"repeated_corner", 1}, {"degenerate_face", 2}};
+  for (size_t i = 0; i < 4; ++i) {
+    CHECK(k["warnings"][i]["kind"] == expected[i].first);
+    CHECK(k["warnings"][i]["count"] == expected[i].second);
+    CHECK("warning: " + k["warnings"][i]["message"].get<std::string>() == lines[i]);
+  }
+
+  // What cannot be rendered faithfully is still refused, warnings or not, and leaves no output.
+  write_file(dir / "broken.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2 3\nf 1 2 4\n");
+  fs::remove(dir / "broken.json");
+  check_fails("render " + (dir / "broken.obj").string() + " --json " + (dir / "broken.json").string(),
+              "refers to vertex 4, but the file has 3 vertices");
+  CHECK_FALSE(fs::exists(dir / "broken.json"));
 }

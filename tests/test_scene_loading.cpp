@@ -1,7 +1,9 @@
 // test_scene_loading.cpp: scene files, mesh files and the built-in Cornell box.
 //
 // Bad inputs are written to a fresh temporary folder; each must give an
-// ls::Error whose one-line message names the problem. The shared test meshes
+// ls::Error whose one-line message names the problem, or, when the mesh can
+// still be rendered faithfully, load with a warning that counts the problem
+// (load_warning.h). The shared test meshes
 // (../shared/scenes) are loaded with their exact triangle counts when they are
 // there, and skipped with a warning when they are not.
 #include <catch2/catch.hpp>
@@ -119,6 +121,26 @@ void check_well_formed(const ls::Scene& s) {
   CHECK(bad_albedo == 0);
 }
 
+// The warning of `kind` in `s`; a failed check and an empty warning when there is none.
+ls::LoadWarning warning_of(const ls::Scene& s, const std::string& kind) {
+  for (const ls::LoadWarning& w : s.warnings)
+    if (w.kind == kind) {
+      CHECK(w.message.find('\n') == std::string::npos);  // one line
+      return w;
+    }
+  FAIL_CHECK("no warning of kind " << kind);
+  return {};
+}
+
+// The kinds of the warnings of `s`, in order.
+std::vector<std::string> warning_kinds(const ls::Scene& s) {
+  std::vector<std::string> kinds;
+  for (const ls::LoadWarning& w : s.warnings) kinds.push_back(w.kind);
+  return kinds;
+}
+
+using Kinds = std::vector<std::string>;
+
 fs::path shared_scenes() { return fs::path(LINESPACE_SHARED_SCENES); }
 
 bool have_shared(const std::string& file) {
@@ -198,6 +220,7 @@ TEST_CASE("scene: shared meshes load with their exact triangle counts", "[scene]
     INFO(m.file);
     ls::Scene s = ls::load_scene((shared_scenes() / m.file).string());
     CHECK(s.triangles.size() == m.triangles);
+    CHECK(warning_kinds(s) == Kinds{});  // nothing to work around in these files
     check_well_formed(s);
     CHECK(s.grid.is_automatic());
   }
@@ -351,6 +374,174 @@ TEST_CASE("scene: STL, OFF and binary PLY meshes load", "[scene]") {
   CHECK(q.positions.size() == 3);
 }
 
+// ---------------------------------------------------------------------------
+// Problems that do not stop a mesh from being rendered: warnings.
+
+// Loads, from another folder, an OBJ whose library defines red, blue and wood.
+// OpenMesh's OBJ reader keeps the materials of the files it read; the tests
+// below check that they do not colour the faces of the next file.
+void load_other_materials() {
+  TempDir other;
+  other.write("other.mtl", "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\nnewmtl wood\nKd 0.5 0.25 0\n");
+  ls::Scene s = ls::load_scene(other.write("other.obj", "mtllib other.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                        "usemtl red\nf 1 2 3\nusemtl blue\nf 1 2 3\nusemtl wood\nf 1 2 3\n"));
+  REQUIRE(s.albedo.size() == 3);
+  CHECK(s.albedo[1].z == 1.0f);
+}
+
+TEST_CASE("scene: a missing material library is a warning; its faces get the default albedo", "[scene]") {
+  TempDir dir;
+  load_other_materials();
+  const std::string obj = dir.write("nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                                 "usemtl red\nf 1 2 3\nf 2 4 3\n");
+  ls::Scene s = ls::load_scene(obj);
+  REQUIRE(s.triangles.size() == 2);
+  for (const ls_vec3f& a : s.albedo) CHECK((a.x == 0.8f && a.y == 0.8f && a.z == 0.8f));
+  // One warning: the usemtl after the missing library is not counted again.
+  CHECK(warning_kinds(s) == Kinds{"missing_material_library"});
+  ls::LoadWarning w = warning_of(s, "missing_material_library");
+  CHECK(w.count == 1);
+  CHECK(w.message == "mesh '" + obj + "': 1 material library not found ('missing.mtl' on line 1, looked for at " +
+                         (dir.path / "missing.mtl").string() + "): the faces of its materials get the default albedo");
+
+  // Two missing libraries, and a scene file's albedo for their faces.
+  dir.write("two.obj", "mtllib a.mtl\nmtllib b.mtl\nusemtl x\n" + std::string(kTriangleObj));
+  ls::Scene t = ls::load_scene(scene_file(dir, "two.json", "\"albedo\": [0.25, 0.5, 1]", "two.obj"));
+  REQUIRE(t.albedo.size() == 1);
+  CHECK(t.albedo[0].y == 0.5f);
+  CHECK(warning_kinds(t) == Kinds{"missing_material_library"});
+  CHECK(warning_of(t, "missing_material_library").count == 2);
+  CHECK_THAT(warning_of(t, "missing_material_library").message,
+             Contains("2 material libraries not found (first: 'a.mtl' on line 1"));
+}
+
+TEST_CASE("scene: an undefined material is a warning; its faces get the default albedo", "[scene]") {
+  TempDir dir;
+  load_other_materials();
+  dir.write("one.mtl", "newmtl red\nKd 1 0 0\n");
+  const std::string obj = dir.write("undefined.obj", "mtllib one.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                                     "usemtl red\nf 1 2 3\n"
+                                                     "usemtl blue\nf 2 4 3\n"
+                                                     "usemtl green\nf 1 2 4\n"
+                                                     "usemtl red\nf 1 4 3\n");
+  ls::Scene s = ls::load_scene(obj);
+  REQUIRE(s.triangles.size() == 4);
+  CHECK(s.albedo[0].x == 1.0f);
+  CHECK(s.albedo[0].y == 0.0f);
+  CHECK(s.albedo[1].x == 0.8f);  // blue: default
+  CHECK(s.albedo[2].x == 0.8f);  // green: default
+  CHECK(s.albedo[3].x == 1.0f);  // red again
+  CHECK(s.albedo[3].y == 0.0f);
+  CHECK(warning_kinds(s) == Kinds{"undefined_material"});
+  ls::LoadWarning w = warning_of(s, "undefined_material");
+  CHECK(w.count == 2);
+  CHECK(w.message == "mesh '" + obj + "': 2 usemtl statements name a material that no material library defines "
+                                      "(first: 'blue' on line 8): their faces get the default albedo");
+
+  // Without any material library, a material name is not defined either.
+  ls::Scene t = ls::load_scene(dir.write("nolib.obj", "usemtl wood\n" + std::string(kTriangleObj)));
+  REQUIRE(t.triangles.size() == 1);
+  CHECK(t.albedo[0].x == 0.8f);
+  CHECK(warning_of(t, "undefined_material").count == 1);
+}
+
+TEST_CASE("scene: faces that repeat a corner lose the repeat, or are dropped without three corners", "[scene]") {
+  TempDir dir;
+  using Tri = std::array<uint32_t, 3>;
+  // Face 2 is a triangle written as a quad, face 3 a line, face 4 a pentagon
+  // that comes back to its first corner; faces 1 and 5 are plain triangles.
+  const std::string obj = dir.write("repeat.obj",
+                                    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 2 0\n"
+                                    "f 1 2 3\nf 1 2 2 4\nf 1 1 2\nf 3 4 5 3 3\nf 2 4 3\n");
+  ls::Scene s = ls::load_scene(obj);
+  // Triangle ids: the dropped face gets none, the ones after it move up.
+  REQUIRE(s.triangles.size() == 4);
+  CHECK(s.triangles[0] == Tri{0, 1, 2});
+  CHECK(s.triangles[1] == Tri{0, 1, 3});
+  CHECK(s.triangles[2] == Tri{2, 3, 4});
+  CHECK(s.triangles[3] == Tri{1, 3, 2});
+  check_well_formed(s);
+  CHECK(warning_kinds(s) == Kinds{"repeated_corner", "degenerate_face"});
+  CHECK(warning_of(s, "repeated_corner").count == 2);
+  CHECK(warning_of(s, "repeated_corner").message ==
+        "mesh '" + obj + "': 2 faces use a vertex more than once (first: face 2 (line 7)): the repeated corners were removed");
+  CHECK(warning_of(s, "degenerate_face").count == 1);
+  CHECK(warning_of(s, "degenerate_face").message ==
+        "mesh '" + obj + "': 1 face has fewer than 3 distinct corners (face 3 (line 8)): dropped, no triangle index");
+
+  // The same in PLY (binary) and OFF, whose readers pass repeats on to the importer.
+  ls::Scene p = ls::load_scene(dir.write("repeat.ply", binary_ply({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}},
+                                                                  {{0, 1, 2}, {0, 0, 1}, {1, 3, 3}, {1, 3, 2}})));
+  REQUIRE(p.triangles.size() == 2);
+  CHECK(p.triangles[1] == Tri{1, 3, 2});
+  CHECK(warning_kinds(p) == Kinds{"degenerate_face"});
+  CHECK(warning_of(p, "degenerate_face").count == 2);
+  CHECK_THAT(warning_of(p, "degenerate_face").message, Contains("(first: face 1)"));
+  ls::Scene o = ls::load_scene(dir.write("repeat.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n"
+                                                       "4 0 1 1 2\n3 2 2 2\n4 1 3 2 1\n"));
+  REQUIRE(o.triangles.size() == 2);
+  CHECK(o.triangles[0] == Tri{0, 1, 2});
+  CHECK(o.triangles[1] == Tri{1, 3, 2});
+  CHECK(warning_kinds(o) == Kinds{"repeated_corner", "degenerate_face"});
+  CHECK(warning_of(o, "repeated_corner").count == 2);
+  CHECK(warning_of(o, "degenerate_face").count == 1);
+
+  // STL: a facet with two corners at one position (OpenMesh merges them), ascii and binary.
+  const std::string facet_ok = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  const std::string facet_bad = "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 1 0 0\nendloop\nendfacet\n";
+  ls::Scene a = ls::load_scene(dir.write("repeat.stl", "solid r\n" + facet_bad + facet_ok + facet_bad + "endsolid r\n"));
+  CHECK(a.triangles.size() == 1);
+  CHECK(warning_of(a, "degenerate_face").message ==
+        "mesh '" + (dir.path / "repeat.stl").string() +
+            "': 2 facets have two corners at the same position (first: facet 0): dropped, no triangle index");
+  std::string binary(80, ' ');
+  uint32_t n = 2;
+  binary.append(reinterpret_cast<const char*>(&n), 4);
+  const float facets[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0}};
+  for (const auto& f : facets) {
+    binary.append(reinterpret_cast<const char*>(f), 48);
+    binary.append(2, '\0');
+  }
+  ls::Scene b = ls::load_scene(dir.write("repeat_binary.stl", binary));
+  CHECK(b.triangles.size() == 1);
+  CHECK(warning_of(b, "degenerate_face").count == 1);
+  CHECK_THAT(warning_of(b, "degenerate_face").message, Contains("(facet 1)"));
+}
+
+TEST_CASE("scene: statements the loader does not read are ignored and counted", "[scene]") {
+  TempDir dir;
+  // Texture coordinates, normals, groups, objects, smoothing groups: read or of no effect, no warning.
+  ls::Scene quiet = ls::load_scene(dir.write("quiet.obj", "o thing\ng part\ns 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                          "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n"));
+  CHECK(quiet.triangles.size() == 1);
+  CHECK(warning_kinds(quiet) == Kinds{});
+
+  // Lines, points, the obsolete `fo` and a free-form curve are not triangles of the mesh.
+  const std::string obj = dir.write("lines.obj", std::string(kTriangleObj) + "l 1 2\nl 2 3\np 1\nfo 1 2 3\ncurv 0 1 1 2\n");
+  ls::Scene s = ls::load_scene(obj);
+  CHECK(s.triangles.size() == 1);
+  CHECK(warning_kinds(s) == Kinds{"unsupported_statement"});
+  CHECK(warning_of(s, "unsupported_statement").count == 5);
+  CHECK(warning_of(s, "unsupported_statement").message ==
+        "mesh '" + obj + "': 5 statements of a kind the loader does not read (l 2x, p 1x, fo 1x, curv 1x; "
+                         "first: 'l' on line 5): ignored");
+
+  // A PLY header line of no keyword, ascii and binary.
+  const std::string header_end = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+                                 "property list uchar int vertex_indices\nend_header\n";
+  ls::Scene p = ls::load_scene(dir.write("unknown.ply", "ply\nformat ascii 1.0\nauthor someone\n" + header_end +
+                                                            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  CHECK(p.triangles.size() == 1);
+  CHECK(warning_of(p, "unsupported_statement").count == 1);
+  CHECK_THAT(warning_of(p, "unsupported_statement").message, Contains("'author someone' on header line 3"));
+  std::string binary = binary_ply({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2}, {1, 3, 2}});
+  binary.insert(binary.find("element vertex"), "author someone\n");
+  ls::Scene q = ls::load_scene(dir.write("unknown_binary.ply", binary));
+  CHECK(q.triangles.size() == 2);
+  CHECK(q.triangles[1] == std::array<uint32_t, 3>{1, 3, 2});
+  CHECK(warning_of(q, "unsupported_statement").count == 1);
+}
+
 TEST_CASE("scene: a bare mesh is framed by the camera", "[scene]") {
   TempDir dir;
   ls::Scene s = ls::load_scene(dir.write("box.obj", "v -1 -2 -3\nv 1 2 3\nv 1 -2 3\nf 1 2 3\n"));
@@ -487,21 +678,29 @@ TEST_CASE("scene: errors in mesh files", "[scene]") {
                Contains("face 1 refers to vertex 3, but the file has 3 vertices"));
     CHECK_THAT(mesh_error("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n"), Contains("refers to vertex 5"));
   }
-  SECTION("repeated vertices in a face") {
-    CHECK_THAT(mesh_error("repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2 3\n"),
-               Contains("face 2 (line 5) uses vertex 2 twice"));
+  SECTION("only faces without three distinct corners") {
+    CHECK_THAT(mesh_error("repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 3 2 3\n"),
+               Contains("contains no triangles (all 2 faces have fewer than 3 distinct corners)"));
     CHECK_THAT(mesh_error("repeat.ply", binary_ply({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 2}})),
-               Contains("face 0 uses vertex 0 twice"));
+               Contains("contains no triangles (its one face has fewer than 3 distinct corners)"));
     CHECK_THAT(mesh_error("degenerate.stl", "solid d\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 0 0\n"
                                             "vertex 0 1 0\nendloop\nendfacet\nendsolid d\n"),
-               Contains("facet 0 has two corners at the same position"));
+               Contains("contains no triangles"));
   }
-  SECTION("materials") {
-    CHECK_THAT(mesh_error("nomtl.obj", std::string("mtllib missing.mtl\n") + kTriangleObj),
-               Contains("material library 'missing.mtl' (line 1) not found"));
-    dir.write("one.mtl", "newmtl one\nKd 1 0 0\n");
-    CHECK_THAT(mesh_error("undefined.obj", std::string("mtllib one.mtl\nusemtl two\n") + kTriangleObj),
-               Contains("material 'two' (line 2) is not defined"));
+  SECTION("a refused file is refused whatever else it has to warn about") {
+    CHECK_THAT(mesh_error("nan_nomtl.obj", "mtllib missing.mtl\nl 1 2\nv 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 2 3\n"),
+               Contains("vertex 2 (line 4) has a non-finite or unreadable coordinate 'nan'"));
+    CHECK_THAT(mesh_error("range_repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 1 2 7\n"),
+               Contains("face 2 (line 5) refers to vertex 7, but the file has 3 vertices"));
+  }
+  SECTION("malformed PLY header lines are still refused") {
+    // A keyword inside an unknown line would start something else in OpenMesh's word-by-word header parser.
+    CHECK_THAT(mesh_error("keyword.ply", "ply\nformat ascii 1.0\nfoo element bar\nelement vertex 3\nproperty float x\n"
+                                         "property float y\nproperty float z\nelement face 1\n"
+                                         "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+               Contains("header line 3: unexpected 'foo element bar'"));
+    CHECK_THAT(mesh_error("element.ply", "ply\nformat ascii 1.0\nelement vertex\nend_header\n"),
+               Contains("header line 3: unexpected 'element vertex'"));
   }
   SECTION("what OpenMesh reads differently is refused, or caught by the counts") {
     // OpenMesh's OFF reader does not take a comment line before the counts.
