@@ -82,7 +82,7 @@ void run_compare(const CompareArgs& args) {
     std::printf("  (%zu pixels prove both wrong and count in both)\n", j.both_proven_wrong);
 
   if (!args.json.empty()) {
-    nlohmann::json out = scene_summary(s.scene.name, s.grid_scene);
+    nlohmann::json out = scene_summary(s.scene, s.grid_scene);
     out["a"] = args.a;
     out["b"] = args.b;
     out["pixels"] = j.pixels;
