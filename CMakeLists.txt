@@ -118,7 +118,8 @@ catch_discover_tests(linespace_tests PROPERTIES SKIP_RETURN_CODE 77)
 # The stress suite alone (issue 6, tests/test_stress.cpp) with only the sources
 # it needs, for the sanitizer run of CI (.ci/run): a sanitizer build of every
 # test takes too long on 2 cores. Not built by default.
-add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp app/stress_command.cpp)
+add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp app/line_space_rule.cpp
+            app/stress_command.cpp)
 target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
 add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
 target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)

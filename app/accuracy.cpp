@@ -25,6 +25,7 @@
 #include "validation/flip_metric.h"
 #include "validation/frame_judgement.h"
 #include "validation/frame_metrics.h"
+#include "line_space_rule.h"
 #include "scene_summary.h"
 
 namespace ls {
@@ -78,6 +79,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
   nlohmann::json result = scene_summary(scene, gs);
   result["frames"] = opt.frames;
+  result["line_space"] = opt.line_space;
   result["rows"] = nlohmann::json::array();
   result["builds"] = nlohmann::json::array();
 
@@ -102,7 +104,10 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   const VoxelGridBuffers grid = on_device ? opencl_voxelize(*ctx, gs) : voxelize(gs);
   const double grid_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
-  const LineSpaceBuffers line_space = on_device ? opencl_build_line_space(*ctx, gs, grid) : build_line_space(gs, grid);
+  OpenClBuildOptions build_options;
+  build_options.min_candidates = line_space_min_candidates(opt.line_space);
+  const LineSpaceBuffers line_space = on_device ? opencl_build_line_space(*ctx, gs, grid, build_options)
+                                                : build_line_space(gs, grid, nullptr, build_options.min_candidates);
   const double ls_ms = ms_since(start);
   const LineSpaceTracer unsorted_tracer(gs, grid, line_space);
   result["builds"].push_back({{"sort", "none"}, {"build_ms", grid_ms + ls_ms}, {"bytes", total_bytes(unsorted_tracer.buffer_bytes())}});

@@ -24,6 +24,7 @@ struct AccuracyOptions {
   int frames = 3;
   int k = 2;
   int min_candidates = 1;
+  std::string line_space = "auto";  // which voxels get a line space (line_space_rule.h)
   std::string images;  // folder for each method's image and difference image ("" = none)
 };
 

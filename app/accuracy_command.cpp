@@ -9,6 +9,7 @@
 
 #include "accuracy.h"
 #include "commands.h"
+#include "line_space_rule.h"
 #include "common/error.h"
 #include "common/output_files.h"
 #include "scene_options.h"
@@ -154,6 +155,7 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "Write the rows and builds as JSON");
   cmd->add_option("--csv", args->csv, "Write the rows as CSV");
   cmd->add_option("--images", args->options.images, "Folder for each method's image and difference image");
+  add_line_space_option(cmd, args->options.line_space);
   cmd->add_option("--plot", args->plot, "Write the error-against-time plot (PNG)");
   cmd->callback([args] {
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
@@ -173,13 +175,15 @@ void add_report_command(CLI::App& app) {
   auto overrides = std::make_shared<SceneOverrides>();
   auto frames = std::make_shared<int>(3);
   auto backend = std::make_shared<std::string>("reference");
+  auto line_space = std::make_shared<std::string>("all");  // the thesis' tables: a line space in every voxel
   CLI::App* cmd = app.add_subcommand("report", "Run accuracy over scenes and write DIR/report.md (thesis tables redone)");
   cmd->add_option("scenes", *scenes, "Scenes (default: cornell)");
   cmd->add_option("-o,--output", *dir, "Output folder")->required();
   add_scene_options(cmd, *overrides);
   cmd->add_option("--frames", *frames, "Frames per method (median time)")->capture_default_str();
   cmd->add_option("--backend", *backend, "reference | opencl")->capture_default_str();
-  cmd->callback([scenes, dir, overrides, frames, backend] {
+  add_line_space_option(cmd, *line_space);
+  cmd->callback([scenes, dir, overrides, frames, backend, line_space] {
     if (scenes->empty()) scenes->push_back("cornell");
     std::filesystem::create_directories(*dir);
     std::vector<nlohmann::json> results;
@@ -188,6 +192,7 @@ void add_report_command(CLI::App& app) {
       AccuracyOptions options;
       options.frames = *frames;
       options.backend = *backend;
+      options.line_space = *line_space;
       options.images = *dir + "/" + scene.name;
       results.push_back(run_accuracy(scene, options));
       write_text(*dir + "/" + scene.name + ".json", results.back().dump(2) + "\n");

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "gpu/opencl_build.h"
+#include "line_space_rule.h"
 #include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
 #include "reference/linespace_build.h"
@@ -19,6 +20,20 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// What the line space left out and kept, for --json.
+void count_line_spaces(const LineSpaceBuffers& ls, std::map<std::string, uint64_t>& counts) {
+  uint64_t with = 0, voxel_list = 0;
+  for (uint32_t v = 0; v < ls.offset_LS.size(); ++v) {
+    with += ls.has_line_space(v);
+    voxel_list += ls.uses_voxel_list(v);
+  }
+  counts["line_space_voxels"] = with;
+  counts["voxel_list_voxels"] = voxel_list;  // non-empty, below line_space_min_candidates
+  counts["line_space_min_candidates"] = ls.min_candidates;
+  counts["shafts"] = ls.lineSpaces.size();
+  counts["shaft_candidates"] = ls.lsCandList.size();
 }
 
 // The host buffers a tracer refers to, kept alive as long as the backend.
@@ -54,10 +69,11 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   std::shared_ptr<SortedLineSpace> sorted;
   if (options.structure == "linespace") {
     start = std::chrono::steady_clock::now();
-    line_space = std::make_shared<LineSpaceBuffers>(opencl_build_line_space(*ctx, scene, *grid));
+    OpenClBuildOptions build_options;
+    build_options.min_candidates = line_space_min_candidates(options.line_space);
+    line_space = std::make_shared<LineSpaceBuffers>(opencl_build_line_space(*ctx, scene, *grid, build_options));
     built.build_ms["line_space"] = ms_since(start);
-    built.counts["shafts"] = line_space->lineSpaces.size();
-    built.counts["shaft_candidates"] = line_space->lsCandList.size();
+    count_line_spaces(*line_space, built.counts);
     if (sort != SortMethod::none) {
       start = std::chrono::steady_clock::now();
       sorted = std::make_shared<SortedLineSpace>(opencl_sort_line_space(*ctx, scene, *line_space, sort));
@@ -112,6 +128,7 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
   if (options.structure != "grid" && options.structure != "linespace")
     throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
+  line_space_min_candidates(options.line_space);  // a bad --line-space is refused before any build
   if (options.backend == "opencl") return build_opencl_backend(scene, options);
 
   const auto start = std::chrono::steady_clock::now();
@@ -134,10 +151,10 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   // The line space on top of the grid.
   const auto ls_start = std::chrono::steady_clock::now();
   ShaftClipStats clip;
-  auto line_space = std::make_shared<LineSpaceBuffers>(build_line_space(scene, *grid, &clip));
+  auto line_space = std::make_shared<LineSpaceBuffers>(
+      build_line_space(scene, *grid, &clip, line_space_min_candidates(options.line_space)));
   built.build_ms["line_space"] = ms_since(ls_start);
-  built.counts["shafts"] = line_space->lineSpaces.size();
-  built.counts["shaft_candidates"] = line_space->lsCandList.size();
+  count_line_spaces(*line_space, built.counts);
   built.counts["clip_pairs"] = clip.pairs;
   built.counts["clip_cgal_runs"] = clip.clipped;
   std::shared_ptr<SortedLineSpace> sorted;

@@ -21,6 +21,7 @@ namespace ls {
 struct RenderOptions {
   std::string backend = "reference";   // reference | embree | opencl
   std::string structure = "linespace";  // grid | linespace
+  std::string line_space = "auto";      // auto | all | none | N: which voxels get one (line_space_rule.h)
   std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
   std::string sort = "none";            // none | intersection | projection | mean-projection
   std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit

@@ -9,12 +9,14 @@
 // here, never in tests.
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "backend_factory.h"
 #include "commands.h"
+#include "line_space_rule.h"
 #include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/output_files.h"
@@ -29,6 +31,7 @@ struct BenchArgs {
   SceneOverrides overrides;
   std::vector<std::string> backends{"embree", "reference", "opencl"};
   std::string device, json;
+  std::string line_space = "auto";
   int frames = 3;
 };
 
@@ -52,6 +55,7 @@ void run_bench(const BenchArgs& args) {
       options.backend = backend;
       options.structure = structure == "bvh" ? "grid" : structure;
       options.device = args.device;
+      options.line_space = args.line_space;
       BuiltBackend built;
       try {
         built = build_backend(gs, options);
@@ -62,25 +66,40 @@ void run_bench(const BenchArgs& args) {
         std::fprintf(stderr, "bench: %s skipped: %s\n", backend.c_str(), e.what());
         break;
       }
-      std::vector<double> times;
+      // Wall time per frame, and the process' CPU time (all its threads): on a
+      // machine shared with other work the CPU time of the single-threaded
+      // reference varies far less than its wall time.
+      std::vector<double> times, cpu_times;
       Frame frame;
       for (int i = 0; i < args.frames; ++i) {
+        const std::clock_t cpu_start = std::clock();
         frame = built.render(gs, rays);
+        cpu_times.push_back(1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
         times.push_back(frame.render_ms);
       }
       std::sort(times.begin(), times.end());
+      std::sort(cpu_times.begin(), cpu_times.end());
       const double frame_ms = times[times.size() / 2];
       if (backend == "embree") embree_frame_ms = frame_ms;
       nlohmann::json run = {{"backend", backend},
                             {"structure", structure},
                             {"build_ms", built.total_build_ms()},
                             {"frame_ms", frame_ms},
+                            {"frame_cpu_ms", cpu_times[cpu_times.size() / 2]},
                             {"rays", frame.counters.rays},
                             {"rays_per_s", frame.counters.rays / (frame_ms / 1000.0)},
                             {"triangle_tests_per_ray",
                              frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays
                                                  : 0.0}};
       for (const auto& [step, ms] : built.build_ms) run["build_ms_by_step"][step] = ms;
+      if (structure == "linespace") run["line_space"] = args.line_space;
+      for (const auto& [name, value] : built.counts) run[name] = value;
+      uint64_t bytes_total = 0;
+      for (const auto& [name, bytes] : built.tracer->buffer_bytes()) {
+        run["bytes"][name] = bytes;
+        bytes_total += bytes;
+      }
+      run["bytes_total"] = bytes_total;
       if (embree_frame_ms > 0) run["frame_time_vs_embree"] = frame_ms / embree_frame_ms;
       std::fprintf(stderr, "bench %s: %s %s: build %.1f ms, frame %.1f ms\n", scene.name.c_str(), backend.c_str(),
                    structure.c_str(), built.total_build_ms(), frame_ms);
@@ -103,6 +122,7 @@ void add_bench_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--device", args->device, "OpenCL device NAME or INDEX");
   cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
+  add_line_space_option(cmd, args->line_space);
   cmd->add_option("--json", args->json, "Also write the JSON to this file");
   cmd->callback([args] { run_bench(*args); });
 }

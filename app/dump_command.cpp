@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "line_space_rule.h"
 #include "scene_options.h"
 #include "scene_summary.h"
 #include "common/error.h"
@@ -41,6 +42,7 @@ struct DumpArgs {
   SceneOverrides overrides;  // --grid, --patches
   std::string folder;
   std::string sort = "none";
+  std::string line_space = "auto";
 };
 
 // One little-endian float32 per element (the bits as they are).
@@ -59,6 +61,7 @@ void run_dump(const DumpArgs& args) {
   if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
   const SortMethod sort = parse_sort_method(args.sort);
   if (sort != SortMethod::none && args.structure != "linespace") throw Error("--sort needs --structure linespace");
+  const uint32_t min_candidates = line_space_min_candidates(args.line_space);
   const Scene scene = load_scene_with(args.scene, args.overrides);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
@@ -79,7 +82,7 @@ void run_dump(const DumpArgs& args) {
   if (args.backend == "reference") {
     grid = voxelize(gs);
     grid_ms = lap();
-    if (with_line_space) line_space = build_line_space(gs, grid);
+    if (with_line_space) line_space = build_line_space(gs, grid, nullptr, min_candidates);
     ls_ms = lap();
     if (sort != SortMethod::none) sorted = sort_line_space(gs, line_space, sort);
     sort_ms = lap();
@@ -90,7 +93,9 @@ void run_dump(const DumpArgs& args) {
     setup_ms = lap();
     grid = opencl_voxelize(ctx, gs);
     grid_ms = lap();
-    if (with_line_space) line_space = opencl_build_line_space(ctx, gs, grid);
+    OpenClBuildOptions build_options;
+    build_options.min_candidates = min_candidates;
+    if (with_line_space) line_space = opencl_build_line_space(ctx, gs, grid, build_options);
     ls_ms = lap();
     if (sort != SortMethod::none) sorted = opencl_sort_line_space(ctx, gs, line_space, sort);
     sort_ms = lap();
@@ -122,7 +127,11 @@ void run_dump(const DumpArgs& args) {
   nlohmann::json index = scene_summary(scene, gs);
   index["voxel_units"] = gs.grid.voxel_units;
   index["structure"] = args.structure;
-  if (with_line_space) index["shafts_per_voxel"] = line_space.shafts_per_voxel;
+  if (with_line_space) {
+    index["shafts_per_voxel"] = line_space.shafts_per_voxel;
+    index["line_space"] = args.line_space;
+    index["line_space_min_candidates"] = line_space.min_candidates;
+  }
   index["sort"] = sort_method_name(sort);
   index["buffers"] = nlohmann::json::array();
   const std::filesystem::path folder(args.folder);
@@ -155,6 +164,7 @@ void add_dump_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
   add_scene_options(cmd, args->overrides, /*with_size=*/false);
+  add_line_space_option(cmd, args->line_space);
   cmd->add_option("--sort", args->sort,
                   "none | intersection | projection | mean-projection: also write the sorted lists and distances")
       ->capture_default_str();

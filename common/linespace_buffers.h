@@ -13,12 +13,16 @@ namespace ls {
 struct LineSpaceBuffers {
   ls_grid grid{};
   int32_t shafts_per_voxel = 0;             // 15 N^4
-  std::vector<uint32_t> offset_LS;          // per voxel: first lineSpaces entry, or LS_NO_LINESPACE
+  uint32_t min_candidates = 1;              // voxels with fewer candidates keep their voxel list
+  std::vector<uint32_t> offset_LS;          // per voxel: first lineSpaces entry, LS_VOXEL_LIST or LS_NO_LINESPACE
   std::vector<uint32_t> lineSpaces;         // per shaft: prefix sum of counts within its line space
   std::vector<uint32_t> offset_LSCandList;  // V+1: start of each voxel's slice of lsCandList
   std::vector<uint32_t> lsCandList;         // shaft candidates
 
-  bool has_line_space(uint32_t voxel) const { return offset_LS[voxel] != LS_NO_LINESPACE; }
+  bool has_line_space(uint32_t voxel) const { return offset_LS[voxel] < LS_VOXEL_LIST; }
+  // A non-empty voxel without a line space: the tracer tests its voxel list.
+  bool uses_voxel_list(uint32_t voxel) const { return offset_LS[voxel] == LS_VOXEL_LIST; }
+  bool is_empty(uint32_t voxel) const { return offset_LS[voxel] == LS_NO_LINESPACE; }
   void shaft_range(uint32_t voxel, int32_t shaft, uint32_t& begin, uint32_t& end) const {
     ls_shaft_range(offset_LS.data(), lineSpaces.data(), offset_LSCandList.data(), voxel, shaft, shafts_per_voxel,
                    &begin, &end);

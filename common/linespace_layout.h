@@ -1,7 +1,11 @@
 // linespace_layout.h: the line space buffers (thesis §3.2.2, Fig. 9) and the
 // lookup of a ray's shaft in a voxel (thesis §3.3.1), for every backend.
 //
-// Every non-empty voxel v owns a line space of S = 15 N^4 shafts (shaft_index.h).
+// A non-empty voxel v owns a line space of S = 15 N^4 shafts (shaft_index.h)
+// when it holds at least the build's `min_candidates` candidates
+// (ls_voxel_gets_line_space below; 1 = every non-empty voxel, the thesis' rule).
+// A non-empty voxel below that keeps only its voxel list: offset_LS says
+// LS_VOXEL_LIST and the tracer tests the whole list, exactly as the grid does.
 //
 //   voxel id v:          0        1        2        3   ...   (V voxels)
 //                     +--------+--------+--------+--------+
@@ -33,7 +37,21 @@
 #include "ray_triangle.h"
 #include "shaft_index.h"
 
-#define LS_NO_LINESPACE 0xFFFFFFFFu
+#define LS_NO_LINESPACE 0xFFFFFFFFu  // offset_LS of an empty voxel
+#define LS_VOXEL_LIST 0xFFFFFFFEu    // offset_LS of a non-empty voxel left without a line space
+
+// Does a voxel with `candidates` triangles get a line space, under a build
+// that gives one to voxels of at least `min_candidates`?
+LS_FN int ls_voxel_gets_line_space(ls_u32 candidates, ls_u32 min_candidates) {
+  return candidates > 0u && candidates >= min_candidates;
+}
+
+// offset_LS of a voxel with `candidates` triangles whose line space, if it
+// gets one, starts at lineSpaces entry `first_entry`.
+LS_FN ls_u32 ls_voxel_offset_LS(ls_u32 candidates, ls_u32 min_candidates, ls_u32 first_entry) {
+  if (ls_voxel_gets_line_space(candidates, min_candidates)) return first_entry;
+  return candidates > 0u ? LS_VOXEL_LIST : LS_NO_LINESPACE;
+}
 
 // Range [*begin, *end) of shaft `shaft` of voxel v in lsCandList.
 LS_FN void ls_shaft_range(LS_GLOBAL const ls_u32* offset_LS, LS_GLOBAL const ls_u32* lineSpaces,

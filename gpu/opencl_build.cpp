@@ -151,11 +151,11 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   OpenClKernel scatter = ctx.kernel("linespace_build.cl", "scatter_totals");
   DeviceScan scan(ctx);
 
-  // The non-empty voxels, in ascending id (host copy for planning the chunks).
+  // The voxels that get a line space, in ascending id (host copy for planning the chunks).
   std::vector<uint32_t> nonempty_host;
   uint32_t largest_count = 0;
   for (uint32_t v = 0; v < V; ++v)
-    if (grid.count(v) > 0) {
+    if (ls_voxel_gets_line_space(grid.count(v), options.min_candidates)) {
       nonempty_host.push_back(v);
       largest_count = std::max(largest_count, grid.count(v));
     }
@@ -184,15 +184,15 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const OpenClBuffer offV = ctx.buffer_from(grid.offset_VoxelCandList, "offset_VoxelCandList");
   const OpenClBuffer cand = ctx.buffer_from(grid.voxelCandList, "voxelCandList");
 
-  // Pass 1: offset_LS from the prefix sums of the non-empty flags.
-  const OpenClBuffer index = ctx.buffer(static_cast<size_t>(V) * 4, "non-empty flags");
-  mark.args(offV, V, index);
+  // Pass 1: offset_LS from the prefix sums of the flags of the voxels that get a line space.
+  const OpenClBuffer index = ctx.buffer(static_cast<size_t>(V) * 4, "line space flags");
+  mark.args(offV, V, options.min_candidates, index);
   ctx.run(mark, V);
   const uint64_t counted = scan.exclusive(index, V);
-  if (counted != nonempty) throw Error("OpenCL line space build: non-empty voxel count differs from the host's");
+  if (counted != nonempty) throw Error("OpenCL line space build: the count of voxels with a line space differs from the host's");
   const OpenClBuffer offset_LS = ctx.buffer(static_cast<size_t>(V) * 4, "offset_LS");
   const OpenClBuffer nonempty_voxels = ctx.buffer(std::max<size_t>(nonempty, 1) * 4, "non-empty voxel ids");
-  assign.args(offV, index, V, S, offset_LS, nonempty_voxels);
+  assign.args(offV, index, V, S, options.min_candidates, offset_LS, nonempty_voxels);
   ctx.run(assign, V);
 
   // The shafts relative to a voxel's corner, prepared once.
@@ -206,6 +206,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   LineSpaceBuffers out;
   out.grid = g;
   out.shafts_per_voxel = static_cast<int32_t>(S);
+  out.min_candidates = options.min_candidates;
   out.offset_LS = ctx.read_vector<uint32_t>(offset_LS, V);
   out.lineSpaces.assign(nonempty * S, 0);
   const OpenClBuffer voxel_totals = ctx.buffer((static_cast<size_t>(V) + 1) * 4, "offset_LSCandList");

@@ -19,6 +19,8 @@ struct OpenClBuildOptions {
   // much as the device allows (CL_DEVICE_MAX_MEM_ALLOC_SIZE, half the free
   // global memory each). Tests set it small to exercise the chunking.
   uint64_t chunk_bytes = 0;
+  // Voxels with fewer candidates keep their voxel list (reference/linespace_build.h).
+  uint32_t min_candidates = 1;
 };
 
 struct OpenClLineSpaceStats {
@@ -31,7 +33,8 @@ struct OpenClLineSpaceStats {
 // and a per-voxel sort into ascending triangle index.
 VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene);
 
-// The line spaces of all non-empty voxels of `grid` (which must be the voxel
+// The line spaces of the non-empty voxels of `grid` with at least
+// options.min_candidates candidates (which must be the voxel
 // grid of `scene`): offset_LS, count per (voxel, shaft) with the exact int64
 // separating-axis test, prefix sums, fill in ascending candidate order.
 LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& scene, const VoxelGridBuffers& grid,

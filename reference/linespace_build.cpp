@@ -2,7 +2,11 @@
 //
 // The thesis' passes, in the readable single-threaded order:
 //   1. offset_LS: the non-empty voxels get consecutive line spaces of 15 N^4
-//      shaft entries each (empty voxels get none: the tracer never reads them);
+//      shaft entries each (empty voxels get none: the tracer never reads them).
+//      A build may leave out the voxels with fewer than `min_candidates`
+//      candidates, where testing the whole voxel list costs less than the
+//      shaft lookup (ls_voxel_gets_line_space, common/linespace_layout.h);
+//      they are marked LS_VOXEL_LIST and get no shafts;
 //   2. count: for each shaft of a line space, how many of the voxel's candidates
 //      intersect it (exact CGAL clipping), into lineSpaces;
 //   3. prefix sums: lineSpaces becomes the prefix sums of the counts within its
@@ -20,7 +24,8 @@
 
 namespace ls {
 
-LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers& grid, ShaftClipStats* stats) {
+LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers& grid, ShaftClipStats* stats,
+                                  uint32_t min_candidates) {
   const ls_grid& g = scene.grid;
   const int n = g.patches;
   const int32_t shafts = ls_shaft_count(n);
@@ -30,18 +35,19 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
   LineSpaceBuffers ls;
   ls.grid = g;
   ls.shafts_per_voxel = shafts;
+  ls.min_candidates = min_candidates;
 
-  // Pass 1: a line space of 15 N^4 entries for each non-empty voxel.
+  // Pass 1: a line space of 15 N^4 entries for each voxel that gets one.
   ls.offset_LS.assign(voxels, LS_NO_LINESPACE);
   uint64_t entries = 0;
   uint32_t nonempty = 0;
-  for (uint32_t v = 0; v < voxels; ++v)
-    if (grid.count(v) > 0) {
-      if (entries + shafts > UINT32_MAX) throw Error("line space exceeds 2^32 shaft entries; use a coarser grid");
-      ls.offset_LS[v] = static_cast<uint32_t>(entries);
-      entries += shafts;
-      ++nonempty;
-    }
+  for (uint32_t v = 0; v < voxels; ++v) {
+    ls.offset_LS[v] = ls_voxel_offset_LS(grid.count(v), min_candidates, static_cast<uint32_t>(entries));
+    if (!ls.has_line_space(v)) continue;
+    if (entries + shafts > UINT32_MAX) throw Error("line space exceeds 2^32 shaft entries; use a coarser grid");
+    entries += shafts;
+    ++nonempty;
+  }
   ls.lineSpaces.assign(entries, 0);
   ls.offset_LSCandList.assign(voxels + 1, 0);
 

@@ -9,10 +9,12 @@
 
 namespace ls {
 
-// Build the line spaces of all non-empty voxels; membership by exact CGAL
-// clipping (shaft_clipping.h). Prints progress to stderr on long builds.
+// Build the line spaces of the non-empty voxels with at least `min_candidates`
+// candidates (1: all of them, the thesis' rule; the others keep their voxel
+// list, LS_VOXEL_LIST); membership by exact CGAL clipping (shaft_clipping.h).
+// Prints progress to stderr on long builds.
 LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers& grid,
-                                  ShaftClipStats* stats = nullptr);
+                                  ShaftClipStats* stats = nullptr, uint32_t min_candidates = 1);
 
 }  // namespace ls
 

@@ -9,7 +9,9 @@
 // Where the float entry or exit point lies within its rounding margin of a
 // patch border, the neighbouring shaft could be the true one; there the
 // voxel's whole list (a superset of every shaft's) is tested instead, and
-// counted as a fallback. Closest hit and termination follow the grid tracer
+// counted as a fallback. A voxel the build left without a line space (fewer
+// candidates than its min_candidates: LS_VOXEL_LIST) is tested whole too, as
+// the grid tests it. Closest hit and termination follow the grid tracer
 // (trace_grid.cpp). The approximate methods of §3.3.2 (common/trace_methods.h)
 // test only part of a sorted shaft list, or stop at the first hit.
 #include "trace_linespace.h"
@@ -18,6 +20,8 @@ namespace ls {
 
 LineSpaceTracer::Selection LineSpaceTracer::select(const ls_ray& ray, const ls_dda& walk, uint32_t voxel,
                                                    TraceCounters& counters) const {
+  // A voxel left without a line space: its whole list, exactly.
+  if (ls_.uses_voxel_list(voxel)) return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
   ++counters.shaft_lookups;
   const ls_shaft_choice choice = ls_choose_shaft(scene_.grid, ray, walk.cell[0], walk.cell[1], walk.cell[2]);
   if (choice.shaft < 0) {
@@ -52,7 +56,7 @@ Hit LineSpaceTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) con
   const bool stop_at_first_hit = method_.method == LS_TRACE_FIRST_HIT;
   do {
     const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
-    if (!ls_.has_line_space(v)) continue;
+    if (ls_.is_empty(v)) continue;
     // Test the selected candidates of the ray's shaft in this voxel.
     const Selection sel = select(ray, walk, v, counters);
     for (uint32_t i = 0; i < sel.count; ++i) {
@@ -78,7 +82,7 @@ bool LineSpaceTracer::occluded(const ls_ray& ray, TraceCounters& counters) const
   const ls_ray_shear shear = ls_make_shear(ray.d);
   do {
     const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
-    if (!ls_.has_line_space(v)) continue;
+    if (ls_.is_empty(v)) continue;
     const Selection sel = select(ray, walk, v, counters);
     for (uint32_t i = 0; i < sel.count; ++i) {
       float t;

@@ -87,12 +87,12 @@ Built check_builds(OpenClContext& ctx, const std::string& name, const GridScene&
   ref.grid = voxelize(gs);
   const VoxelGridBuffers ocl_grid = opencl_voxelize(ctx, gs);
   require_same_grid(name, ref.grid, ocl_grid);
-  ref.line_space = build_line_space(gs, ref.grid);
+  ref.line_space = build_line_space(gs, ref.grid, nullptr, options.min_candidates);
   OpenClLineSpaceStats stats;
   const LineSpaceBuffers ocl_ls = opencl_build_line_space(ctx, gs, ocl_grid, options, &stats);
   require_same_line_space(name, ref.line_space, ocl_ls);
   INFO(name << ": " << stats.chunks << " chunks, " << stats.fill_chunks << " fill pieces");
-  CHECK(stats.chunks >= 1);
+  if (!ref.line_space.lineSpaces.empty()) CHECK(stats.chunks >= 1);
   return ref;
 }
 
@@ -193,8 +193,9 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
         CHECK(h.primitive == r.ids[p]);
       }
     }
-    // The approximate methods do test fewer candidates, so the frames differ in what they compare.
-    CHECK(first_candidate_tests < closest_tests);
+    // The approximate methods do test fewer candidates (where there are shafts at all), so the
+    // frames differ in what they compare.
+    if (!built.line_space.lineSpaces.empty()) CHECK(first_candidate_tests < closest_tests);
   }
 }
 
@@ -318,6 +319,47 @@ TEST_CASE("OpenCL build and frames equal the reference on random triangle soups"
   }
 }
 
+// --line-space N: only voxels of at least N candidates get a line space; the
+// others are traced with their voxel list. Both backends build the same
+// buffers, and every exact image equals the one of a line space in every voxel.
+TEST_CASE("OpenCL build and frames equal the reference when only some voxels get a line space", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  Scene cornell = load_scene("cornell");
+  cornell.width = cornell.height = 96;
+  GridScene soup = random_soup(3, 3, 60, 40);
+  const std::vector<ls_ray> soup_rays_3 = soup_rays(soup, 3);  // sets the soup's size and light
+  const struct {
+    std::string name;
+    GridScene gs;
+    std::vector<ls_ray> rays;
+  } cases[] = {{"cornell", snapped("cornell", 0, 0, 96), {}}, {"soup 3 (N = 3)", soup, soup_rays_3}};
+  for (auto c : cases) {
+    if (c.rays.empty()) c.rays = primary_rays(cornell.camera, c.gs);
+    const Built all = check_builds(*ctx, c.name, c.gs);
+    const Frame all_frame = render_frame(c.gs, c.rays, LineSpaceTracer(c.gs, all.grid, all.line_space));
+    for (uint32_t min_candidates : {2u, 4u, 8u, 1000u}) {
+      const std::string name = c.name + ", line spaces from " + std::to_string(min_candidates) + " candidates";
+      OpenClBuildOptions options;
+      options.min_candidates = min_candidates;
+      const Built some = check_builds(*ctx, name, c.gs, options);
+      // Exactly the voxels of at least min_candidates candidates got a line space.
+      size_t without = 0;
+      for (uint32_t v = 0; v < some.line_space.offset_LS.size(); ++v) {
+        without += some.line_space.uses_voxel_list(v);
+        CHECK(some.line_space.has_line_space(v) == (some.grid.count(v) >= min_candidates));
+        CHECK(some.line_space.is_empty(v) == (some.grid.count(v) == 0));
+      }
+      if (min_candidates == 1000) CHECK(without > 0);
+      check_frames(ctx, name, c.gs, c.rays, some);
+      check_sorts_and_methods(ctx, name, c.gs, c.rays, some);
+      const Frame frame = render_frame(c.gs, c.rays, LineSpaceTracer(c.gs, some.grid, some.line_space));
+      require_same(name + ": image against a line space in every voxel", all_frame.rgb, frame.rgb);
+      require_same(name + ": ids against a line space in every voxel", all_frame.ids, frame.ids);
+      require_same(name + ": lit lights against a line space in every voxel", all_frame.lit_lights, frame.lit_lights);
+    }
+  }
+}
+
 TEST_CASE("OpenCL build equals the reference at extreme lattice coordinates", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   // Two voxels of 2^19 units: coordinates up to 2^20, the bound of exact_predicates.h.
@@ -412,15 +454,16 @@ TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl
   const std::vector<std::string> unsorted = {"index.json",     "offset_VoxelCandList.bin", "voxelCandList.bin",
                                              "offset_LS.bin",  "lineSpaces.bin",           "offset_LSCandList.bin",
                                              "lsCandList.bin"};
-  for (const std::string sort : {"none", "intersection", "projection", "mean-projection"}) {
+  for (const std::string sort : {"none", "intersection", "projection", "mean-projection", "all-voxels"}) {
+    // "all-voxels": the unsorted line space of the thesis' rule, a line space in every non-empty voxel.
+    const std::string options = sort == "all-voxels" ? "--line-space all" : "--sort " + sort;
     for (const char* backend : {"reference", "opencl"}) {
       const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
-                                  backend + " --sort " + sort + " -o " + (dir / sort / backend).string() +
-                                  " 2> /dev/null";
+                                  backend + " " + options + " -o " + (dir / sort / backend).string() + " 2> /dev/null";
       REQUIRE(std::system(command.c_str()) == 0);
     }
     std::vector<std::string> files = unsorted;
-    if (sort != "none") files.insert(files.end(), {"lsCandList_sorted.bin", "distances.bin"});
+    if (sort != "none" && sort != "all-voxels") files.insert(files.end(), {"lsCandList_sorted.bin", "distances.bin"});
     if (sort == "projection") files.insert(files.end(), {"lsCandListBack.bin", "distancesBack.bin"});
     for (const std::string& file : files) {
       INFO(sort << ": " << file);
@@ -431,7 +474,7 @@ TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl
     }
     if (sort == "none") CHECK(!fs::exists(dir / sort / "reference" / "distances.bin"));
     // The sorted list holds the same entries as the unsorted one, and the distances one float each.
-    if (sort != "none") {
+    if (sort != "none" && sort != "all-voxels") {
       const std::string list = read(dir / sort / "reference" / "lsCandList.bin");
       CHECK(read(dir / sort / "reference" / "lsCandList_sorted.bin").size() == list.size());
       CHECK(read(dir / sort / "reference" / "distances.bin").size() == list.size());
@@ -439,5 +482,8 @@ TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl
     }
   }
   CHECK(read(dir / "none" / "reference" / "index.json").find("\"count\"") != std::string::npos);
+  // The default rule (auto) left some voxels without a line space.
+  CHECK(read(dir / "all-voxels" / "reference" / "lineSpaces.bin").size() >
+        read(dir / "none" / "reference" / "lineSpaces.bin").size());
   fs::remove_all(dir);
 }

@@ -120,6 +120,7 @@ TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accurac
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 48;
   AccuracyOptions options;
+  options.line_space = "all";  // the thesis' rule: the approximate methods work in every voxel
   options.frames = 1;
   const nlohmann::json reference = run_accuracy(scene, options);
   options.backend = "opencl";
@@ -143,6 +144,7 @@ nlohmann::json small_cornell_accuracy() {
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 48;
   AccuracyOptions options;
+  options.line_space = "all";  // the thesis' rule: the approximate methods work in every voxel
   options.frames = 1;
   return run_accuracy(scene, options);
 }

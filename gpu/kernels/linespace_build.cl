@@ -3,8 +3,9 @@
 // linespace_build.cl: thesis §3.2.2, the line space of every non-empty voxel,
 // in parallel; mirrors reference/linespace_build.cpp pass for pass:
 //   1. offset_LS (mark_nonempty, prefix sum, assign_line_spaces): the non-empty
-//      voxels, in ascending voxel id, get consecutive line spaces of 15 N^4
-//      shaft entries; empty voxels get LS_NO_LINESPACE;
+//      voxels with at least min_candidates candidates, in ascending voxel id,
+//      get consecutive line spaces of 15 N^4 shaft entries; the other
+//      non-empty voxels LS_VOXEL_LIST, empty voxels LS_NO_LINESPACE;
 //   2. count_shafts: one work-item per (non-empty voxel, shaft) tests the
 //      voxel's candidates in ascending order against its shaft, exactly, with
 //      the int64 separating-axis test of common/shaft_predicates.h
@@ -39,24 +40,24 @@
 #include "shaft_index.h"
 #include "shaft_predicates.h"
 
-__kernel void mark_nonempty(__global const uint* offset_VoxelCandList, uint voxel_count, __global uint* flags) {
+// flags[v]: 1 when voxel v gets a line space (ls_voxel_gets_line_space).
+__kernel void mark_nonempty(__global const uint* offset_VoxelCandList, uint voxel_count, uint min_candidates,
+                            __global uint* flags) {
   const uint v = (uint)get_global_id(0);
   if (v >= voxel_count) return;
-  flags[v] = offset_VoxelCandList[v + 1] > offset_VoxelCandList[v] ? 1u : 0u;
+  flags[v] = (uint)ls_voxel_gets_line_space(offset_VoxelCandList[v + 1] - offset_VoxelCandList[v], min_candidates);
 }
 
 // index: the exclusive prefix sums of mark_nonempty's flags.
+// nonempty_voxels: the ids of the voxels that get a line space, ascending.
 __kernel void assign_line_spaces(__global const uint* offset_VoxelCandList, __global const uint* index,
-                                 uint voxel_count, uint shafts, __global uint* offset_LS,
+                                 uint voxel_count, uint shafts, uint min_candidates, __global uint* offset_LS,
                                  __global uint* nonempty_voxels) {
   const uint v = (uint)get_global_id(0);
   if (v >= voxel_count) return;
-  if (offset_VoxelCandList[v + 1] > offset_VoxelCandList[v]) {
-    offset_LS[v] = index[v] * shafts;
-    nonempty_voxels[index[v]] = v;
-  } else {
-    offset_LS[v] = LS_NO_LINESPACE;
-  }
+  const uint candidates = offset_VoxelCandList[v + 1] - offset_VoxelCandList[v];
+  offset_LS[v] = ls_voxel_offset_LS(candidates, min_candidates, index[v] * shafts);
+  if (ls_voxel_gets_line_space(candidates, min_candidates)) nonempty_voxels[index[v]] = v;
 }
 
 // The bytes of ls_shaft_sat on this device (the host sizes the table with it).

@@ -72,29 +72,36 @@ typedef struct {
   int exact;
 } ls_selection;
 
-// 0 when the voxel is skipped (line space: a voxel without line space); else
-// the selection (reference/trace_grid.cpp; reference/trace_linespace.cpp:
+// Select voxel v's whole list, exactly.
+void ls_select_voxel_list(const ls_structure* S, uint v, ls_selection* sel) {
+  sel->list = S->voxelCandList;
+  sel->first = S->offset_VoxelCandList[v];
+  sel->count = S->offset_VoxelCandList[v + 1] - S->offset_VoxelCandList[v];
+  sel->exact = 1;
+}
+
+// 0 when the voxel is skipped (line space: an empty voxel); else the selection
+// (reference/trace_grid.cpp; reference/trace_linespace.cpp:
 // LineSpaceTracer::select).
 int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, ls_selection* sel, ls_counts* c) {
   const uint v = (uint)ls_dda_voxel(S->g, walk);
   sel->step = 1;
   if (S->structure == 0) {
-    sel->list = S->voxelCandList;
-    sel->first = S->offset_VoxelCandList[v];
-    sel->count = S->offset_VoxelCandList[v + 1] - S->offset_VoxelCandList[v];
-    sel->exact = 1;
+    ls_select_voxel_list(S, v, sel);
     return 1;
   }
   if (S->offset_LS[v] == LS_NO_LINESPACE) return 0;
+  if (S->offset_LS[v] == LS_VOXEL_LIST) {
+    // A voxel left without a line space: its whole list, exactly.
+    ls_select_voxel_list(S, v, sel);
+    return 1;
+  }
   ++c->shaft_lookups;
   ls_shaft_choice choice = ls_choose_shaft(S->g, ray, walk->cell[0], walk->cell[1], walk->cell[2]);
   if (choice.shaft < 0) {
     // Near a patch border: the voxel's whole list, exactly.
     ++c->shaft_fallbacks;
-    sel->list = S->voxelCandList;
-    sel->first = S->offset_VoxelCandList[v];
-    sel->count = S->offset_VoxelCandList[v + 1] - S->offset_VoxelCandList[v];
-    sel->exact = 1;
+    ls_select_voxel_list(S, v, sel);
     return 1;
   }
   uint begin, end;
