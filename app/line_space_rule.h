@@ -8,7 +8,7 @@
 //   all   every non-empty voxel (min_candidates 1): the thesis' rule, kept for
 //         teaching and for the thesis' tables;
 //   none  no voxel: the line space traces exactly as the plain grid;
-//   auto  the measured rule (README "Where a line space pays");
+//   auto  the measured rule (docs/line_space_rule.md);
 //   N     (a positive integer) voxels of at least N candidates.
 #ifndef LINESPACE_APP_LINE_SPACE_RULE_H
 #define LINESPACE_APP_LINE_SPACE_RULE_H
@@ -21,8 +21,8 @@
 namespace ls {
 
 // The voxels of fewer candidates than this keep their voxel list under
-// --line-space auto (measured: README "Where a line space pays").
-constexpr uint32_t kAutoLineSpaceMinCandidates = 8;
+// --line-space auto (measured: docs/line_space_rule.md).
+constexpr uint32_t kAutoLineSpaceMinCandidates = 16;
 
 // min_candidates of a --line-space value; throws ls::Error naming a bad value.
 uint32_t line_space_min_candidates(const std::string& rule);
