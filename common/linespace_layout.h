@@ -47,8 +47,11 @@ LS_FN void ls_shaft_range(LS_GLOBAL const ls_u32* offset_LS, LS_GLOBAL const ls_
 
 // Relative float error margin of a point computed on a ray (lattice units per
 // unit of |o| + |d t|). The entry and exit points below are o + d t with t from
-// one subtraction and one division: relative error of t at most 2^-23, of the
-// point at most about 2^-22 (|o| + |d t|). The margin takes 2^-19, a factor 8 more.
+// one subtraction and one division: relative error of t at most 2^-23, of each
+// coordinate of the point at most 2^-23 |d t| + 2^-24 |d t| + 2^-24 |o + d t|,
+// below 2^-22 (|o| + |d t|) with |o|, |d| the largest components. The margin
+// takes 2^-19, a factor 8 more, which also covers the roundings of the border
+// test itself (a subtraction and a product of exact integers).
 #define LS_PATCH_MARGIN (1.0f / 524288.0f)
 
 // Result of the shaft lookup for one ray in one voxel.
@@ -85,7 +88,27 @@ LS_FN ls_i32 ls_patch_of_point(ls_vec3f p, ls_i32 face, ls_vec3f lo, ls_i32 n, f
 // box, take the faces and patches of the entry and exit points, and the shaft
 // between them. The choice is -1 (use the voxel's list) when it is not certain:
 // an entry or exit point within the rounding margin of a patch border or voxel
-// edge, entry and exit on the same face, or a line that grazes the box.
+// edge, or a line that misses or grazes the box.
+//
+// What a chosen shaft guarantees (README, "The exact line space"): the exact
+// segment of the ray's line inside the closed voxel lies in the closed shaft.
+// The float entry point is within the bound of LS_PATCH_MARGIN of the exact
+// point o + d t on the plane of the entry face, and lies farther than the
+// margin from every patch border of that face, the voxel's edges included; so
+// the exact point lies inside the same patch, hence inside the face, hence it
+// is the exact entry point (had another axis decided the exact entry, the
+// point would lie within the error bound of a voxel edge). The same holds for
+// the exit point, and the segment between two points of the closed patches
+// lies in their convex hull, the shaft. Membership in a shaft is exact, so
+// every triangle whose closed geometry meets that segment is a candidate of
+// the shaft. Not guaranteed: that the float triangle test reports nothing
+// else; near a triangle's edge it can report a triangle the exact segment
+// misses, which the grid (testing the voxel's whole list) then finds and the
+// shaft may not hold.
+//
+// The entry and exit faces always differ: on the same axis the entry is the
+// face the ray comes through and the exit the opposite one, so no check for a
+// line entering and leaving through one face is needed.
 LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y, ls_i32 z) {
   ls_shaft_choice choice;
   choice.shaft = -1;
@@ -114,7 +137,6 @@ LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y,
   if (axis_in < 0 || !(t_in < t_out)) return choice;
   ls_i32 face_in = 2 * axis_in + (ls_comp(ray.d, axis_in) > 0.0f ? 0 : 1);
   ls_i32 face_out = 2 * axis_out + (ls_comp(ray.d, axis_out) > 0.0f ? 1 : 0);
-  if (face_in == face_out) return choice;
 
   // Entry and exit patches, each with its rounding margin.
   float o_max = ls_fabsf(ray.o.x);

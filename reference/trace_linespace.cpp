@@ -3,9 +3,12 @@
 //
 // In each non-empty voxel the ray's entry and exit points give the entry and
 // exit patches, hence the shaft and the direction it is walked in
-// (ls_choose_shaft in common/linespace_layout.h). Every triangle that the ray
-// hits inside the voxel meets the ray's segment there, and that segment lies
-// in the shaft, so the shaft's list holds it: the closest-hit method is exact.
+// (ls_choose_shaft in common/linespace_layout.h). The exact segment of the
+// ray inside the voxel lies in that shaft, so the shaft's list holds every
+// triangle whose closed geometry meets it, and the closest-hit method tests
+// them all. It can still differ from the grid by a near tie: where the float
+// test reports a triangle the exact ray misses that only the voxel's whole
+// list holds (README, "The exact line space").
 // Where the float entry or exit point lies within its rounding margin of a
 // patch border, the neighbouring shaft could be the true one; there the
 // voxel's whole list (a superset of every shaft's) is tested instead, and
