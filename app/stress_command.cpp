@@ -110,10 +110,24 @@ nlohmann::json row_of(const StressCase& c, const std::string& backend, const Str
   return row;
 }
 
+// An exact line space row against the grid of its backend (compare_with_grid):
+// ties and near ties are allowed, a side proven wrong is not.
+void add_grid_comparison(nlohmann::json& row, const StressCase& c, const Frame& f, const Frame& grid_frame) {
+  const GridComparison g = compare_with_grid(c, f, grid_frame);
+  row["differ_from_grid"] = g.differ;
+  row["grid_ties"] = g.ties;
+  row["grid_near_ties"] = g.near_ties;
+  row["wrong_vs_grid"] = g.method_wrong;
+  row["grid_wrong_vs_line_space"] = g.grid_wrong;
+  if (!g.examples.empty()) row["grid_examples"] = g.examples;
+}
+
 bool row_passes(const nlohmann::json& row) {
   bool pass = row["method_proven_wrong"].get<uint64_t>() == 0 && row["holes"].get<uint64_t>() == 0 &&
               row["shadow_rays_wrong"].get<uint64_t>() == 0 &&
               row["acne"].get<uint64_t>() == 0 && row["leaks"].get<uint64_t>() == 0;
+  if (row.contains("differ_from_grid"))
+    pass = pass && row["wrong_vs_grid"].get<uint64_t>() == 0 && row["grid_wrong_vs_line_space"].get<uint64_t>() == 0;
   if (row.contains("buffers_identical")) pass = pass && row["buffers_identical"].get<bool>();
   if (row.contains("differ_from_reference")) pass = pass && row["differ_from_reference"].get<uint64_t>() == 0;
   return pass;
@@ -218,6 +232,7 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
                                                      parse_trace_method(options_of(m, "reference", "")));
         const Frame f = render_frame(gs, c.rays, *tracer);
         nlohmann::json row = row_of(c, "reference", m, check_frame(c, f, truth), f);
+        if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, reference_frames.at("grid"));
         if (m.name == "linespace") {
           row["build_ms"] = build_ms;
           row["largest_voxel_list"] = largest_voxel;
@@ -238,6 +253,7 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
                            same_buffer(line_space.lineSpaces, ocl_ls.lineSpaces) &&
                            same_buffer(line_space.offset_LSCandList, ocl_ls.offset_LSCandList) &&
                            same_buffer(line_space.lsCandList, ocl_ls.lsCandList);
+      Frame ocl_grid_frame;
       for (const StressMethod& m : methods) {
         Frame f;
         if (m.name == "grid" || m.name == "linespace") {
@@ -255,6 +271,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
           }
         }
         nlohmann::json row = row_of(c, "opencl", m, check_frame(c, f, truth), f);
+        if (m.name == "grid") ocl_grid_frame = f;
+        else if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, ocl_grid_frame);
         row["buffers_identical"] = m.structure == "grid" ? grid_same : grid_same && ls_same;
         if (reference_frames.count(m.name)) row["differ_from_reference"] = frame_differences(reference_frames.at(m.name), f);
         emit(row, "opencl/" + m.name, f);
@@ -283,9 +301,9 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
 
 std::string stress_table(const nlohmann::json& result) {
   std::ostringstream out;
-  out << fmt::format("{:<24} {:<9} {:<38} {:>6} {:>6} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>8} {:>5} {}\n", "case",
-                     "backend", "method", "rays", "differ", "E.wrong", "wrong", "ties", "near", "holes", "leaks", "acne",
-                     "depth", "base", "pass");
+  out << fmt::format("{:<24} {:<9} {:<38} {:>6} {:>6} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>8} {:>5} {:>11} {}\n",
+                     "case", "backend", "method", "rays", "differ", "E.wrong", "wrong", "ties", "near", "holes", "leaks",
+                     "acne", "depth", "base", "grid d/near", "pass");
   for (const auto& r : result["cases"]) {
     if (r.contains("skipped")) {
       out << fmt::format("{:<24} {:<9} {:<38} skipped: {}\n", r["name"].get<std::string>(), r["backend"].get<std::string>(),
@@ -295,13 +313,17 @@ std::string stress_table(const nlohmann::json& result) {
     const std::string base = r.contains("differ_from_base") ? std::to_string(r["differ_from_base"].get<uint64_t>()) : "";
     const std::string pass = r.contains("pass") ? (r["pass"].get<bool>() ? "ok" : "FAIL")
                                                 : (r["method"] == "embree" ? "truth" : "approx");
-    out << fmt::format("{:<24} {:<9} {:<38} {:>6} {:>6} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>8.1e} {:>5} {}\n",
+    // Against the grid of the same backend (exact line space rows): differing pixels / near ties.
+    const std::string vs_grid = r.contains("differ_from_grid") ? fmt::format("{}/{}", r["differ_from_grid"].get<uint64_t>(),
+                                                                            r["grid_near_ties"].get<uint64_t>())
+                                                               : "";
+    out << fmt::format("{:<24} {:<9} {:<38} {:>6} {:>6} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>8.1e} {:>5} {:>11} {}\n",
                        r["name"].get<std::string>(), r["backend"].get<std::string>(), r["method"].get<std::string>(),
                        r["rays"].get<uint64_t>(), r["differ_from_embree"].get<uint64_t>(),
                        r["embree_proven_wrong"].get<uint64_t>(), r["method_proven_wrong"].get<uint64_t>(),
                        r["ties"].get<uint64_t>(), r["near_ties"].get<uint64_t>(), r["holes"].get<uint64_t>(),
                        r["leaks"].get<uint64_t>(), r["acne"].get<uint64_t>(), r["worst_depth_rel_err"].get<double>(), base,
-                       pass);
+                       vs_grid, pass);
   }
   for (const auto& b : result["bad_inputs"])
     out << fmt::format("bad input {:<28} {}: {}\n", b["name"].get<std::string>(),

@@ -348,6 +348,26 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
   return out;
 }
 
+GridComparison compare_with_grid(const StressCase& c, const Frame& f, const Frame& g) {
+  GridComparison out;
+  for (size_t p = 0; p < c.rays.size(); ++p) {
+    if (f.ids[p] == g.ids[p]) continue;
+    ++out.differ;
+    const HitJudgement j = judge_hits(c.grid_scene, c.rays[p], f.ids[p], g.ids[p]);
+    out.method_wrong += j.a == HitSide::wrong;
+    out.grid_wrong += j.b == HitSide::wrong;
+    if (j.a == HitSide::right && j.b == HitSide::right) {
+      ++out.ties;
+      continue;
+    }
+    out.near_ties += j.a != HitSide::wrong && j.b != HitSide::wrong;
+    if (out.differ - out.ties <= 3)
+      out.examples += " " + describe_ray(p, c.rays[p]) + ": line space " + describe_hit(f.ids[p], f.depth[p]) + " (exact: " +
+                      to_string(j.va) + "), grid " + describe_hit(g.ids[p], g.depth[p]) + " (exact: " + to_string(j.vb) + ");";
+  }
+  return out;
+}
+
 BaseComparison compare_with_base(const StressCase& c, const Frame& f, const Frame& base) {
   BaseComparison out;
   const size_t n = std::min(c.camera_rays, base.ids.size());

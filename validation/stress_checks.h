@@ -35,6 +35,15 @@
 //   * depth: every hit's t against the exact parameter where the ray meets the
 //     reported triangle's plane (worst relative error; float allows 2^-24).
 //
+// compare_with_grid compares a line space frame with the grid's frame of the
+// same backend. The line space is proven to test every triangle whose closed
+// geometry meets the exact ray segment inside a voxel (README, "The exact line
+// space"), not to reproduce every answer of the float watertight test: where
+// that test reports a hit for a triangle the exact ray misses (near its edge),
+// the grid, which tests the voxel's whole list, can report it and the line
+// space not. Each differing pixel is judged exactly (hit_judgement.h): a side
+// proven wrong is an error, a near tie is allowed and counted.
+//
 // compare_with_base compares a transformed copy of a case with its base case:
 // the same camera rays must hit the same triangles at depths that agree once
 // divided by the copy's scale.
@@ -84,6 +93,18 @@ struct FrameCheck {
 // `embree` is Embree's frame of the same rays (and its own holes, leaks and acne
 // are found by check_frame(c, embree, embree)).
 FrameCheck check_frame(const StressCase& c, const Frame& frame, const Frame& embree);
+
+// A line space frame against the grid's frame of the same rays: pixels whose
+// primary id differs, each judged exactly.
+struct GridComparison {
+  uint64_t differ = 0;       // primary id differs from the grid's
+  uint64_t ties = 0;         // ... neither side wrong: a shared edge or vertex, or the same distance
+  uint64_t near_ties = 0;    // ... a side wrong only within float resolution
+  uint64_t method_wrong = 0; // ... the line space proven wrong
+  uint64_t grid_wrong = 0;   // ... the grid proven wrong
+  std::string examples;      // the first differing pixels that are not ties, described
+};
+GridComparison compare_with_grid(const StressCase& c, const Frame& frame, const Frame& grid_frame);
 
 // Against the base case of a transformed copy: pixels whose primary id differs,
 // and the worst relative depth error (depths divided by c.base_scale).
