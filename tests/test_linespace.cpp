@@ -1,12 +1,15 @@
 // Tests of the reference line space: buffer invariants, and the exact tracer
-// never missing a hit the grid finds, on rays aimed at patch borders, patch
-// corners and voxel edges.
+// against the grid on rays aimed at patch borders, patch corners and voxel
+// edges, and on random rays. Where the two report different triangles, the
+// difference is judged exactly (hit_judgement.h): neither may be proven
+// wrong; near ties are allowed and counted (README "The exact line space").
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <random>
 
 #include "test_scenes.h"
+#include "validation/hit_judgement.h"
 
 using namespace ls;
 
@@ -73,7 +76,31 @@ TEST_CASE("line space buffers keep their invariants", "[linespace]") {
   }
 }
 
-TEST_CASE("exact line space tracer finds every hit the grid finds on rays at patch borders", "[linespace]") {
+namespace {
+
+// Counts of the rays on which the line space and the grid report different
+// triangles, judged exactly.
+struct GridAgreement {
+  size_t differ = 0, near_ties = 0;
+};
+
+// Line space hit l against grid hit g on ray r: the same triangle at the same
+// float distance (the same float test), or a difference no side is proven wrong on.
+void check_against_grid(const TestScene& s, const ls_ray& r, const Hit& l, const Hit& g, GridAgreement& a) {
+  if (l.primitive == g.primitive) {
+    CHECK(l.t == g.t);
+    return;
+  }
+  ++a.differ;
+  const HitJudgement j = judge_hits(s.scene, r, l.primitive, g.primitive);
+  CHECK(j.a != HitSide::wrong);
+  CHECK(j.b != HitSide::wrong);
+  a.near_ties += j.a == HitSide::near || j.b == HitSide::near;
+}
+
+}  // namespace
+
+TEST_CASE("exact line space tracer agrees with the grid on rays at patch borders", "[linespace]") {
   const int patches = 3;
   const TestScene s = random_scene(99, patches);
   const int units = s.scene.grid.voxel_units, step = units / patches, top = 3 * units;
@@ -81,6 +108,7 @@ TEST_CASE("exact line space tracer finds every hit the grid finds on rays at pat
   std::uniform_real_distribution<float> jitter(-200.0f, 400.0f);
   size_t rays = 0, hits = 0;
   TraceCounters counters;
+  GridAgreement agreement;
   // Targets: every patch corner lattice point of every voxel face plane, which
   // covers patch borders, patch corners, voxel edges and voxel corners. Origins:
   // random points around and inside the grid, and axis-aligned ones.
@@ -101,21 +129,22 @@ TEST_CASE("exact line space tracer finds every hit the grid finds on rays at pat
           ++rays;
           hits += g.found();
           INFO("ray from (" << o.x << "," << o.y << "," << o.z << ") to (" << x << "," << y << "," << z << ")");
-          CHECK(l.primitive == g.primitive);
-          CHECK(l.t == g.t);
+          check_against_grid(s, r, l, g, agreement);
         }
         }
       }
   WARN(rays << " rays at and next to patch corners: " << hits << " hit; " << counters.shaft_fallbacks << " of "
-            << counters.shaft_lookups << " shaft lookups fell back to the voxel list");
+            << counters.shaft_lookups << " shaft lookups fell back to the voxel list; " << agreement.differ
+            << " differ from the grid (" << agreement.near_ties << " near ties)");
   CHECK(hits > rays / 10);
 }
 
-TEST_CASE("exact line space tracer equals the grid on random rays", "[linespace]") {
+TEST_CASE("exact line space tracer agrees with the grid on random rays", "[linespace]") {
   const TestScene s = random_scene(1234, 2);
   std::mt19937 rng(77);
   std::uniform_real_distribution<float> pos(-100.0f, 280.0f);
   TraceCounters counters;
+  GridAgreement agreement;
   size_t hits = 0;
   for (int i = 0; i < 20000; ++i) {
     const ls_vec3f o = ls_v3f(pos(rng), pos(rng), pos(rng)), t = ls_v3f(pos(rng), pos(rng), pos(rng));
@@ -123,8 +152,9 @@ TEST_CASE("exact line space tracer equals the grid on random rays", "[linespace]
     const Hit g = s.trace_grid(r);
     const Hit l = s.trace_line_space(r, &counters);
     hits += g.found();
-    CHECK(l.primitive == g.primitive);
+    check_against_grid(s, r, l, g, agreement);
   }
   WARN("random rays: " << hits << " of 20000 hit; " << counters.shaft_fallbacks << " of " << counters.shaft_lookups
-                       << " shaft lookups fell back");
+                       << " shaft lookups fell back; " << agreement.differ << " differ from the grid ("
+                       << agreement.near_ties << " near ties)");
 }

@@ -1,5 +1,9 @@
-// Whole images: the exact line space tracer against the reference grid (every
-// pixel's id and shadow state equal) and against Embree (99.99%).
+// Whole images: the exact line space tracer against the reference grid and
+// against Embree (99.99%). Against the grid every pixel whose id or shadow
+// state differs is judged exactly (hit_judgement.h): neither side may be
+// proven wrong; near ties (a float hit within float resolution of a
+// triangle's boundary that only the grid tests, README "The exact line
+// space") are allowed and counted.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -43,13 +47,17 @@ Comparison render_and_compare(const Scene& scene, const RenderOptions& first, co
   return compare_frames(gs, rays, a.render(gs, rays), b.render(gs, rays));
 }
 
-void check_equal_to_grid(const Scene& scene) {
+void check_against_grid(const Scene& scene) {
   const Comparison c = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"reference", "grid"});
-  WARN(scene.name << ": line space vs grid: " << c.id_differs << " ids, " << c.shadow_differs << " shadow states, "
-                  << c.rgb_differs << " colours differ of " << c.pixels << " pixels;" << c.non_ties);
-  CHECK(c.id_differs == 0);
-  CHECK(c.shadow_differs == 0);
-  CHECK(c.rgb_differs == 0);
+  WARN(scene.name << ": line space vs grid: " << c.id_differs << " ids (" << c.ties << " ties, " << c.near_ties
+                  << " near ties), " << c.shadow_differs << " shadow states, " << c.rgb_differs << " colours differ of "
+                  << c.pixels << " pixels;" << c.non_ties);
+  CHECK(c.first_wrong == 0);
+  CHECK(c.second_wrong == 0);
+  CHECK(c.shadow_first_wrong == 0);
+  CHECK(c.shadow_second_wrong == 0);
+  // Same id and same shadow state give the same colour: the hit distance is the same float computation.
+  CHECK(c.rgb_differs <= c.id_differs + c.shadow_differs);
   const Comparison e = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"embree", "grid"});
   WARN(scene.name << ": line space vs Embree: " << e.id_differs << " ids (" << e.ties << " ties, " << e.near_ties
                   << " near ties, " << e.second_wrong << " proven Embree errors), " << e.shadow_differs
@@ -61,17 +69,17 @@ void check_equal_to_grid(const Scene& scene) {
 
 }  // namespace
 
-TEST_CASE("line space image equals the grid image on a small closed mesh", "[linespace][image]") {
-  check_equal_to_grid(sphere_on_floor(3));
+TEST_CASE("line space image agrees with the grid image on a small closed mesh", "[linespace][image]") {
+  check_against_grid(sphere_on_floor(3));
 }
 
-TEST_CASE("line space image equals the grid image on the Cornell box", "[linespace][image]") {
+TEST_CASE("line space image agrees with the grid image on the Cornell box", "[linespace][image]") {
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 425;
-  check_equal_to_grid(scene);
+  check_against_grid(scene);
 }
 
-TEST_CASE("line space image equals the grid image on the teapot", "[linespace][image]") {
+TEST_CASE("line space image agrees with the grid image on the teapot", "[linespace][image]") {
   const std::string path = checkout_scene("teapot", "teapot.obj");
   if (path.empty()) {
     WARN("teapot.obj not found under ../shared/scenes: skipped");
@@ -79,5 +87,5 @@ TEST_CASE("line space image equals the grid image on the teapot", "[linespace][i
   }
   Scene scene = load_scene(path);
   scene.width = scene.height = 300;
-  check_equal_to_grid(scene);
+  check_against_grid(scene);
 }
