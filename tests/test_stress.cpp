@@ -2,8 +2,10 @@
 // size: every exact method (grid, unsorted line space, closest on each sort)
 // agrees with Embree except where the exact check proves Embree wrong or the
 // ray passes through an edge or vertex (a tie, exact or within float
-// resolution); no holes in closed meshes; OpenCL buffers and frames identical
-// to the reference; bad inputs refused. The approximate methods are run and
+// resolution); every exact line space method against the grid of its backend
+// has no side proven wrong (ties and near ties are counted); no holes in
+// closed meshes; OpenCL buffers and frames identical to the reference; bad
+// inputs refused. The approximate methods are run and
 // their errors printed, not checked.
 #include <catch2/catch.hpp>
 
@@ -53,17 +55,26 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
     // Every hit distance within one float ulp of the exact plane parameter.
     CHECK(r["worst_depth_rel_err"].get<double>() <= 0x1p-23);
     CHECK(u(r, "differ_from_embree") == u(r, "embree_proven_wrong") + u(r, "ties") + u(r, "near_ties"));
+    if (r["method"] != "grid") {
+      // Against the grid of the same backend: nothing proven wrong on either side.
+      INFO("against the grid:" << r.value("grid_examples", std::string()));
+      REQUIRE(r.contains("differ_from_grid"));
+      CHECK(u(r, "wrong_vs_grid") == 0);
+      CHECK(u(r, "grid_wrong_vs_line_space") == 0);
+      CHECK(u(r, "differ_from_grid") == u(r, "grid_ties") + u(r, "grid_near_ties"));
+    }
     if (r.contains("buffers_identical")) CHECK(r["buffers_identical"].get<bool>());
     if (r.contains("differ_from_reference")) CHECK(u(r, "differ_from_reference") == 0);
     CHECK(r["pass"].get<bool>());
     if (r["method"] == "linespace")
       table += fmt::format("\n  {:<26} {:>6} rays: {:>5} differ from Embree = {:>4} Embree proven wrong + {:>5} ties + {:>3} "
-                           "near ties; holes {}, leaks {}, acne {}, worst depth error {:.1e}",
+                           "near ties; {} differ from the grid ({} near ties); holes {}, leaks {}, acne {}, worst depth "
+                           "error {:.1e}",
                            r["name"].get<std::string>(), u(r, "rays"), u(r, "differ_from_embree"), u(r, "embree_proven_wrong"),
-                           u(r, "ties"), u(r, "near_ties"), u(r, "holes"), u(r, "leaks"), u(r, "acne"),
-                           r["worst_depth_rel_err"].get<double>());
+                           u(r, "ties"), u(r, "near_ties"), u(r, "differ_from_grid"), u(r, "grid_near_ties"), u(r, "holes"),
+                           u(r, "leaks"), u(r, "acne"), r["worst_depth_rel_err"].get<double>());
   }
-  CHECK(case_count(result) >= 29);
+  CHECK(case_count(result) >= 35);
   CHECK(rows == 5 * case_count(result));
   WARN(backend << " exact line space on the stress cases (grid and closest on every sort alike):" << table);
 }
@@ -138,6 +149,16 @@ TEST_CASE("stress: every exact method survives every hard case, the approximate 
     CHECK(u(r, "rays") >= 1000);
     CHECK(u(r, "shaft_lookups") > 0);
   }
+  // The far rays past a voxel edge show the gap the line space's proof leaves
+  // (README, "The exact line space"): the grid reports a float hit on a
+  // triangle the exact ray misses, which the line space does not test; judged
+  // a near tie, not an error.
+  CHECK(u(*find_row(result, "unwalked_neighbour", "reference", "linespace"), "grid_near_ties") >= 1);
+  for (const char* n : {"shaft_outside_n1", "shaft_outside_n2", "shaft_outside_n5", "shaft_outside_n7", "shaft_outside_nmax"}) {
+    INFO(n);
+    CHECK(u(*find_row(result, n, "reference", "linespace"), "shaft_lookups") > 0);
+  }
+  CHECK(find_row(result, "shaft_outside_nmax", "embree", "embree")->at("patches").get<int>() >= 12);
   // Rays through vertices and shared edges of the closed meshes are ties, not errors.
   CHECK(u(*find_row(result, "closed_sphere", "reference", "linespace"), "ties") > 100);
 
@@ -179,6 +200,10 @@ TEST_CASE("stress: OpenCL buffers and frames equal the reference on every hard c
     CHECK(u(r, "differ_from_reference") == 0);
     CHECK(u(r, "method_proven_wrong") == 0);
     CHECK(u(r, "holes") == 0);
+    if (r["method"] == "linespace") {
+      CHECK(u(r, "wrong_vs_grid") == 0);
+      CHECK(u(r, "grid_wrong_vs_line_space") == 0);
+    }
   }
   CHECK(rows == 2 * case_count(result));
 }

@@ -784,6 +784,113 @@ StressCase patches_max(const Sizes& z) {
   return finish("patches_max", p);
 }
 
+// The point k float steps from x (k < 0: downwards).
+float float_steps(float x, int k) {
+  for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, k > 0 ? LS_FLOAT_INF : -LS_FLOAT_INF);
+  return x;
+}
+
+// Triangles just outside shafts, and rays within float resolution of their
+// edges: the gap between what the line space proves (the chosen shaft holds
+// every triangle whose closed geometry meets the exact segment in the voxel)
+// and what the grid does (it tests the voxel's whole list, so a float hit on a
+// triangle the exact ray misses can reach it and not the line space).
+//
+// In voxel (2, 2, 2) of a 4^3 grid (coordinates in [2^19, 2^20), the binade
+// where float resolution is coarsest) a straight and a tilted shaft between
+// the faces x = lo and x = lo + u are taken. Their cross-section at every x is a square
+// of side s; along each of its four lateral edges lies a triangle whose edge
+// is that lateral edge moved one lattice unit outward in y and z (outside the
+// closed shaft, at distance sqrt(2)), its third vertex farther out. Rays from
+// two eyes (beyond the far corner, and at the lattice origin's side) aim at
+// points of those edges moved by -3 .. 3 float steps across the edge: the
+// exact segments pass within about 1e-7 of the edge, on both sides.
+StressCase shaft_outside(const Sizes& z, const std::string& name, int n) {
+  const Lattice L = lattice(4, n);
+  const int64_t u = static_cast<int64_t>(L.u), s = static_cast<int64_t>(L.s), lo = 2 * u;
+  CaseParts p{lattice_builder(name, L, z.image),
+              fmt::format("N = {}: triangles one lattice unit outside a straight and a tilted shaft of a voxel in "
+                          "[2^19, 2^20), rays within float resolution of their edges", n),
+              {}};
+  Builder& b = p.b;
+  // The shafts: patch (ia, ja) of face x = lo to patch (ib, jb) of face x = lo + u.
+  struct Shaft { int64_t ia, ja, ib, jb; };
+  std::vector<Shaft> shafts = {{n / 3, n / 2, n / 3, n / 2}};
+  if (n > 1) shafts.push_back({0, n - 1, n - 1, n / 3});
+  struct Edge { std::array<double, 3> a, b, out; };
+  std::vector<Edge> edges;
+  for (const Shaft& sh : shafts)
+    for (int corner = 0; corner < 4; ++corner) {
+      const int cy = corner == 1 || corner == 2, cz = corner >= 2;
+      const double oy = 2 * cy - 1, oz = 2 * cz - 1;  // outward, in y and z
+      // The lateral edge of the shaft, moved one unit outward.
+      const std::array<double, 3> a{double(lo), double(lo + (sh.ia + cy) * s) + oy, double(lo + (sh.ja + cz) * s) + oz};
+      const std::array<double, 3> c{double(lo + u), double(lo + (sh.ib + cy) * s) + oy, double(lo + (sh.jb + cz) * s) + oz};
+      const double w = double(s / 2);
+      const V far = v3(double(lo + u / 2), std::floor((a[1] + c[1]) / 2) + oy * w, std::floor((a[2] + c[2]) / 2) + oz * w);
+      b.tri(v3(a[0], a[1], a[2]), v3(c[0], c[1], c[2]), far);
+      edges.push_back({a, c, {0.0, oy, oz}});
+    }
+  const double T = L.T;
+  b.camera(v3(1.35 * T, 1.25 * T, 1.3 * T), v3(lo + 0.5 * u, lo + 0.5 * u, lo + 0.5 * u), 30.0f);
+  b.light(v3(1.2 * T, 1.5 * T, 0.9 * T));
+  const int fractions = z.pick(5, 17);
+  p.own = [edges, T, fractions](const GridScene&, std::vector<ls_ray>& out) {
+    const V eyes[2] = {v3(1.4 * T + 3, 1.2 * T + 5, 1.3 * T + 7), v3(-0.2 * T + 11, -0.1 * T + 13, -0.3 * T + 17)};
+    for (const Edge& e : edges)
+      for (int f = 1; f <= fractions; ++f) {
+        const double along = double(f) / (fractions + 1);
+        float q[3];
+        for (int k = 0; k < 3; ++k) q[k] = static_cast<float>(e.a[k] + along * (e.b[k] - e.a[k]));
+        for (int steps = -3; steps <= 3; ++steps) {
+          // Across the edge: outward (into the triangle) for steps > 0, towards the shaft for steps < 0.
+          const V target = ls_v3f(q[0], float_steps(q[1], steps * static_cast<int>(e.out[1])),
+                                  float_steps(q[2], steps * static_cast<int>(e.out[2])));
+          for (const V& eye : eyes) out.push_back(ray_through(eye, target));
+        }
+      }
+  };
+  return finish(name, p);
+}
+
+// A triangle the walk may not reach where the ray passes it, seen from far
+// away. Rays from 3e7 to 3e8 lattice units away pass the vertical voxel edge
+// x = y = 2u, a few units away on either side (their origins a few float
+// steps apart). The triangle's vertex lies one unit diagonally off that edge
+// in voxel (1, 1, 1); the triangle keeps out of every other voxel the rays
+// walk near the edge and reaches, as a sliver, into voxel (2, 1, 2), which
+// they walk later, far from their shaft there. At that distance the float
+// test's error (a few units) exceeds the distance to the vertex. Where the
+// walk, rounding near the edge, steps through (2, 2, 1) instead of (1, 1, 1)
+// and the float test reports a hit the exact ray does not have, the grid
+// reports the triangle (tested from the list of (2, 1, 2)) and the line space
+// the wall behind it: a near tie between them, no error of either.
+StressCase unwalked_neighbour(const Sizes& z) {
+  const Lattice L = lattice(4, 2);
+  const double u = L.u, T = L.T;
+  CaseParts p{lattice_builder("unwalked_neighbour", L, z.image),
+              "rays from 3e7 to 3e8 units away past a voxel edge, a triangle one unit off it reaching a later voxel", {}};
+  Builder& b = p.b;
+  const double X0 = 2 * u, Y0 = 2 * u, z0 = 1.5 * u, top = std::floor(2.6 * u);
+  b.tri(v3(X0 - 1, Y0 - 1, z0), v3(X0 + 1, Y0 - 1 - u / 4, top), v3(X0 - 1 - std::floor(u / 3), Y0 - 1, top));
+  b.quad(v3(3 * u, 0, 0), v3(3 * u, T, 0), v3(3 * u, T, T), v3(3 * u, 0, T));  // a wall behind, x = 3u
+  b.camera(v3(-0.6 * T, 1.3 * T, 0.2 * T), v3(X0, Y0, z0), 40.0f);
+  b.light(v3(-0.5 * T, 1.5 * T, 1.2 * T));
+  const int reach = z.pick(12, 20), lift = z.pick(2, 3);
+  const std::vector<double> distances = z.full ? std::vector<double>{3e7, 1e8, 3e8} : std::vector<double>{3e7, 1e8};
+  p.own = [X0, Y0, z0, reach, lift, distances](const GridScene&, std::vector<ls_ray>& out) {
+    const V d = ls_v3f(1.0f, -0.8123f, 0.7711f);
+    for (double R : distances) {
+      const V o0 = v3(X0 - R * d.x, Y0 - R * d.y, z0 - R * d.z);
+      for (int i = -reach; i <= reach; ++i)
+        for (int j = -reach; j <= reach; ++j)
+          for (int k = -lift; k <= lift; ++k)
+            out.push_back(ray_od(ls_v3f(float_steps(o0.x, i), float_steps(o0.y, j), float_steps(o0.z, k)), d));
+    }
+  };
+  return finish("unwalked_neighbour", p);
+}
+
 }  // namespace
 
 std::vector<StressCase> make_stress_cases(StressSize size, const std::string& filter) {
@@ -819,6 +926,12 @@ std::vector<StressCase> make_stress_cases(StressSize size, const std::string& fi
       {"flat_scene", [&] { return flat_scene(z); }},
       {"patches_1", [&] { return patches_1(z); }},
       {"patches_max", [&] { return patches_max(z); }},
+      {"shaft_outside_n1", [&] { return shaft_outside(z, "shaft_outside_n1", 1); }},
+      {"shaft_outside_n2", [&] { return shaft_outside(z, "shaft_outside_n2", 2); }},
+      {"shaft_outside_n5", [&] { return shaft_outside(z, "shaft_outside_n5", 5); }},
+      {"shaft_outside_n7", [&] { return shaft_outside(z, "shaft_outside_n7", 7); }},
+      {"shaft_outside_nmax", [&] { return shaft_outside(z, "shaft_outside_nmax", z.pick(12, kMaxPatches)); }},
+      {"unwalked_neighbour", [&] { return unwalked_neighbour(z); }},
   };
   std::vector<StressCase> cases;
   bool base_needed = false;
