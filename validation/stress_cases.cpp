@@ -861,10 +861,11 @@ StressCase shaft_outside(const Sizes& z, const std::string& name, int n) {
 // walk near the edge and reaches, as a sliver, into voxel (2, 1, 2), which
 // they walk later, far from their shaft there. At that distance the float
 // test's error (a few units) exceeds the distance to the vertex. Where the
-// walk, rounding near the edge, steps through (2, 2, 1) instead of (1, 1, 1)
-// and the float test reports a hit the exact ray does not have, the grid
-// reports the triangle (tested from the list of (2, 1, 2)) and the line space
-// the wall behind it: a near tie between them, no error of either.
+// walk goes through (2, 2, 1), not (1, 1, 1) (exactly, or by rounding at a
+// tie of the two boundary parameters), and the float test reports a hit the
+// exact ray does not have, the grid reports the triangle (tested from the
+// list of (2, 1, 2)) and the line space the wall behind it: a near tie
+// between them, no error of either.
 StressCase unwalked_neighbour(const Sizes& z) {
   const Lattice L = lattice(4, 2);
   const double u = L.u, T = L.T;
