@@ -815,8 +815,12 @@ StressCase shaft_outside(const Sizes& z, const std::string& name, int n) {
   Builder& b = p.b;
   // The shafts: patch (ia, ja) of face x = lo to patch (ib, jb) of face x = lo + u.
   struct Shaft { int64_t ia, ja, ib, jb; };
+  // For N > 2 the tilted shaft keeps one patch from the voxel's edges, so that
+  // its triangles stay inside the voxel (three non-empty voxels in all: the
+  // build at N = 24 stays affordable).
   std::vector<Shaft> shafts = {{n / 3, n / 2, n / 3, n / 2}};
-  if (n > 1) shafts.push_back({0, n - 1, n - 1, n / 3});
+  if (n == 2) shafts.push_back({0, 1, 1, 0});
+  if (n > 2) shafts.push_back({1, n - 2, n - 2, n / 3});
   struct Edge { std::array<double, 3> a, b, out; };
   std::vector<Edge> edges;
   for (const Shaft& sh : shafts)
