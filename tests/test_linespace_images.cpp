@@ -48,24 +48,31 @@ Comparison render_and_compare(const Scene& scene, const RenderOptions& first, co
   return compare_frames(gs, rays, a.render(gs, rays), b.render(gs, rays));
 }
 
+// Under the thesis' rule (a line space in every non-empty voxel) and the
+// default one (only where it pays; the other voxels are traced with their list).
 void check_against_grid(const Scene& scene) {
-  const Comparison c = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"reference", "grid"});
-  WARN(scene.name << ": line space vs grid: " << c.id_differs << " ids (" << c.ties << " ties, " << c.near_ties
-                  << " near ties), " << c.shadow_differs << " shadow states, " << c.rgb_differs << " colours differ of "
-                  << c.pixels << " pixels;" << c.non_ties);
-  CHECK(c.first_wrong == 0);
-  CHECK(c.second_wrong == 0);
-  CHECK(c.shadow_first_wrong == 0);
-  CHECK(c.shadow_second_wrong == 0);
-  // Same id and same shadow state give the same colour: the hit distance is the same float computation.
-  CHECK(c.rgb_differs <= c.id_differs + c.shadow_differs);
-  const Comparison e = render_and_compare(scene, RenderOptions{"reference", "linespace"}, RenderOptions{"embree", "grid"});
-  WARN(scene.name << ": line space vs Embree: " << e.id_differs << " ids (" << e.ties << " ties, " << e.near_ties
-                  << " near ties, " << e.second_wrong << " proven Embree errors), " << e.shadow_differs
-                  << " shadow states differ");
-  CHECK(e.agreement() >= 0.9999);
-  CHECK(e.first_wrong == 0);
-  CHECK(e.shadow_first_wrong == 0);
+  for (const char* rule : {"all", "auto"}) {
+    INFO("--line-space " << rule);
+    RenderOptions line_space{"reference", "linespace"};
+    line_space.line_space = rule;
+    const Comparison c = render_and_compare(scene, line_space, RenderOptions{"reference", "grid"});
+    WARN(scene.name << ", --line-space " << rule << ": line space vs grid: " << c.id_differs << " ids (" << c.ties
+                    << " ties, " << c.near_ties << " near ties), " << c.shadow_differs << " shadow states, "
+                    << c.rgb_differs << " colours differ of " << c.pixels << " pixels;" << c.non_ties);
+    CHECK(c.first_wrong == 0);
+    CHECK(c.second_wrong == 0);
+    CHECK(c.shadow_first_wrong == 0);
+    CHECK(c.shadow_second_wrong == 0);
+    // Same id and same shadow state give the same colour: the hit distance is the same float computation.
+    CHECK(c.rgb_differs <= c.id_differs + c.shadow_differs);
+    const Comparison e = render_and_compare(scene, line_space, RenderOptions{"embree", "grid"});
+    WARN(scene.name << ", --line-space " << rule << ": line space vs Embree: " << e.id_differs << " ids (" << e.ties
+                    << " ties, " << e.near_ties << " near ties, " << e.second_wrong << " proven Embree errors), "
+                    << e.shadow_differs << " shadow states differ");
+    CHECK(e.agreement() >= 0.9999);
+    CHECK(e.first_wrong == 0);
+    CHECK(e.shadow_first_wrong == 0);
+  }
 }
 
 }  // namespace
