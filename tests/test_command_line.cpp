@@ -20,39 +20,16 @@
 #include "common/camera_rays.h"
 #include "common/output_files.h"
 #include "common/scene_loader.h"
+#include "cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
-struct Result {
-  int status;
-  std::string err, out;
-};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A folder of this test process alone (ctest runs test cases in parallel).
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("linespace_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Run the built linespace binary with `arguments`, capturing stderr and stdout.
-Result run_linespace(const std::string& arguments) {
-  const fs::path err_file = scratch() / "stderr.txt", out_file = scratch() / "stdout.txt";
-  const std::string command =
-      std::string(LINESPACE_BINARY) + " " + arguments + " 2> " + err_file.string() + " > " + out_file.string();
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(err_file), read_file(out_file)};
-}
+using Result = ls::test::CliResult;
+using ls::test::run_linespace;
+fs::path scratch() { return ls::test::cli_scratch(); }
 
 void write_file(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 

@@ -19,27 +19,18 @@
 
 #include "app/scene_rays.h"
 #include "common/output_files.h"
+#include "cli_runner.h"
 #include "validation/exact_ray_check.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("linespace_judge_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Run the linespace binary; its exit status, and stderr in `err`.
+// The binary's exit status, its stderr in `err` (cli_runner.h).
 int run_linespace(const std::string& arguments, std::string& err) {
-  const fs::path err_file = scratch() / "stderr.txt";
-  const std::string command = std::string(LINESPACE_BINARY) + " " + arguments + " 2> " + err_file.string() + " > /dev/null";
-  const int raw = std::system(command.c_str());
-  std::stringstream ss;
-  ss << std::ifstream(err_file).rdbuf();
-  err = ss.str();
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  const ls::test::CliResult r = ls::test::run_linespace(arguments);
+  err = r.err;
+  return r.status;
 }
 
 using V = std::array<double, 3>;
@@ -91,7 +82,8 @@ TEST_CASE("compare --judge counts and locates planted ties and proven-wrong pixe
   // A square of two triangles split along a diagonal, seen head-on, with
   // background around it. Odd sizes put pixel centres on the image's centre
   // lines, so some rays meet the diagonal exactly.
-  const fs::path dir = scratch();
+  const fs::path dir = ls::test::cli_scratch() / "judge";
+  fs::create_directories(dir);
   std::ofstream(dir / "square.obj") << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 4\nf 2 3 4\n";
   std::ofstream(dir / "square.json")
       << R"({"mesh": "square.obj", "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "fov_y": 40}, "size": [33, 25]})";

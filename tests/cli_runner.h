@@ -1,0 +1,53 @@
+// cli_runner.h: run the built linespace binary from a test, as a user would.
+//
+// The tests that check the command line (its outputs, its messages, its exit
+// status) call the binary CMake built (LINESPACE_BINARY) through the shell,
+// in a scratch folder of their own process (ctest runs test cases in
+// parallel).
+#ifndef LINESPACE_TESTS_CLI_RUNNER_H
+#define LINESPACE_TESTS_CLI_RUNNER_H
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace ls::test {
+
+struct CliResult {
+  int status;       // exit status, -1 when it did not exit normally
+  std::string err;  // what it wrote on stderr
+  std::string out;  // ... and on stdout
+};
+
+inline std::string read_text_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A folder of this test process alone.
+inline std::filesystem::path cli_scratch() {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("linespace_cli_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Run `linespace ARGUMENTS`, capturing its exit status, stderr and stdout.
+inline CliResult run_linespace(const std::string& arguments) {
+  const std::filesystem::path err_file = cli_scratch() / "stderr.txt", out_file = cli_scratch() / "stdout.txt";
+  const std::string command =
+      std::string(LINESPACE_BINARY) + " " + arguments + " 2> " + err_file.string() + " > " + out_file.string();
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text_file(err_file), read_text_file(out_file)};
+}
+
+}  // namespace ls::test
+
+#endif
