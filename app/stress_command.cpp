@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "backend_factory.h"
+#include "line_space_rule.h"
 #include "commands.h"
 #include "common/error.h"
 #include "common/output_files.h"
@@ -54,6 +55,7 @@ RenderOptions options_of(const StressMethod& m, const std::string& backend, cons
   o.sort = m.sort;
   o.trace = m.trace;
   o.plane = m.plane;
+  o.line_space = "all";  // as the reference rows: a line space in every non-empty voxel
   return o;
 }
 
@@ -122,6 +124,16 @@ void add_grid_comparison(nlohmann::json& row, const StressCase& c, const Frame& 
   if (!g.examples.empty()) row["grid_examples"] = g.examples;
 }
 
+// The line space under the default rule (auto: voxels below 16 candidates
+// keep their list) against the one in every voxel: where they differ, the
+// difference is a near tie like those against the grid, never an error.
+void add_auto_rule_comparison(nlohmann::json& row, const StressCase& c, const Frame& all, const Frame& auto_rule) {
+  const GridComparison g = compare_with_grid(c, all, auto_rule);
+  row["differ_under_auto_rule"] = g.differ;
+  row["auto_rule_near_ties"] = g.ties + g.near_ties;
+  row["auto_rule_proven_wrong"] = g.method_wrong + g.grid_wrong;
+}
+
 bool row_passes(const nlohmann::json& row) {
   bool pass = row["method_proven_wrong"].get<uint64_t>() == 0 && row["holes"].get<uint64_t>() == 0 &&
               row["shadow_rays_wrong"].get<uint64_t>() == 0 &&
@@ -130,6 +142,7 @@ bool row_passes(const nlohmann::json& row) {
     pass = pass && row["wrong_vs_grid"].get<uint64_t>() == 0 && row["grid_wrong_vs_line_space"].get<uint64_t>() == 0;
   if (row.contains("buffers_identical")) pass = pass && row["buffers_identical"].get<bool>();
   if (row.contains("differ_from_reference")) pass = pass && row["differ_from_reference"].get<uint64_t>() == 0;
+  if (row.contains("auto_rule_proven_wrong")) pass = pass && row["auto_rule_proven_wrong"].get<uint64_t>() == 0;
   return pass;
 }
 
@@ -209,6 +222,9 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
     const VoxelGridBuffers grid = voxelize(gs);
     const LineSpaceBuffers line_space = build_line_space(gs, grid);
     const double build_ms = ms_since(build_start);
+    // The default rule (line spaces only in voxels of at least 16 candidates,
+    // app/line_space_rule.h) must give the same exact frame as a line space in every voxel.
+    const LineSpaceBuffers auto_line_space = build_line_space(gs, grid, nullptr, kAutoLineSpaceMinCandidates);
     std::map<std::string, SortedLineSpace> sorted;
     for (const StressMethod& m : methods)
       if (m.sort != "none" && !sorted.count(m.sort)) sorted.emplace(m.sort, sort_line_space(gs, line_space, parse_sort_method(m.sort)));
@@ -234,6 +250,7 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         nlohmann::json row = row_of(c, "reference", m, check_frame(c, f, truth), f);
         if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, reference_frames.at("grid"));
         if (m.name == "linespace") {
+          add_auto_rule_comparison(row, c, f, render_frame(gs, c.rays, LineSpaceTracer(gs, grid, auto_line_space)));
           row["build_ms"] = build_ms;
           row["largest_voxel_list"] = largest_voxel;
           row["largest_shaft_list"] = largest_shaft;
@@ -246,13 +263,20 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
     if (ctx) {
       const VoxelGridBuffers ocl_grid = opencl_voxelize(*ctx, gs);
       const LineSpaceBuffers ocl_ls = opencl_build_line_space(*ctx, gs, ocl_grid);
+      OpenClBuildOptions auto_options;
+      auto_options.min_candidates = kAutoLineSpaceMinCandidates;
+      const LineSpaceBuffers ocl_auto_ls = opencl_build_line_space(*ctx, gs, ocl_grid, auto_options);
       const bool grid_same = same_buffer(grid.offset_VoxelCandList, ocl_grid.offset_VoxelCandList) &&
                              same_buffer(grid.voxelCandList, ocl_grid.voxelCandList);
       const bool ls_same = line_space.shafts_per_voxel == ocl_ls.shafts_per_voxel &&
                            same_buffer(line_space.offset_LS, ocl_ls.offset_LS) &&
                            same_buffer(line_space.lineSpaces, ocl_ls.lineSpaces) &&
                            same_buffer(line_space.offset_LSCandList, ocl_ls.offset_LSCandList) &&
-                           same_buffer(line_space.lsCandList, ocl_ls.lsCandList);
+                           same_buffer(line_space.lsCandList, ocl_ls.lsCandList) &&
+                           same_buffer(auto_line_space.offset_LS, ocl_auto_ls.offset_LS) &&
+                           same_buffer(auto_line_space.lineSpaces, ocl_auto_ls.lineSpaces) &&
+                           same_buffer(auto_line_space.offset_LSCandList, ocl_auto_ls.offset_LSCandList) &&
+                           same_buffer(auto_line_space.lsCandList, ocl_auto_ls.lsCandList);
       Frame ocl_grid_frame;
       for (const StressMethod& m : methods) {
         Frame f;
@@ -273,6 +297,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         nlohmann::json row = row_of(c, "opencl", m, check_frame(c, f, truth), f);
         if (m.name == "grid") ocl_grid_frame = f;
         else if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, ocl_grid_frame);
+        if (m.name == "linespace")
+          add_auto_rule_comparison(row, c, f, OpenClTracer(ctx, gs, ocl_grid, &ocl_auto_ls).render(c.rays));
         row["buffers_identical"] = m.structure == "grid" ? grid_same : grid_same && ls_same;
         if (reference_frames.count(m.name)) row["differ_from_reference"] = frame_differences(reference_frames.at(m.name), f);
         emit(row, "opencl/" + m.name, f);
