@@ -261,6 +261,30 @@ LS_FN void ls_tri_sat_init(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_tri_sat* t) {
   t->hi = ls_v3l(ls_max3l(a.x, b.x, c.x), ls_max3l(a.y, b.y, c.y), ls_max3l(a.z, b.z, c.z));
 }
 
+// 1 when one of the axes (triangle edge) x (shaft edge) strictly separates the
+// triangle from the shaft: a proof that they are disjoint (any nonzero axis
+// with strictly disjoint projections is). Case (iii) of the proof above.
+LS_FN int ls_edge_axes_separate(const ls_tri_sat* t, const ls_shaft_sat* s) {
+  const ls_vec3l* p = s->pts;
+  int np = s->npts;
+  for (int e = 0; e < 3; ++e) {
+    ls_vec3l te = t->e[e];
+    if (ls_is_zerol(te)) continue;
+    // The edge's two end points project alike; the third vertex is apart.
+    ls_vec3l v_on = t->v[e], v_off = t->v[(e + 2) % 3];
+    for (int k = 0; k < s->nedges; ++k) {
+      ls_vec3l axis = ls_crossl(te, s->edge_d[k]);
+      if (ls_is_zerol(axis)) continue;
+      ls_i64 p0 = ls_dotl(axis, v_on), p1 = ls_dotl(axis, v_off);
+      ls_i64 tmin = p0 < p1 ? p0 : p1, tmax = p0 < p1 ? p1 : p0;
+      ls_i64 smin, smax;
+      ls_points_interval(p, np, axis, &smin, &smax);
+      if (tmax < smin || tmin > smax) return 1;
+    }
+  }
+  return 0;
+}
+
 // 1 iff the closed triangle and the closed shaft share a point (same answer as
 // ls_triangle_overlaps_shaft on the same points).
 LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat* s) {
@@ -284,22 +308,7 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
   const ls_vec3l* p = s->pts;
   int np = s->npts;
   if (!ls_is_zerol(t->n) && ls_axis_separates_triangle_points(a, b, c, p, np, t->n)) return 0;
-  for (int e = 0; e < 3; ++e) {
-    ls_vec3l te = t->e[e];
-    if (ls_is_zerol(te)) continue;
-    // The edge's two end points project alike; the third vertex is apart.
-    ls_vec3l v_on = t->v[e], v_off = t->v[(e + 2) % 3];
-    for (int k = 0; k < s->nedges; ++k) {
-      ls_vec3l axis = ls_crossl(te, s->edge_d[k]);
-      if (ls_is_zerol(axis)) continue;
-      ls_i64 p0 = ls_dotl(axis, v_on), p1 = ls_dotl(axis, v_off);
-      ls_i64 tmin = p0 < p1 ? p0 : p1, tmax = p0 < p1 ? p1 : p0;
-      ls_i64 smin, smax;
-      ls_points_interval(p, np, axis, &smin, &smax);
-      if (tmax < smin || tmin > smax) return 0;
-    }
-  }
-  return 1;
+  return !ls_edge_axes_separate(t, s);
 }
 
 #endif

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/shaft_blocks.h"
 #include "common/shaft_index.h"
 
 namespace ls {
@@ -103,24 +104,6 @@ bool segment_meets(const ls_i64* dp, const ls_i64* dq, int count) {
 }
 
 
-// Sign of the orientation of (p, q, x, y): which side of the plane through the
-// line pq and x the point y lies on. Differences below 2^20: exact in int64.
-int orientation(ls_vec3l p, ls_vec3l q, ls_vec3l x, ls_vec3l y) {
-  const ls_i64 d = ls_dotl(ls_subl(q, p), ls_crossl(ls_subl(x, p), ls_subl(y, p)));
-  return (d > 0) - (d < 0);
-}
-
-// Does the line through p and q meet the closed triangle (a, b, c)? (The caller
-// ensures p and q lie on different sides of, or one on, the triangle's plane,
-// so the meeting point lies on the segment.) The line meets the triangle iff it
-// passes on the same side of all three edges, zeros allowed; all three zero
-// means the line lies in the plane, which is not decided here.
-bool segment_crosses_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b, ls_vec3l c) {
-  const int s0 = orientation(p, q, a, b), s1 = orientation(p, q, b, c), s2 = orientation(p, q, c, a);
-  if (s0 == 0 && s1 == 0 && s2 == 0) return false;
-  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
-}
-
 }  // namespace
 
 bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]) {
@@ -208,7 +191,7 @@ ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8]) {
 ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), units_(voxel_units) {
   if (patches < 1 || voxel_units % patches != 0 || voxel_units > (int64_t{1} << 20))
     throw std::invalid_argument("ShaftClipper: voxel_units must be a positive multiple of the patch count, <= 2^20");
-  const int count = ls_shaft_count(patches), nn = patches * patches;
+  const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
   shafts_.reserve(count);
   for (int s = 0; s < count; ++s) {
@@ -216,68 +199,73 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     ls_shaft_vertices(s, patches, voxel_units, origin, v);
     shafts_.push_back(make_hull(v));
     corners_.insert(corners_.end(), v, v + 8);
+    sats_.emplace_back();
+    ls_shaft_sat_init(v, &sats_.back());
   }
-  // A whole face is the patch of the same face for N = 1.
-  auto face_corners = [&](int face, ls_vec3l* out) { ls_patch_vertices(face, 1, voxel_units, origin, out); };
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
-    ls_i32 fa, fb;
-    ls_face_pair_faces(pair, &fa, &fb);
-    ls_vec3l v[8];
-    face_corners(fa, v);
-    face_corners(fb, v + 4);
-    pairs_.push_back(make_hull(v));
-    for (int local = 0; local < nn; ++local) {
-      ls_patch_vertices(fa * nn + local, patches, voxel_units, origin, v);
-      face_corners(fb, v + 4);
-      rows_.push_back(make_hull(v));
+  // The blocks of levels 1..L (level 0 are the shafts above).
+  levels_ = ls_block_levels(patches);
+  block_corners_.resize(levels_ + 1);
+  block_sats_.resize(levels_ + 1);
+  for (int k = 1; k <= levels_; ++k)
+    for (int b = 0; b < ls_block_count(patches, k); ++b) {
+      ls_vec3l v[8];
+      ls_block_vertices(b, k, patches, voxel_units, origin, v);
+      block_corners_[k].insert(block_corners_[k].end(), v, v + 8);
+      block_sats_[k].emplace_back();
+      ls_shaft_sat_init(v, &block_sats_[k].back());
     }
-    for (int local = 0; local < nn; ++local) {
-      face_corners(fa, v);
-      ls_patch_vertices(fb * nn + local, patches, voxel_units, origin, v + 4);
-      cols_.push_back(make_hull(v));
-    }
-  }
 }
 
-bool ShaftClipper::hull_misses(const Hull& h, ls_vec3l a, ls_vec3l b, ls_vec3l c) const {
-  if (std::max({a.x, b.x, c.x}) < h.lo.x || std::min({a.x, b.x, c.x}) > h.hi.x) return true;
-  if (std::max({a.y, b.y, c.y}) < h.lo.y || std::min({a.y, b.y, c.y}) > h.hi.y) return true;
-  if (std::max({a.z, b.z, c.z}) < h.lo.z || std::min({a.z, b.z, c.z}) > h.hi.z) return true;
-  for (int q = h.begin; q < h.end; ++q) {
-    const Plane& pl = planes_[q];
-    if (ls_dotl(pl.n, ls_subl(a, pl.p0)) > 0 && ls_dotl(pl.n, ls_subl(b, pl.p0)) > 0 &&
-        ls_dotl(pl.n, ls_subl(c, pl.p0)) > 0)
-      return true;
+// out[s] = 1 for every shaft s of block `block` of level `level`.
+void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
+  if (level == 0) {
+    out[block] = 2;  // 2: accepted with its block (made 1 at the end)
+    return;
   }
-  return false;
+  int children[16];
+  const int count = ls_block_children(block, level, n_, children);
+  for (int i = 0; i < count; ++i) accept_block(level - 1, children[i], out);
+}
+
+void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, int* tested,
+                               ShaftClipStats* stats) const {
+  const ls_vec3l a = tri->v[0], b = tri->v[1], c = tri->v[2], normal = tri->n;
+  if (level == 0) {  // a shaft: the per-pair decision
+    out[block] = intersects_relative(block, a, b, c, stats);
+    ++*tested;
+    return;
+  }
+  if (stats) stats->block_tests++;
+  // Disjoint from the block's hull (the exact separating-axis test of
+  // common/shaft_predicates.h): every shaft of the block is a miss.
+  if (!ls_triangle_overlaps_shaft_pre(tri, &block_sats_[level][block])) return;
+  const ls_vec3l* corners = &block_corners_[level][static_cast<size_t>(block) * 8];
+  if (ls_triangle_covers_block(a, b, c, normal, corners)) {
+    accept_block(level, block, out);
+    return;
+  }
+  int children[16];
+  const int count = ls_block_children(block, level, n_, children);
+  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, out, tested, stats);
 }
 
 int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                                ShaftClipStats* stats) const {
-  const int nn = n_ * n_;
   std::fill(out, out + shaft_count(), uint8_t{0});
-  std::vector<int> rows, cols;
-  rows.reserve(nn);
-  cols.reserve(nn);
-  int hits = 0, tested = 0;
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
-    if (hull_misses(pairs_[pair], a, b, c)) continue;
-    rows.clear();
-    cols.clear();
-    for (int local = 0; local < nn; ++local) {
-      if (!hull_misses(rows_[pair * nn + local], a, b, c)) rows.push_back(local);
-      if (!hull_misses(cols_[pair * nn + local], a, b, c)) cols.push_back(local);
-    }
-    for (const int la : rows)
-      for (const int lb : cols) {
-        const int s = pair * nn * nn + la * nn + lb;
-        const bool hit = intersects_relative(s, a, b, c, stats);
-        out[s] = hit;
-        hits += hit;
-        ++tested;
-      }
+  ls_tri_sat tri;
+  ls_tri_sat_init(a, b, c, &tri);
+  int tested = 0;
+  // Level L's blocks are the 15 face pairs (ids 0..14).
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, out, &tested, stats);
+  int hits = 0;
+  for (int s = 0; s < shaft_count(); ++s) hits += out[s] != 0;
+  if (stats) {
+    int tested_hits = 0;  // hits decided pair by pair; the others came with a covered block
+    for (int s = 0; s < shaft_count(); ++s) tested_hits += out[s] == 1;
+    stats->block_accepts += hits - tested_hits;
+    stats->hull_skips += shaft_count() - tested - (hits - tested_hits);
   }
-  if (stats) stats->hull_skips += shaft_count() - tested;
+  for (int s = 0; s < shaft_count(); ++s) out[s] = out[s] != 0;
   return hits;
 }
 
@@ -357,11 +345,22 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
         for (int m2 = m1 + 1; m2 < 8; ++m2) {
           if ((side[m1] > 0 && side[m2] > 0) || (side[m1] < 0 && side[m2] < 0)) continue;
           if (side[m1] == 0 && side[m2] == 0) continue;  // segment in the plane: undecided here
-          if (segment_crosses_triangle(v[m1], v[m2], a, b, c)) {
+          if (ls_line_meets_triangle(v[m1], v[m2], a, b, c)) {
             if (stats) stats->shaft_segment_accepts++;
             return true;
           }
         }
+    }
+  }
+  // A separating axis (triangle edge) x (shaft edge) proves a miss; exact
+  // int64 (shaft_predicates.h for the bound). These are the pairs that only
+  // an edge-edge axis separates: without it they would all go to CGAL.
+  {
+    ls_tri_sat t;
+    ls_tri_sat_init(a, b, c, &t);
+    if (ls_edge_axes_separate(&t, &sats_[shaft])) {
+      if (stats) stats->edge_axis_rejects++;
+      return false;
     }
   }
   // (Exactly one cutting plane never gets here: a vertex on its kept side is

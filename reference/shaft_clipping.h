@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "common/portable.h"
+#include "common/shaft_predicates.h"
 
 namespace ls {
 
@@ -39,13 +40,16 @@ bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const
 // Counters of the decision paths taken (for tuning and tests).
 struct ShaftClipStats {
   uint64_t pairs = 0;           // pairs decided one by one (intersects*)
-  uint64_t hull_skips = 0;      // pairs skipped by intersecting_shafts_relative's hull culls
+  uint64_t hull_skips = 0;      // pairs skipped by intersecting_shafts_relative's block culls
+  uint64_t block_tests = 0;     // block hulls tested by intersecting_shafts_relative
+  uint64_t block_accepts = 0;   // pairs accepted there as part of a whole block
   uint64_t bbox_rejects = 0;    // bounding boxes disjoint
   uint64_t plane_rejects = 0;   // all 3 vertices strictly outside one plane
   uint64_t vertex_accepts = 0;  // a vertex inside every plane
   uint64_t edge_accepts = 0;    // a triangle edge meets the shaft (exact 1D clipping)
   uint64_t triangle_plane_rejects = 0;  // all shaft corners strictly on one side of the triangle's plane
   uint64_t shaft_segment_accepts = 0;   // a segment between shaft corners crosses the triangle
+  uint64_t edge_axis_rejects = 0;       // an axis (triangle edge) x (shaft edge) separates
   uint64_t clipped = 0;         // CGAL clipping ran (against the cutting planes only)
   uint64_t clipped_hits = 0;    // ... and something remained
 };
@@ -68,9 +72,12 @@ struct ShaftClipStats {
 //     (the crossing parameters dp / (dp - dq) are compared as fractions in
 //     unsigned 128-bit integers);
 //   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
-//   * otherwise CGAL clips the triangle by the cutting planes, in order (in
-//     random tests about 1% of the pairs, those where a shaft edge pierces the
-//     triangle or the two are separated only by an edge-edge axis).
+//   * a segment between two shaft corners crosses the closed triangle -> yes;
+//   * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
+//     (ls_edge_axes_separate, common/shaft_predicates.h: int64, exact; on the
+//     teapot this decided all of the 5.5 million pairs that went to CGAL
+//     before, every one of them a miss);
+//   * otherwise CGAL clips the triangle by the cutting planes, in order.
 // Plane tests are n . (v - p0) with n and v - p0 below 2^41 and 2^20 in
 // magnitude, so int64 is exact (see shaft_predicates.h for the bound).
 // Thread safety: the member functions are const, keep no mutable state and
@@ -96,12 +103,18 @@ class ShaftClipper {
 
   // All shafts of the voxel at once, for one triangle relative to the voxel's
   // lower corner: out[s] = intersects_relative(s, a, b, c) for every s in
-  // [0, shaft_count()); returns how many are set. Faster than the loop over s:
-  // a shaft (pa, pb) lies inside conv(face fa ∪ face fb), inside
-  // conv(patch pa ∪ face fb) and inside conv(face fa ∪ patch pb), so when the
-  // triangle's vertices are all strictly outside one facet plane (or the
-  // bounding box) of such a hull, every shaft inside it is skipped as a miss;
-  // the remaining shafts are decided by intersects_relative.
+  // [0, shaft_count()); returns how many are set. Output-sensitive: it walks
+  // the blocks of common/shaft_blocks.h from the 15 face pairs down (a block
+  // = a tile of patches on each face, its hull conv(tile A ∪ tile B) holds
+  // all its shafts), and per block
+  //   * the triangle disjoint from the hull (ls_triangle_overlaps_shaft_pre,
+  //     the exact separating-axis test) -> every shaft of the block is a miss;
+  //   * the triangle covers the block (ls_triangle_covers_block, proof in
+  //     common/shaft_blocks.h) -> every shaft of
+  //     the block is a hit;
+  //   * otherwise its children are visited; a shaft (level 0) is decided by
+  //     intersects_relative.
+  // Both block decisions are proofs, so out[] is the per-pair answer.
   int intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                    ShaftClipStats* stats = nullptr) const;
 
@@ -115,16 +128,19 @@ class ShaftClipper {
     ls_vec3l lo, hi;  // bounding box, relative
   };
   Hull make_hull(const ls_vec3l v[8]);
-  bool hull_misses(const Hull& h, ls_vec3l a, ls_vec3l b, ls_vec3l c) const;
+  void accept_block(int level, int block, uint8_t* out) const;
+  void visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, int* tested,
+                   ShaftClipStats* stats) const;
 
   int n_;
   int64_t units_;
   std::vector<Plane> planes_;
   std::vector<Hull> shafts_;  // 15 N^4, by shaft id
   std::vector<ls_vec3l> corners_;  // 8 per shaft (ls_shaft_vertices), relative
-  std::vector<Hull> pairs_;   // 15: conv(face fa ∪ face fb)
-  std::vector<Hull> rows_;    // 15 N^2: [pair * N^2 + local a] = conv(patch a ∪ face fb)
-  std::vector<Hull> cols_;    // 15 N^2: [pair * N^2 + local b] = conv(face fa ∪ patch b)
+  std::vector<ls_shaft_sat> sats_;  // per shaft: points and edge directions for the edge-edge axes
+  int levels_;                // L = ls_block_levels(N): level L's blocks are the face pairs
+  std::vector<std::vector<ls_vec3l>> block_corners_;  // [level][8 * block + i], ls_block_vertices
+  std::vector<std::vector<ls_shaft_sat>> block_sats_;  // [level][block], levels 1..L (level 0: the shafts)
 };
 
 }  // namespace ls
