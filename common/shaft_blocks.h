@@ -29,6 +29,7 @@
 
 #include "portable.h"
 #include "shaft_index.h"
+#include "shaft_predicates.h"
 
 // L: the least level whose one tile is the whole face.
 LS_FN ls_i32 ls_block_levels(ls_i32 n) {
@@ -46,12 +47,12 @@ LS_FN ls_i32 ls_block_count(ls_i32 n, ls_i32 k) {
   return LS_FACE_PAIRS * t * t * t * t;
 }
 
-// The 4 lattice corners of tile `local` of level k on `face`, in the cyclic
+// The 4 lattice corners of tile `tile` (local id) of level k on `face`, in the cyclic
 // order of ls_patch_vertices (for k = 0 the patch's own corners).
-LS_FN void ls_tile_vertices(ls_i32 face, ls_i32 local, ls_i32 k, ls_i32 n, ls_i64 voxel_units, ls_vec3l voxel_lo,
+LS_FN void ls_tile_vertices(ls_i32 face, ls_i32 tile, ls_i32 k, ls_i32 n, ls_i64 voxel_units, ls_vec3l voxel_lo,
                             ls_vec3l* out) {
   ls_i32 t = ls_tiles_per_side(n, k);
-  ls_i32 ti = local % t, tj = local / t;
+  ls_i32 ti = tile % t, tj = tile / t;
   ls_i32 i0 = ti << k, j0 = tj << k;
   ls_i32 i1 = (ti + 1) << k, j1 = (tj + 1) << k;
   i1 = i1 < n ? i1 : n;
@@ -124,26 +125,6 @@ LS_FN ls_i32 ls_block_children(ls_i32 block, ls_i32 k, ls_i32 n, ls_i32* out) {
   for (ls_i32 x = 0; x < na; ++x)
     for (ls_i32 y = 0; y < nb; ++y) out[count++] = pair * tc * tc * tc * tc + ca[x] * tc * tc + cb[y];
   return count;
-}
-
-// Sign of the orientation of (p, q, x, y): which side of the plane through the
-// line pq and x the point y lies on. With p, q, x, y lattice points of the grid
-// (coordinates in one frame, pairwise differences below 2^20 in magnitude) the
-// cross product is below 2^41 and the result below 3 * 2^61: exact in int64.
-LS_FN int ls_orientation_sign(ls_vec3l p, ls_vec3l q, ls_vec3l x, ls_vec3l y) {
-  ls_i64 d = ls_dotl(ls_subl(q, p), ls_crossl(ls_subl(x, p), ls_subl(y, p)));
-  return (d > 0) - (d < 0);
-}
-
-// Does the line through p and q meet the closed triangle (a, b, c)? (Callers
-// ensure p and q lie on different sides of, or one on, the triangle's plane,
-// so the meeting point lies on the segment.) The line meets the triangle iff
-// it passes on the same side of all three edges, zeros allowed; all three
-// zero means the line lies in the plane, which is not decided here (0).
-LS_FN int ls_line_meets_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b, ls_vec3l c) {
-  int s0 = ls_orientation_sign(p, q, a, b), s1 = ls_orientation_sign(p, q, b, c), s2 = ls_orientation_sign(p, q, c, a);
-  if (s0 == 0 && s1 == 0 && s2 == 0) return 0;
-  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
 }
 
 // 1 when the closed triangle (a, b, c), normal = (b - a) x (c - a), provably

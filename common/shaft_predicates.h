@@ -11,7 +11,10 @@
 // lie in [-2^20, 2^20], shaft corners in [0, voxel_units]):
 //   (P1) every coordinate of a triangle vertex or shaft point has |x| <= 2^20;
 //   (P2) every difference of two triangle vertices, or of two shaft points,
-//        has components |d| <= 2^20.
+//        has components |d| <= 2^20;
+//   (P3) (for the orientation tests) so has every difference of a triangle
+//        vertex and a shaft point: both are lattice points of [0, 2^20]^3,
+//        translated alike.
 // Then every axis (a cross product of two such differences) has components
 // |a_i| <= 2^20 * 2^20 + 2^20 * 2^20 = 2^41, and every projection
 // |axis . p| <= 3 * 2^41 * 2^20 = 3 * 2^61 < 2^63. Dividing an axis by the gcd of
@@ -57,6 +60,53 @@
 #define LINESPACE_SHAFT_PREDICATES_H
 
 #include "portable.h"
+
+// Unsigned 64-bit integers and the high word of their 128-bit product.
+#ifdef __OPENCL_VERSION__
+typedef ulong ls_u64;
+LS_FN ls_u64 ls_mul_hi_u64(ls_u64 a, ls_u64 b) { return mul_hi(a, b); }
+#else
+typedef uint64_t ls_u64;
+LS_FN ls_u64 ls_mul_hi_u64(ls_u64 a, ls_u64 b) { return (ls_u64)(((unsigned __int128)a * b) >> 64); }
+#endif
+
+// a * b < c * d, the products taken exactly (128 bits: high words, then low).
+LS_FN int ls_product_less(ls_u64 a, ls_u64 b, ls_u64 c, ls_u64 d) {
+  ls_u64 h1 = ls_mul_hi_u64(a, b), h2 = ls_mul_hi_u64(c, d);
+  if (h1 != h2) return h1 < h2;
+  return a * b < c * d;
+}
+
+// Does the segment p + t (q - p), t in [0, 1], stay inside every plane for some
+// t? dp[i], dq[i] = the signed distances (any positive multiple) of p and q
+// from plane i, inside is <= 0, |dp|, |dq| < 2^63. Each plane bounds t by
+// dp / (dp - dq) from below (p outside) or from above (q outside); the bounds
+// are compared as exact fractions with nonnegative numerators and positive
+// denominators below 2^64, by exact 128-bit products.
+LS_FN int ls_segment_meets_planes(const ls_i64* dp, const ls_i64* dq, int count) {
+  ls_u64 lo_num = 0, lo_den = 1, hi_num = 1, hi_den = 1;  // t in [lo_num/lo_den, hi_num/hi_den]
+  for (int i = 0; i < count; ++i) {
+    ls_i64 p = dp[i], q = dq[i];
+    if (p > 0 && q > 0) return 0;
+    if (p <= 0 && q <= 0) continue;
+    // The crossing t = |p| / (|p| + |q|), from magnitudes.
+    ls_u64 ap = p < 0 ? (ls_u64)(-(p + 1)) + 1 : (ls_u64)p;
+    ls_u64 aq = q < 0 ? (ls_u64)(-(q + 1)) + 1 : (ls_u64)q;
+    ls_u64 num = ap, den = ap + aq;
+    if (p > 0) {  // entering: t >= num / den
+      if (ls_product_less(lo_num, den, num, lo_den)) {
+        lo_num = num;
+        lo_den = den;
+      }
+    } else {  // leaving: t <= num / den
+      if (ls_product_less(num, hi_den, hi_num, den)) {
+        hi_num = num;
+        hi_den = den;
+      }
+    }
+  }
+  return !ls_product_less(hi_num, lo_den, lo_num, hi_den);
+}
 
 LS_FN ls_i64 ls_min3l(ls_i64 a, ls_i64 b, ls_i64 c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
 LS_FN ls_i64 ls_max3l(ls_i64 a, ls_i64 b, ls_i64 c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
@@ -285,6 +335,27 @@ LS_FN int ls_edge_axes_separate(const ls_tri_sat* t, const ls_shaft_sat* s) {
   return 0;
 }
 
+// Sign of the orientation of (p, q, x, y): which side of the plane through the
+// line pq and x the point y lies on. With p, q, x, y lattice points of the grid
+// (in one frame, possibly translated: pairwise differences at most 2^20 in
+// magnitude, (P3)) the cross product is below 2^41 and the result below
+// 3 * 2^61: exact in int64.
+LS_FN int ls_orientation_sign(ls_vec3l p, ls_vec3l q, ls_vec3l x, ls_vec3l y) {
+  ls_i64 d = ls_dotl(ls_subl(q, p), ls_crossl(ls_subl(x, p), ls_subl(y, p)));
+  return (d > 0) - (d < 0);
+}
+
+// Does the line through p and q meet the closed triangle (a, b, c)? (Callers
+// ensure p and q lie on different sides of, or one on, the triangle's plane,
+// so the meeting point lies on the segment.) The line meets the triangle iff
+// it passes on the same side of all three edges, zeros allowed; all three
+// zero means the line lies in the plane, which is not decided here (0).
+LS_FN int ls_line_meets_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b, ls_vec3l c) {
+  int s0 = ls_orientation_sign(p, q, a, b), s1 = ls_orientation_sign(p, q, b, c), s2 = ls_orientation_sign(p, q, c, a);
+  if (s0 == 0 && s1 == 0 && s2 == 0) return 0;
+  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+}
+
 // 1 iff the closed triangle and the closed shaft share a point (same answer as
 // ls_triangle_overlaps_shaft on the same points).
 LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat* s) {
@@ -293,6 +364,7 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
     return 0;
   ls_vec3l a = t->v[0], b = t->v[1], c = t->v[2];
   int in_a = 1, in_b = 1, in_c = 1;
+  ls_i64 dist[3][LS_SHAFT_MAX_FACES];  // n . v - face_max of a, b, c: inside is <= 0
   for (int f = 0; f < s->nfaces; ++f) {
     ls_vec3l n = s->face_n[f];
     ls_i64 pa = ls_dotl(n, a), pb = ls_dotl(n, b), pc = ls_dotl(n, c);
@@ -303,11 +375,38 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
     in_a &= pa <= mx;
     in_b &= pb <= mx;
     in_c &= pc <= mx;
+    // n . v - face_max = n . (v - p0) for a shaft point p0 on the facet, below
+    // 3 * 2^61 in magnitude by (P3); the operands are too, so the difference
+    // is formed modulo 2^64 (unsigned, no overflow) and is exact.
+    dist[0][f] = (ls_i64)((ls_u64)pa - (ls_u64)mx);
+    dist[1][f] = (ls_i64)((ls_u64)pb - (ls_u64)mx);
+    dist[2][f] = (ls_i64)((ls_u64)pc - (ls_u64)mx);
   }
   if (in_a | in_b | in_c) return 1;  // a vertex inside the shaft
+  // A triangle edge that meets the shaft (the intersection of its facet
+  // half-spaces): exact 1D clipping of the edge.
+  for (int e = 0; e < 3; ++e)
+    if (ls_segment_meets_planes(dist[e], dist[(e + 1) % 3], s->nfaces)) return 1;
   const ls_vec3l* p = s->pts;
   int np = s->npts;
-  if (!ls_is_zerol(t->n) && ls_axis_separates_triangle_points(a, b, c, p, np, t->n)) return 0;
+  if (!ls_is_zerol(t->n)) {
+    // The shaft's points against the triangle's plane: all strictly on one
+    // side separates; a segment between two of them (inside the shaft, which
+    // is convex) from one side to the other that crosses the closed triangle
+    // is a common point.
+    ls_i64 side[8];
+    int pos = 0, neg = 0;
+    for (int m = 0; m < np; ++m) {
+      side[m] = ls_dotl(t->n, ls_subl(p[m], a));
+      pos |= side[m] >= 0;
+      neg |= side[m] <= 0;
+    }
+    if (!pos || !neg) return 0;
+    for (int i = 0; i < np; ++i)
+      for (int j = i + 1; j < np; ++j)
+        if (((side[i] > 0 && side[j] < 0) || (side[i] < 0 && side[j] > 0)) && ls_line_meets_triangle(p[i], p[j], a, b, c))
+          return 1;
+  }
   return !ls_edge_axes_separate(t, s);
 }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/shaft_blocks.h"
 
 namespace ls {
 namespace {
@@ -135,7 +136,11 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const int n = g.patches;
   const cl_uint S = static_cast<cl_uint>(ls_shaft_count(n));
   const cl_uint V = static_cast<cl_uint>(ls_voxel_count(g));
-  const cl_uint H = static_cast<cl_uint>(2 * LS_FACE_PAIRS * n * n);  // row and column hulls
+  // The blocks of levels 1..L (common/shaft_blocks.h), level after level.
+  const int levels = ls_block_levels(n);
+  std::vector<cl_uint> level_first(levels + 2, 0);
+  for (int k = 1; k <= levels; ++k) level_first[k + 1] = level_first[k] + ls_block_count(n, k);
+  const cl_uint H = level_first[levels + 1];
   if (grid.offset_VoxelCandList.size() != static_cast<size_t>(V) + 1)
     throw Error("OpenCL line space build: the voxel grid does not belong to the scene");
   const cl_int rx = g.res[0], ry = g.res[1], units = g.voxel_units, patches = n;
@@ -144,8 +149,8 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   OpenClKernel assign = ctx.kernel("linespace_build.cl", "assign_line_spaces");
   OpenClKernel sat_size = ctx.kernel("linespace_build.cl", "shaft_sat_size");
   OpenClKernel init_table = ctx.kernel("linespace_build.cl", "init_shaft_table");
-  OpenClKernel init_hulls = ctx.kernel("linespace_build.cl", "init_hull_table");
-  OpenClKernel cull = ctx.kernel("linespace_build.cl", "cull_hulls");
+  OpenClKernel init_blocks = ctx.kernel("linespace_build.cl", "init_block_table");
+  OpenClKernel cull = ctx.kernel("linespace_build.cl", "cull_blocks");
   OpenClKernel count = ctx.kernel("linespace_build.cl", "count_shafts");
   OpenClKernel fill = ctx.kernel("linespace_build.cl", "fill_shafts");
   OpenClKernel scatter = ctx.kernel("linespace_build.cl", "scatter_totals");
@@ -171,7 +176,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const uint64_t resident = tri_host.size() * 4 + (static_cast<uint64_t>(V) + 1) * 4 * 5 +
                             grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + (1u << 16);
   const uint64_t largest_words = (largest_count + 31) / 32;
-  const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + largest_words * (S + H) * 4;
+  const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + largest_words * (S + 2 * H) * 4;
   ctx.require_memory(resident + one_voxel,
                      std::max<uint64_t>({largest_words * S * 4, static_cast<uint64_t>(S + H) * sat_bytes,
                                          tri_host.size() * 4, grid.voxelCandList.size() * 4}),
@@ -199,9 +204,11 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const OpenClBuffer table = ctx.buffer(static_cast<size_t>(S) * sat_bytes, "shaft table");
   init_table.args(patches, units, table);
   ctx.run(init_table, S);
-  const OpenClBuffer hull_table = ctx.buffer(static_cast<size_t>(H) * sat_bytes, "hull table");
-  init_hulls.args(patches, units, hull_table);
-  ctx.run(init_hulls, H);
+  const OpenClBuffer block_table = ctx.buffer(std::max<size_t>(H, 1) * sat_bytes, "block table");
+  if (H > 0) {
+    init_blocks.args(patches, units, H, block_table);
+    ctx.run(init_blocks, H);
+  }
 
   LineSpaceBuffers out;
   out.grid = g;
@@ -220,7 +227,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     uint64_t bytes = 0, words = 0, hull_words = 0, k1 = k0;
     while (k1 < nonempty) {
       const uint64_t per = (grid.count(nonempty_host[k1]) + 31) / 32;
-      const uint64_t w = per * S, hw = per * H;
+      const uint64_t w = per * S, hw = per * 2 * H;  // shaft bits; block bits (open-or-sure and sure)
       const uint64_t need = static_cast<uint64_t>(S) * 4 + (w + hw) * 4;
       if (k1 > k0 && (bytes + need > budget || (words + w) * 4 > ctx.device().max_alloc ||
                       (k1 - k0 + 1) * S * 4 > ctx.device().max_alloc))
@@ -239,14 +246,19 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     const OpenClBuffer bases = ctx.buffer_from(bit_base, "membership bit offsets");
     const OpenClBuffer bits = ctx.buffer(words * 4, "membership bits");
     const OpenClBuffer hull_bases = ctx.buffer_from(hull_base, "hull bit offsets");
-    const OpenClBuffer hull_bits = ctx.buffer(hull_words * 4, "hull bits");
+    const OpenClBuffer hull_bits = ctx.buffer(std::max<uint64_t>(hull_words, 1) * 4, "block bits");
     const OpenClBuffer counts = ctx.buffer(static_cast<size_t>(chunk_voxels) * S * 4, "lineSpaces (chunk)");
-    cull.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, H, hull_table, hull_bases,
-              hull_bits);
-    count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, table,
-               hull_bases, hull_bits, bases, bits, counts);
     const auto count_start = std::chrono::steady_clock::now();
-    ctx.run(cull, static_cast<size_t>(chunk_voxels) * H);
+    // The blocks from the face pairs (level L) down to level 1, then the shafts.
+    for (int k = levels; k >= 1; --k) {
+      const cl_int level = k;
+      const cl_uint first_k = level_first[k], parent_first = k < levels ? level_first[k + 1] : 0;
+      cull.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, level, first_k,
+                parent_first, H, block_table, hull_bases, hull_bits);
+      ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k));
+    }
+    count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, H, table,
+               hull_bases, hull_bits, bases, bits, counts);
     ctx.run(count, static_cast<size_t>(chunk_voxels) * S);
     ctx.finish();
     local_stats.count_ms +=

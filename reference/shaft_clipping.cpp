@@ -71,39 +71,6 @@ bool clip_triangle(const Point& a, const Point& b, const Point& c, const std::ve
   return true;
 }
 
-// Does the segment p + t (q - p), t in [0, 1], stay inside every plane for some
-// t? dp[i], dq[i] = n_i . (p - p0_i), n_i . (q - p0_i); inside is <= 0. Each
-// plane bounds t by dp / (dp - dq) from below (p outside) or from above (q
-// outside); the bounds are compared as exact fractions with nonnegative
-// numerators and positive denominators below 2^64 (|d| < 2^63), whose products
-// stay below 2^128: unsigned 128-bit arithmetic is exact.
-bool segment_meets(const ls_i64* dp, const ls_i64* dq, int count) {
-  using u128 = unsigned __int128;
-  u128 lo_num = 0, lo_den = 1, hi_num = 1, hi_den = 1;  // t in [lo_num/lo_den, hi_num/hi_den]
-  for (int i = 0; i < count; ++i) {
-    const ls_i64 p = dp[i], q = dq[i];
-    if (p > 0 && q > 0) return false;
-    if (p <= 0 && q <= 0) continue;
-    // The crossing t = |p| / (|p| + |q|), from magnitudes (exact in 128 bits).
-    const u128 ap = p < 0 ? static_cast<u128>(-(p + 1)) + 1 : static_cast<u128>(p);
-    const u128 aq = q < 0 ? static_cast<u128>(-(q + 1)) + 1 : static_cast<u128>(q);
-    const u128 num = ap, den = ap + aq;
-    if (p > 0) {  // entering: t >= num / den
-      if (num * lo_den > lo_num * den) {
-        lo_num = num;
-        lo_den = den;
-      }
-    } else {  // leaving: t <= num / den
-      if (num * hi_den < hi_num * den) {
-        hi_num = num;
-        hi_den = den;
-      }
-    }
-  }
-  return lo_num * hi_den <= hi_num * lo_den;
-}
-
-
 }  // namespace
 
 bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]) {
@@ -318,7 +285,7 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
   }
   // A triangle edge that meets the shaft: exact 1D clipping of the edge.
   for (int e = 0; e < 3; ++e)
-    if (segment_meets(dist[e], dist[(e + 1) % 3], ncut)) {
+    if (ls_segment_meets_planes(dist[e], dist[(e + 1) % 3], ncut)) {
       if (stats) stats->edge_accepts++;
       return true;
     }

@@ -5,20 +5,23 @@
 //   1. offset_LS (mark_nonempty, prefix sum, assign_line_spaces): the non-empty
 //      voxels, in ascending voxel id, get consecutive line spaces of 15 N^4
 //      shaft entries; empty voxels get LS_NO_LINESPACE;
-//   2. count_shafts: one work-item per (non-empty voxel, shaft) tests the
-//      voxel's candidates in ascending order against its shaft, exactly, with
-//      the int64 separating-axis test of common/shaft_predicates.h
-//      (ls_triangle_overlaps_shaft_pre, equal to ls_triangle_overlaps_shaft and
-//      to the reference's exact CGAL clipping), the triangle taken relative to
-//      the voxel's lower corner (a - voxel_lo) exactly as the reference does;
-//      it writes the count and one bit per candidate. Before it, cull_hulls
-//      (one work-item per (non-empty voxel, hull)) tests the candidates
-//      against the row and column hulls that the reference culls with
-//      (reference/shaft_clipping.h): shaft (pair, a, b) lies inside
-//      row (pair, a) = conv(patch a, face fb) and column (pair, b) =
-//      conv(face fa, patch b), so a candidate that misses either (exact test,
-//      the same function) misses the shaft, and count_shafts tests only the
-//      candidates inside both. This skips work, it changes no answer;
+//   2. count (cull_blocks, count_shafts), output-sensitive, the reference's
+//      block walk (ShaftClipper::intersecting_shafts_relative, blocks of
+//      common/shaft_blocks.h) done level by level: cull_blocks(k), one
+//      work-item per (non-empty voxel, block of level k), for k = L down to 1,
+//      takes the candidates its parent block (level k + 1; all candidates at
+//      level L) left open and tests each against the block's hull with the
+//      exact int64 separating-axis test of common/shaft_predicates.h: a miss
+//      drops the candidate for every shaft of the block; a hit that covers the
+//      block (ls_triangle_covers_block) is a sure hit for every shaft of it.
+//      Candidates sure in the parent stay sure without a test. count_shafts,
+//      one work-item per (non-empty voxel, shaft), takes the sure candidates of
+//      its level-1 block as hits and tests the open ones in ascending order
+//      against its shaft (ls_triangle_overlaps_shaft_pre, equal to
+//      ls_triangle_overlaps_shaft and to the reference's exact decision), the
+//      triangle taken relative to the voxel's lower corner (a - voxel_lo)
+//      exactly as the reference does; it writes the count and one bit per
+//      candidate. The block steps are proofs, so they change no answer;
 //   3. prefix sums (prefix_sum.cl): per line space into lineSpaces, and of the
 //      line spaces' totals into offset_LSCandList (V+1 entries);
 //   4. fill_shafts: one work-item per (non-empty voxel, shaft) writes the
@@ -29,13 +32,16 @@
 //
 // Bits layout of a chunk: voxel k of the chunk with c candidates has
 // W = ceil(c / 32) words per shaft, at bits[bit_base[k] + w * S + s] for word
-// w of shaft s; and W words per hull at hull_bits[hull_base[k] + h * W + w].
-// Hulls: h = pair * N^2 + local a for the rows, 15 N^2 + pair * N^2 + local b
-// for the columns.
+// w of shaft s; and per block h (levels 1..L in ascending level, h =
+// level_first(k) + block) W words of open-or-sure candidates at
+// hull_bits[hull_base[k] + h * W + w] and W words of sure ones at
+// hull_bits[hull_base[k] + (B + h) * W + w], B the number of blocks of all
+// levels 1..L.
 // (fp64 is enabled because linespace_layout.h brings in ray_triangle.h, whose
 // tracing helpers use double; this file's own arithmetic is integer.)
 #include "grid_layout.h"
 #include "linespace_layout.h"
+#include "shaft_blocks.h"
 #include "shaft_index.h"
 #include "shaft_predicates.h"
 
@@ -74,33 +80,29 @@ __kernel void init_shaft_table(int patches, int voxel_units, __global ls_shaft_s
   table[s] = sat;
 }
 
-// The row and column hulls relative to a voxel's lower corner (30 N^2).
-__kernel void init_hull_table(int patches, int voxel_units, __global ls_shaft_sat* table) {
-  const int h = (int)get_global_id(0);
-  const int nn = patches * patches, rows = LS_FACE_PAIRS * nn;
-  if (h >= 2 * rows) return;
-  const int pair = (h % rows) / nn, cell = h % nn;
-  ls_i32 fa, fb;
-  ls_face_pair_faces(pair, &fa, &fb);
+// The blocks of levels 1..L relative to a voxel's lower corner, level after
+// level (h = level_first(k) + block), prepared once for the separating-axis test.
+__kernel void init_block_table(int patches, int voxel_units, uint blocks_total, __global ls_shaft_sat* table) {
+  const uint h = (uint)get_global_id(0);
+  if (h >= blocks_total) return;
+  int k = 1;
+  uint first = 0;
+  while (h >= first + (uint)ls_block_count(patches, k)) first += (uint)ls_block_count(patches, k++);
   ls_vec3l pts[8];
-  const ls_vec3l origin = ls_v3l(0, 0, 0);
-  if (h < rows) {  // conv(patch `cell` of fa, face fb): a face is its one patch for n = 1
-    ls_patch_vertices(fa * nn + cell, patches, voxel_units, origin, pts);
-    ls_patch_vertices(fb, 1, voxel_units, origin, pts + 4);
-  } else {  // conv(face fa, patch `cell` of fb)
-    ls_patch_vertices(fa, 1, voxel_units, origin, pts);
-    ls_patch_vertices(fb * nn + cell, patches, voxel_units, origin, pts + 4);
-  }
+  ls_block_vertices((int)(h - first), k, patches, voxel_units, ls_v3l(0, 0, 0), pts);
   ls_shaft_sat sat;
   ls_shaft_sat_init(pts, &sat);
   table[h] = sat;
 }
 
-// Does candidate triangle t meet the hull (a shaft or a row or column hull)?
+// Does candidate triangle t meet the hull (a shaft or a block)?
 // The triangle is taken relative to the voxel's lower corner. The bounding-box
 // test that ls_triangle_overlaps_shaft_pre starts with is done first, before
 // preparing the triangle (most pairs end there).
-int ls_candidate_meets(__global const int* tri, uint t, ls_vec3l lo, const ls_shaft_sat* hull) {
+// With corners (the block's 8 corners) not null, *covers = whether the
+// triangle covers the block (ls_triangle_covers_block), when it meets it.
+int ls_candidate_meets(__global const int* tri, uint t, ls_vec3l lo, const ls_shaft_sat* hull,
+                       const ls_vec3l* corners, int* covers) {
   __global const int* p = tri + 9 * (size_t)t;
   const ls_vec3l a = ls_subl(ls_v3l(p[0], p[1], p[2]), lo);
   const ls_vec3l b = ls_subl(ls_v3l(p[3], p[4], p[5]), lo);
@@ -111,7 +113,9 @@ int ls_candidate_meets(__global const int* tri, uint t, ls_vec3l lo, const ls_sh
     return 0;
   ls_tri_sat tsat;
   ls_tri_sat_init(a, b, c, &tsat);
-  return ls_triangle_overlaps_shaft_pre(&tsat, hull);
+  if (!ls_triangle_overlaps_shaft_pre(&tsat, hull)) return 0;
+  if (corners) *covers = ls_triangle_covers_block(a, b, c, tsat.n, corners);
+  return 1;
 }
 
 // The voxel of the chunk's k-th non-empty voxel, its lower corner and candidate range.
@@ -125,34 +129,53 @@ void ls_chunk_voxel(uint k, uint chunk_first, __global const uint* nonempty_voxe
   *count = offset_VoxelCandList[v + 1] - *first;
 }
 
-// One work-item per (chunk voxel, hull): which candidates meet the hull.
-__kernel void cull_hulls(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
-                         __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
-                         __global const int* tri, int rx, int ry, int voxel_units, uint hulls,
-                         __global const ls_shaft_sat* hull_table, __global const ulong* hull_base,
-                         __global uint* hull_bits) {
+// One work-item per (chunk voxel, block of level `level`): which of the
+// candidates its parent left open meet the block's hull, and which cover it.
+__kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
+                          __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
+                          __global const int* tri, int rx, int ry, int voxel_units, int patches, int level,
+                          uint level_first, uint parent_first, uint blocks_total,
+                          __global const ls_shaft_sat* block_table, __global const ulong* hull_base,
+                          __global uint* hull_bits) {
+  const uint blocks = (uint)ls_block_count(patches, level);
   const size_t gid = get_global_id(0);
-  if (gid >= (size_t)chunk_voxels * hulls) return;
-  const uint k = (uint)(gid / hulls), h = (uint)(gid % hulls);
+  if (gid >= (size_t)chunk_voxels * blocks) return;
+  const uint k = (uint)(gid / blocks), blk = (uint)(gid % blocks);
   ls_vec3l lo;
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
-  const ls_shaft_sat hull = hull_table[h];
-  __global uint* word_out = hull_bits + hull_base[k] + (size_t)h * ((count + 31) / 32);
-  uint word = 0;
-  for (uint c = 0; c < count; ++c) {
-    word |= (ls_candidate_meets(tri, voxelCandList[first + c], lo, &hull) ? 1u : 0u) << (c & 31);
-    if ((c & 31) == 31 || c + 1 == count) {
-      word_out[c / 32] = word;
-      word = 0;
+  const ls_shaft_sat hull = block_table[level_first + blk];
+  ls_vec3l corners[8];
+  ls_block_vertices((int)blk, level, patches, voxel_units, ls_v3l(0, 0, 0), corners);
+  const uint words = (count + 31) / 32;
+  __global uint* base = hull_bits + hull_base[k];
+  __global uint* maybe_out = base + (size_t)(level_first + blk) * words;
+  __global uint* sure_out = base + (size_t)(blocks_total + level_first + blk) * words;
+  const int top = level == ls_block_levels(patches);  // the face pairs: no parent
+  const uint parent = top ? 0u : parent_first + (uint)ls_block_parent((int)blk, level, patches);
+  for (uint w = 0; w < words; ++w) {
+    const uint all = (w + 1 < words || count % 32 == 0) ? 0xFFFFFFFFu : (1u << (count % 32)) - 1u;
+    const uint parent_maybe = top ? all : base[(size_t)parent * words + w];
+    const uint parent_sure = top ? 0u : base[(size_t)(blocks_total + parent) * words + w];
+    uint open = parent_maybe & ~parent_sure, maybe = parent_sure, sure = parent_sure;
+    while (open != 0) {  // ascending candidate order
+      const uint bit = 31 - clz(open & (0u - open));
+      int covers = 0;
+      if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &hull, corners, &covers)) {
+        maybe |= 1u << bit;
+        if (covers) sure |= 1u << bit;
+      }
+      open &= open - 1;
     }
+    maybe_out[w] = maybe;
+    sure_out[w] = sure;
   }
 }
 
 __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
                            __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
                            __global const int* tri, int rx, int ry, int voxel_units, int patches, uint shafts,
-                           __global const ls_shaft_sat* table, __global const ulong* hull_base,
+                           uint blocks_total, __global const ls_shaft_sat* table, __global const ulong* hull_base,
                            __global const uint* hull_bits, __global const ulong* bit_base, __global uint* bits,
                            __global uint* counts) {
   const size_t gid = get_global_id(0);
@@ -162,20 +185,22 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
   const ls_shaft_sat shaft = table[s];
-  // The shaft's row and column hulls.
-  const uint nn = (uint)(patches * patches), pair = s / (nn * nn);
-  const uint row = pair * nn + (s / nn) % nn, column = LS_FACE_PAIRS * nn + pair * nn + s % nn;
+  // The shaft's level-1 block (none for N = 1: every candidate is open).
+  const int has_parent = ls_block_levels(patches) >= 1;
+  const uint parent = has_parent ? (uint)ls_block_parent((int)s, 0, patches) : 0u;
   const uint words = (count + 31) / 32;
-  __global const uint* row_bits = hull_bits + hull_base[k] + (size_t)row * words;
-  __global const uint* column_bits = hull_bits + hull_base[k] + (size_t)column * words;
+  __global const uint* base = hull_bits + hull_base[k];
   __global uint* word_out = bits + bit_base[k] + s;
   uint hits = 0;
   for (uint w = 0; w < words; ++w) {
-    uint maybe = row_bits[w] & column_bits[w], word = 0;
-    while (maybe != 0) {  // candidates inside both hulls, in ascending order
-      const uint bit = 31 - clz(maybe & (0u - maybe));
-      if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &shaft)) word |= 1u << bit;
-      maybe &= maybe - 1;
+    const uint all = (w + 1 < words || count % 32 == 0) ? 0xFFFFFFFFu : (1u << (count % 32)) - 1u;
+    const uint maybe = has_parent ? base[(size_t)parent * words + w] : all;
+    const uint sure = has_parent ? base[(size_t)(blocks_total + parent) * words + w] : 0u;
+    uint open = maybe & ~sure, word = sure;
+    while (open != 0) {  // candidates left open, in ascending order
+      const uint bit = 31 - clz(open & (0u - open));
+      if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &shaft, 0, 0)) word |= 1u << bit;
+      open &= open - 1;
     }
     hits += popcount(word);
     word_out[(size_t)w * shafts] = word;
