@@ -155,6 +155,10 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   OpenClKernel fill = ctx.kernel("linespace_build.cl", "fill_shafts");
   OpenClKernel scatter = ctx.kernel("linespace_build.cl", "scatter_totals");
   DeviceScan scan(ctx);
+  // One work-group size for the count kernels whatever the chunk (the global
+  // sizes are padded; the kernels skip ids past the end): PoCL compiles a
+  // kernel once per work-group size, and sizes picked per launch differ.
+  const size_t group = std::min(ctx.group_size(cull, 64), ctx.group_size(count, 64));
 
   // The non-empty voxels, in ascending id (host copy for planning the chunks).
   std::vector<uint32_t> nonempty_host;
@@ -242,7 +246,8 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     const cl_uint chunk_first = static_cast<cl_uint>(k0), chunk_voxels = static_cast<cl_uint>(k1 - k0);
     ++local_stats.chunks;
 
-    // Pass 2: count each shaft's candidates, one work-item per (voxel, shaft).
+    // Pass 2: count each shaft's candidates: the blocks level by level (one
+    // work-item per (voxel, block)), then one work-item per (voxel, shaft).
     const OpenClBuffer bases = ctx.buffer_from(bit_base, "membership bit offsets");
     const OpenClBuffer bits = ctx.buffer(words * 4, "membership bits");
     const OpenClBuffer hull_bases = ctx.buffer_from(hull_base, "hull bit offsets");
@@ -255,11 +260,11 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
       const cl_uint first_k = level_first[k], parent_first = k < levels ? level_first[k + 1] : 0;
       cull.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, level, first_k,
                 parent_first, H, block_table, hull_bases, hull_bits);
-      ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k));
+      ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k), group);
     }
     count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, H, table,
                hull_bases, hull_bits, bases, bits, counts);
-    ctx.run(count, static_cast<size_t>(chunk_voxels) * S);
+    ctx.run(count, static_cast<size_t>(chunk_voxels) * S, group);
     ctx.finish();
     local_stats.count_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - count_start).count();

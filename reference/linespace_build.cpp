@@ -4,7 +4,10 @@
 //   1. offset_LS: the non-empty voxels get consecutive line spaces of 15 N^4
 //      shaft entries each (empty voxels get none: the tracer never reads them);
 //   2. count: for each shaft of a line space, how many of the voxel's candidates
-//      intersect it (exact CGAL clipping), into lineSpaces;
+//      intersect it (exact: int64 shortcuts, CGAL clipping where they leave a
+//      pair open), into lineSpaces; output-sensitive: per candidate a walk
+//      over blocks of shafts rejects or accepts whole blocks where that is
+//      proven (ShaftClipper::intersecting_shafts_relative, common/shaft_blocks.h);
 //   3. prefix sums: lineSpaces becomes the prefix sums of the counts within its
 //      line space; offset_LSCandList the prefix sums of whole line spaces;
 //   4. fill: each shaft's candidates, in ascending triangle index.
@@ -59,8 +62,8 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
     const ls_vec3l lo = ls_voxel_lo(g, x, y, z);
     const uint32_t first = grid.begin(v), count = grid.count(v);
 
-    // Pass 2: count each shaft's candidates by exact clipping (shaft_clipping.h:
-    // exact shortcuts first, CGAL for the pairs they leave open).
+    // Pass 2: count each shaft's candidates, exactly (shaft_clipping.h: the
+    // block walk, exact shortcuts per pair, CGAL for the pairs they leave open).
     member.assign(static_cast<size_t>(count) * shafts, 0);
     uint32_t* counts = &ls.lineSpaces[ls.offset_LS[v]];
     for (uint32_t c = 0; c < count; ++c) {

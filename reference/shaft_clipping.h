@@ -69,15 +69,18 @@ struct ShaftClipStats {
 //     covers "exactly one plane cuts the triangle": a vertex on that plane's
 //     kept side exists and is inside every other plane;
 //   * a triangle edge meets the shaft -> yes: the edge is clipped in 1D, exact
-//     (the crossing parameters dp / (dp - dq) are compared as fractions in
-//     unsigned 128-bit integers);
+//     (ls_segment_meets_planes: the crossing parameters dp / (dp - dq) are
+//     compared as fractions by exact 128-bit products);
 //   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
 //   * a segment between two shaft corners crosses the closed triangle -> yes;
 //   * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
 //     (ls_edge_axes_separate, common/shaft_predicates.h: int64, exact; on the
 //     teapot this decided all of the 5.5 million pairs that went to CGAL
 //     before, every one of them a miss);
-//   * otherwise CGAL clips the triangle by the cutting planes, in order.
+//   * otherwise CGAL clips the triangle by the cutting planes, in order (with
+//     the steps above it ran for no pair of cornell, teapot or bunny, nor of
+//     the random tests: the int64 steps are, in effect, a complete decision;
+//     CGAL stays the fallback of the definition).
 // Plane tests are n . (v - p0) with n and v - p0 below 2^41 and 2^20 in
 // magnitude, so int64 is exact (see shaft_predicates.h for the bound).
 // Thread safety: the member functions are const, keep no mutable state and
@@ -110,8 +113,7 @@ class ShaftClipper {
   //   * the triangle disjoint from the hull (ls_triangle_overlaps_shaft_pre,
   //     the exact separating-axis test) -> every shaft of the block is a miss;
   //   * the triangle covers the block (ls_triangle_covers_block, proof in
-  //     common/shaft_blocks.h) -> every shaft of
-  //     the block is a hit;
+  //     common/shaft_blocks.h) -> every shaft of the block is a hit;
   //   * otherwise its children are visited; a shaft (level 0) is decided by
   //     intersects_relative.
   // Both block decisions are proofs, so out[] is the per-pair answer.

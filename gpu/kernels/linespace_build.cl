@@ -144,9 +144,9 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
   ls_vec3l lo;
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
-  const ls_shaft_sat hull = block_table[level_first + blk];
+  ls_shaft_sat hull;  // the block's hull and corners, at the first open candidate
   ls_vec3l corners[8];
-  ls_block_vertices((int)blk, level, patches, voxel_units, ls_v3l(0, 0, 0), corners);
+  int loaded = 0;
   const uint words = (count + 31) / 32;
   __global uint* base = hull_bits + hull_base[k];
   __global uint* maybe_out = base + (size_t)(level_first + blk) * words;
@@ -160,6 +160,11 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
     uint open = parent_maybe & ~parent_sure, maybe = parent_sure, sure = parent_sure;
     while (open != 0) {  // ascending candidate order
       const uint bit = 31 - clz(open & (0u - open));
+      if (!loaded) {
+        hull = block_table[level_first + blk];
+        ls_block_vertices((int)blk, level, patches, voxel_units, ls_v3l(0, 0, 0), corners);
+        loaded = 1;
+      }
       int covers = 0;
       if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &hull, corners, &covers)) {
         maybe |= 1u << bit;
@@ -184,7 +189,8 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
   ls_vec3l lo;
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
-  const ls_shaft_sat shaft = table[s];
+  ls_shaft_sat shaft;  // copied from the table at the first open candidate (most shafts have none)
+  int loaded = 0;
   // The shaft's level-1 block (none for N = 1: every candidate is open).
   const int has_parent = ls_block_levels(patches) >= 1;
   const uint parent = has_parent ? (uint)ls_block_parent((int)s, 0, patches) : 0u;
@@ -199,6 +205,10 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
     uint open = maybe & ~sure, word = sure;
     while (open != 0) {  // candidates left open, in ascending order
       const uint bit = 31 - clz(open & (0u - open));
+      if (!loaded) {
+        shaft = table[s];
+        loaded = 1;
+      }
       if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &shaft, 0, 0)) word |= 1u << bit;
       open &= open - 1;
     }
