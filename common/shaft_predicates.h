@@ -54,8 +54,12 @@
 //     device with 64-bit integers.
 // Early exits that do not change the answer: bounding boxes strictly disjoint
 // along x, y or z (these are separating axes); and, in the precomputed variant,
-// a triangle vertex inside all facet half-spaces of S lies in S (S is the
-// intersection of its facet half-spaces), so the two intersect.
+// proofs of a common point: a triangle vertex inside all facet half-spaces of
+// S lies in S (S is the intersection of its facet half-spaces); a triangle
+// edge whose 1D clip by those half-spaces is not empty
+// (ls_segment_meets_planes); a segment between two shaft points (inside S,
+// which is convex) from one side of T's plane to the other that crosses the
+// closed triangle (ls_line_meets_triangle).
 #ifndef LINESPACE_SHAFT_PREDICATES_H
 #define LINESPACE_SHAFT_PREDICATES_H
 
