@@ -315,19 +315,20 @@ LS_FN void ls_tri_sat_init(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_tri_sat* t) {
   t->hi = ls_v3l(ls_max3l(a.x, b.x, c.x), ls_max3l(a.y, b.y, c.y), ls_max3l(a.z, b.z, c.z));
 }
 
-// 1 when one of the axes (triangle edge) x (shaft edge) strictly separates the
-// triangle from the shaft: a proof that they are disjoint (any nonzero axis
-// with strictly disjoint projections is). Case (iii) of the proof above.
-LS_FN int ls_edge_axes_separate(const ls_tri_sat* t, const ls_shaft_sat* s) {
-  const ls_vec3l* p = s->pts;
-  int np = s->npts;
+// 1 when one of the axes (triangle edge) x dirs[k] strictly separates the
+// triangle from the points p[0..np): a proof that the triangle and conv(p)
+// are disjoint (any nonzero axis with strictly disjoint projections is). With
+// dirs = the edge directions of conv(p) this is case (iii) of the proof above.
+// dirs[k]: differences of two points (or such divided by a common factor).
+LS_FN int ls_edge_axes_separate_points(const ls_tri_sat* t, const ls_vec3l* p, int np, const ls_vec3l* dirs,
+                                       int ndirs) {
   for (int e = 0; e < 3; ++e) {
     ls_vec3l te = t->e[e];
     if (ls_is_zerol(te)) continue;
     // The edge's two end points project alike; the third vertex is apart.
     ls_vec3l v_on = t->v[e], v_off = t->v[(e + 2) % 3];
-    for (int k = 0; k < s->nedges; ++k) {
-      ls_vec3l axis = ls_crossl(te, s->edge_d[k]);
+    for (int k = 0; k < ndirs; ++k) {
+      ls_vec3l axis = ls_crossl(te, dirs[k]);
       if (ls_is_zerol(axis)) continue;
       ls_i64 p0 = ls_dotl(axis, v_on), p1 = ls_dotl(axis, v_off);
       ls_i64 tmin = p0 < p1 ? p0 : p1, tmax = p0 < p1 ? p1 : p0;
@@ -337,6 +338,11 @@ LS_FN int ls_edge_axes_separate(const ls_tri_sat* t, const ls_shaft_sat* s) {
     }
   }
   return 0;
+}
+
+// The same for a prepared shaft: its points and edge directions.
+LS_FN int ls_edge_axes_separate(const ls_tri_sat* t, const ls_shaft_sat* s) {
+  return ls_edge_axes_separate_points(t, s->pts, s->npts, s->edge_d, s->nedges);
 }
 
 // Sign of the orientation of (p, q, x, y): which side of the plane through the

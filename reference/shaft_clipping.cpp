@@ -166,8 +166,23 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     ls_shaft_vertices(s, patches, voxel_units, origin, v);
     shafts_.push_back(make_hull(v));
     corners_.insert(corners_.end(), v, v + 8);
-    sats_.emplace_back();
-    ls_shaft_sat_init(v, &sats_.back());
+    // The hull's edge directions as corner pairs, one pair parallel to each
+    // (from the prepared record of the separating-axis test, which is not
+    // kept: 1.2 KB a shaft). A parallel pair gives the same axis up to scale.
+    ls_shaft_sat sat;
+    ls_shaft_sat_init(v, &sat);
+    uint64_t mask = 0;
+    for (int e = 0; e < sat.nedges; ++e) {
+      bool found = false;
+      for (int i = 0; i < 8 && !found; ++i)
+        for (int j = i + 1; j < 8 && !found; ++j) {
+          const ls_vec3l d = ls_subl(v[j], v[i]);
+          if (ls_is_zerol(d) || !ls_is_zerol(ls_crossl(d, sat.edge_d[e]))) continue;
+          mask |= uint64_t{1} << (8 * i + j);
+          found = true;
+        }
+    }
+    edge_masks_.push_back(mask);
   }
   // The blocks of levels 1..L (level 0 are the shafts above).
   levels_ = ls_block_levels(patches);
@@ -323,9 +338,16 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
   // int64 (shaft_predicates.h for the bound). These are the pairs that only
   // an edge-edge axis separates: without it they would all go to CGAL.
   {
+    const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
+    ls_vec3l dirs[LS_SHAFT_MAX_EDGES];
+    int ndirs = 0;
+    for (uint64_t m = edge_masks_[shaft]; m != 0 && ndirs < LS_SHAFT_MAX_EDGES; m &= m - 1) {
+      const int bit = __builtin_ctzll(m);
+      dirs[ndirs++] = ls_subl(v[bit % 8], v[bit / 8]);
+    }
     ls_tri_sat t;
     ls_tri_sat_init(a, b, c, &t);
-    if (ls_edge_axes_separate(&t, &sats_[shaft])) {
+    if (ls_edge_axes_separate_points(&t, v, 8, dirs, ndirs)) {
       if (stats) stats->edge_axis_rejects++;
       return false;
     }

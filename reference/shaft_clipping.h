@@ -139,7 +139,7 @@ class ShaftClipper {
   std::vector<Plane> planes_;
   std::vector<Hull> shafts_;  // 15 N^4, by shaft id
   std::vector<ls_vec3l> corners_;  // 8 per shaft (ls_shaft_vertices), relative
-  std::vector<ls_shaft_sat> sats_;  // per shaft: points and edge directions for the edge-edge axes
+  std::vector<uint64_t> edge_masks_;  // per shaft: bit 8 i + j (i < j) for a corner pair along each edge direction
   int levels_;                // L = ls_block_levels(N): level L's blocks are the face pairs
   std::vector<std::vector<ls_vec3l>> block_corners_;  // [level][8 * block + i], ls_block_vertices
   std::vector<std::vector<ls_shaft_sat>> block_sats_;  // [level][block], levels 1..L (level 0: the shafts)
