@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/shaft_blocks.h"
 #include "common/shaft_index.h"
 
 namespace ls {
@@ -68,57 +69,6 @@ bool clip_triangle(const Point& a, const Point& b, const Point& c, const std::ve
     if (poly.empty()) return false;
   }
   return true;
-}
-
-// Does the segment p + t (q - p), t in [0, 1], stay inside every plane for some
-// t? dp[i], dq[i] = n_i . (p - p0_i), n_i . (q - p0_i); inside is <= 0. Each
-// plane bounds t by dp / (dp - dq) from below (p outside) or from above (q
-// outside); the bounds are compared as exact fractions with nonnegative
-// numerators and positive denominators below 2^64 (|d| < 2^63), whose products
-// stay below 2^128: unsigned 128-bit arithmetic is exact.
-bool segment_meets(const ls_i64* dp, const ls_i64* dq, int count) {
-  using u128 = unsigned __int128;
-  u128 lo_num = 0, lo_den = 1, hi_num = 1, hi_den = 1;  // t in [lo_num/lo_den, hi_num/hi_den]
-  for (int i = 0; i < count; ++i) {
-    const ls_i64 p = dp[i], q = dq[i];
-    if (p > 0 && q > 0) return false;
-    if (p <= 0 && q <= 0) continue;
-    // The crossing t = |p| / (|p| + |q|), from magnitudes (exact in 128 bits).
-    const u128 ap = p < 0 ? static_cast<u128>(-(p + 1)) + 1 : static_cast<u128>(p);
-    const u128 aq = q < 0 ? static_cast<u128>(-(q + 1)) + 1 : static_cast<u128>(q);
-    const u128 num = ap, den = ap + aq;
-    if (p > 0) {  // entering: t >= num / den
-      if (num * lo_den > lo_num * den) {
-        lo_num = num;
-        lo_den = den;
-      }
-    } else {  // leaving: t <= num / den
-      if (num * hi_den < hi_num * den) {
-        hi_num = num;
-        hi_den = den;
-      }
-    }
-  }
-  return lo_num * hi_den <= hi_num * lo_den;
-}
-
-
-// Sign of the orientation of (p, q, x, y): which side of the plane through the
-// line pq and x the point y lies on. Differences below 2^20: exact in int64.
-int orientation(ls_vec3l p, ls_vec3l q, ls_vec3l x, ls_vec3l y) {
-  const ls_i64 d = ls_dotl(ls_subl(q, p), ls_crossl(ls_subl(x, p), ls_subl(y, p)));
-  return (d > 0) - (d < 0);
-}
-
-// Does the line through p and q meet the closed triangle (a, b, c)? (The caller
-// ensures p and q lie on different sides of, or one on, the triangle's plane,
-// so the meeting point lies on the segment.) The line meets the triangle iff it
-// passes on the same side of all three edges, zeros allowed; all three zero
-// means the line lies in the plane, which is not decided here.
-bool segment_crosses_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b, ls_vec3l c) {
-  const int s0 = orientation(p, q, a, b), s1 = orientation(p, q, b, c), s2 = orientation(p, q, c, a);
-  if (s0 == 0 && s1 == 0 && s2 == 0) return false;
-  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
 }
 
 }  // namespace
@@ -208,7 +158,7 @@ ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8]) {
 ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), units_(voxel_units) {
   if (patches < 1 || voxel_units % patches != 0 || voxel_units > (int64_t{1} << 20))
     throw std::invalid_argument("ShaftClipper: voxel_units must be a positive multiple of the patch count, <= 2^20");
-  const int count = ls_shaft_count(patches), nn = patches * patches;
+  const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
   shafts_.reserve(count);
   for (int s = 0; s < count; ++s) {
@@ -216,68 +166,88 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     ls_shaft_vertices(s, patches, voxel_units, origin, v);
     shafts_.push_back(make_hull(v));
     corners_.insert(corners_.end(), v, v + 8);
-  }
-  // A whole face is the patch of the same face for N = 1.
-  auto face_corners = [&](int face, ls_vec3l* out) { ls_patch_vertices(face, 1, voxel_units, origin, out); };
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
-    ls_i32 fa, fb;
-    ls_face_pair_faces(pair, &fa, &fb);
-    ls_vec3l v[8];
-    face_corners(fa, v);
-    face_corners(fb, v + 4);
-    pairs_.push_back(make_hull(v));
-    for (int local = 0; local < nn; ++local) {
-      ls_patch_vertices(fa * nn + local, patches, voxel_units, origin, v);
-      face_corners(fb, v + 4);
-      rows_.push_back(make_hull(v));
+    // The hull's edge directions as corner pairs, one pair parallel to each
+    // (from the prepared record of the separating-axis test, which is not
+    // kept: 1.2 KB a shaft). A parallel pair gives the same axis up to scale.
+    ls_shaft_sat sat;
+    ls_shaft_sat_init(v, &sat);
+    uint64_t mask = 0;
+    for (int e = 0; e < sat.nedges; ++e) {
+      bool found = false;
+      for (int i = 0; i < 8 && !found; ++i)
+        for (int j = i + 1; j < 8 && !found; ++j) {
+          const ls_vec3l d = ls_subl(v[j], v[i]);
+          if (ls_is_zerol(d) || !ls_is_zerol(ls_crossl(d, sat.edge_d[e]))) continue;
+          mask |= uint64_t{1} << (8 * i + j);
+          found = true;
+        }
     }
-    for (int local = 0; local < nn; ++local) {
-      face_corners(fa, v);
-      ls_patch_vertices(fb * nn + local, patches, voxel_units, origin, v + 4);
-      cols_.push_back(make_hull(v));
-    }
+    edge_masks_.push_back(mask);
   }
+  // The blocks of levels 1..L (level 0 are the shafts above).
+  levels_ = ls_block_levels(patches);
+  block_corners_.resize(levels_ + 1);
+  block_sats_.resize(levels_ + 1);
+  for (int k = 1; k <= levels_; ++k)
+    for (int b = 0; b < ls_block_count(patches, k); ++b) {
+      ls_vec3l v[8];
+      ls_block_vertices(b, k, patches, voxel_units, origin, v);
+      block_corners_[k].insert(block_corners_[k].end(), v, v + 8);
+      block_sats_[k].emplace_back();
+      ls_shaft_sat_init(v, &block_sats_[k].back());
+    }
 }
 
-bool ShaftClipper::hull_misses(const Hull& h, ls_vec3l a, ls_vec3l b, ls_vec3l c) const {
-  if (std::max({a.x, b.x, c.x}) < h.lo.x || std::min({a.x, b.x, c.x}) > h.hi.x) return true;
-  if (std::max({a.y, b.y, c.y}) < h.lo.y || std::min({a.y, b.y, c.y}) > h.hi.y) return true;
-  if (std::max({a.z, b.z, c.z}) < h.lo.z || std::min({a.z, b.z, c.z}) > h.hi.z) return true;
-  for (int q = h.begin; q < h.end; ++q) {
-    const Plane& pl = planes_[q];
-    if (ls_dotl(pl.n, ls_subl(a, pl.p0)) > 0 && ls_dotl(pl.n, ls_subl(b, pl.p0)) > 0 &&
-        ls_dotl(pl.n, ls_subl(c, pl.p0)) > 0)
-      return true;
+// out[s] = 1 for every shaft s of block `block` of level `level`.
+void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
+  if (level == 0) {
+    out[block] = 2;  // 2: accepted with its block (made 1 at the end)
+    return;
   }
-  return false;
+  int children[16];
+  const int count = ls_block_children(block, level, n_, children);
+  for (int i = 0; i < count; ++i) accept_block(level - 1, children[i], out);
+}
+
+void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, int* tested,
+                               ShaftClipStats* stats) const {
+  const ls_vec3l a = tri->v[0], b = tri->v[1], c = tri->v[2], normal = tri->n;
+  if (level == 0) {  // a shaft: the per-pair decision
+    out[block] = intersects_relative(block, a, b, c, stats);
+    ++*tested;
+    return;
+  }
+  if (stats) stats->block_tests++;
+  // Disjoint from the block's hull (the exact separating-axis test of
+  // common/shaft_predicates.h): every shaft of the block is a miss.
+  if (!ls_triangle_overlaps_shaft_pre(tri, &block_sats_[level][block])) return;
+  const ls_vec3l* corners = &block_corners_[level][static_cast<size_t>(block) * 8];
+  if (ls_triangle_covers_block(a, b, c, normal, corners)) {
+    accept_block(level, block, out);
+    return;
+  }
+  int children[16];
+  const int count = ls_block_children(block, level, n_, children);
+  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, out, tested, stats);
 }
 
 int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                                ShaftClipStats* stats) const {
-  const int nn = n_ * n_;
   std::fill(out, out + shaft_count(), uint8_t{0});
-  std::vector<int> rows, cols;
-  rows.reserve(nn);
-  cols.reserve(nn);
-  int hits = 0, tested = 0;
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
-    if (hull_misses(pairs_[pair], a, b, c)) continue;
-    rows.clear();
-    cols.clear();
-    for (int local = 0; local < nn; ++local) {
-      if (!hull_misses(rows_[pair * nn + local], a, b, c)) rows.push_back(local);
-      if (!hull_misses(cols_[pair * nn + local], a, b, c)) cols.push_back(local);
-    }
-    for (const int la : rows)
-      for (const int lb : cols) {
-        const int s = pair * nn * nn + la * nn + lb;
-        const bool hit = intersects_relative(s, a, b, c, stats);
-        out[s] = hit;
-        hits += hit;
-        ++tested;
-      }
+  ls_tri_sat tri;
+  ls_tri_sat_init(a, b, c, &tri);
+  int tested = 0;
+  // Level L's blocks are the 15 face pairs (ids 0..14).
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, out, &tested, stats);
+  int hits = 0;
+  for (int s = 0; s < shaft_count(); ++s) hits += out[s] != 0;
+  if (stats) {
+    int tested_hits = 0;  // hits decided pair by pair; the others came with a covered block
+    for (int s = 0; s < shaft_count(); ++s) tested_hits += out[s] == 1;
+    stats->block_accepts += hits - tested_hits;
+    stats->hull_skips += shaft_count() - tested - (hits - tested_hits);
   }
-  if (stats) stats->hull_skips += shaft_count() - tested;
+  for (int s = 0; s < shaft_count(); ++s) out[s] = out[s] != 0;
   return hits;
 }
 
@@ -330,7 +300,7 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
   }
   // A triangle edge that meets the shaft: exact 1D clipping of the edge.
   for (int e = 0; e < 3; ++e)
-    if (segment_meets(dist[e], dist[(e + 1) % 3], ncut)) {
+    if (ls_segment_meets_planes(dist[e], dist[(e + 1) % 3], ncut)) {
       if (stats) stats->edge_accepts++;
       return true;
     }
@@ -357,11 +327,29 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
         for (int m2 = m1 + 1; m2 < 8; ++m2) {
           if ((side[m1] > 0 && side[m2] > 0) || (side[m1] < 0 && side[m2] < 0)) continue;
           if (side[m1] == 0 && side[m2] == 0) continue;  // segment in the plane: undecided here
-          if (segment_crosses_triangle(v[m1], v[m2], a, b, c)) {
+          if (ls_line_meets_triangle(v[m1], v[m2], a, b, c)) {
             if (stats) stats->shaft_segment_accepts++;
             return true;
           }
         }
+    }
+  }
+  // A separating axis (triangle edge) x (shaft edge) proves a miss; exact
+  // int64 (shaft_predicates.h for the bound). These are the pairs that only
+  // an edge-edge axis separates: without it they would all go to CGAL.
+  {
+    const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
+    ls_vec3l dirs[LS_SHAFT_MAX_EDGES];
+    int ndirs = 0;
+    for (uint64_t m = edge_masks_[shaft]; m != 0 && ndirs < LS_SHAFT_MAX_EDGES; m &= m - 1) {
+      const int bit = __builtin_ctzll(m);
+      dirs[ndirs++] = ls_subl(v[bit % 8], v[bit / 8]);
+    }
+    ls_tri_sat t;
+    ls_tri_sat_init(a, b, c, &t);
+    if (ls_edge_axes_separate_points(&t, v, 8, dirs, ndirs)) {
+      if (stats) stats->edge_axis_rejects++;
+      return false;
     }
   }
   // (Exactly one cutting plane never gets here: a vertex on its kept side is
