@@ -158,6 +158,7 @@ void add_accuracy_command(CLI::App& app) {
   add_line_space_option(cmd, args->options.line_space);
   cmd->add_option("--plot", args->plot, "Write the error-against-time plot (PNG)");
   cmd->callback([args] {
+    line_space_min_candidates(args->options.line_space);  // a bad --line-space is refused before any work
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
       throw Error("--frames, --k and --min-candidates must be at least 1");
     const Scene scene = load_scene_with(args->scene, args->overrides);
@@ -185,6 +186,7 @@ void add_report_command(CLI::App& app) {
   add_line_space_option(cmd, *line_space);
   cmd->callback([scenes, dir, overrides, frames, backend, line_space] {
     if (scenes->empty()) scenes->push_back("cornell");
+    line_space_min_candidates(*line_space);  // refused before the report folder is made
     std::filesystem::create_directories(*dir);
     std::vector<nlohmann::json> results;
     for (const std::string& s : *scenes) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -81,6 +82,8 @@ TEST_CASE("render rejects bad input with one clear line", "[cli]") {
   check_fails("render cornell --size 10", "--size");
   check_fails("render cornell --backend vulkan", "vulkan");
   check_fails("render cornell --structure kdtree", "kdtree");
+  check_fails("render cornell --line-space some", "--line-space");
+  check_fails("render cornell --line-space 0", "--line-space");
 }
 
 TEST_CASE("render writes the image, ids and statistics of the frame it traced", "[cli]") {
@@ -188,4 +191,52 @@ TEST_CASE("render goes on with one warning line per kind of recoverable problem"
   check_fails("render " + (dir / "broken.obj").string() + " --json " + (dir / "broken.json").string(),
               "refers to vertex 4, but the file has 3 vertices");
   CHECK_FALSE(fs::exists(dir / "broken.json"));
+}
+
+TEST_CASE("bench measures every backend and structure and says what the line space kept", "[cli]") {
+  const fs::path dir = scratch();
+  const fs::path json_path = dir / "bench.json";
+  fs::remove(json_path);
+  const Result r = run_linespace("bench cornell --size 48x48 --frames 1 --line-space 4 --json " + json_path.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const nlohmann::json j = read_json(json_path);
+  CHECK(j["scene"] == "cornell");
+  CHECK(j["size"] == nlohmann::json::array({48, 48}));
+  std::map<std::string, nlohmann::json> runs;
+  for (const nlohmann::json& run : j["runs"]) runs[run["backend"].get<std::string>() + "/" + run["structure"].get<std::string>()] = run;
+  REQUIRE(runs.count("embree/bvh"));
+  REQUIRE(runs.count("reference/grid"));
+  REQUIRE(runs.count("reference/linespace"));
+  for (const auto& [name, run] : runs) {
+    INFO(name);
+    if (run.contains("skipped")) continue;  // an OpenCL run without a device (it says why)
+    CHECK(run["frame_ms"].get<double>() > 0.0);
+    CHECK(run["frame_cpu_ms"].get<double>() >= 0.0);
+    CHECK(run["rays"].get<uint64_t>() >= 48u * 48u);  // primary rays, then the shadow rays
+    CHECK(run["bytes_total"].get<uint64_t>() > 0);
+    CHECK(run["frame_time_vs_embree"].get<double>() > 0.0);
+  }
+  // The line space kept exactly the voxels of at least 4 candidates; both backends agree.
+  const nlohmann::json& ls = runs.at("reference/linespace");
+  CHECK(ls["line_space"] == "4");
+  CHECK(ls["line_space_min_candidates"] == 4);
+  CHECK(ls["line_space_voxels"].get<uint64_t>() > 0);
+  CHECK(ls["voxel_list_voxels"].get<uint64_t>() > 0);
+  CHECK(ls["line_space_voxels"].get<uint64_t>() + ls["voxel_list_voxels"].get<uint64_t>() ==
+        ls["nonempty_voxels"].get<uint64_t>());
+  CHECK(ls["triangle_tests_per_ray"].get<double>() < runs.at("reference/grid")["triangle_tests_per_ray"].get<double>());
+  if (runs.count("opencl/linespace") && !runs.at("opencl/linespace").contains("skipped")) {
+    const nlohmann::json& ocl = runs.at("opencl/linespace");
+    for (const char* key : {"line_space_voxels", "voxel_list_voxels", "shafts", "shaft_candidates", "rays",
+                            "triangle_tests_per_ray"})
+      CHECK(ocl[key] == ls[key]);
+  }
+  // A bad rule is refused with one line, and no JSON is written.
+  fs::remove(json_path);
+  const Result bad = run_linespace("bench cornell --line-space some --json " + json_path.string());
+  CHECK(bad.status == 1);
+  CHECK(line_count(bad.err) == 1);
+  CHECK_THAT(bad.err, Contains("--line-space"));
+  CHECK_FALSE(fs::exists(json_path));
 }
