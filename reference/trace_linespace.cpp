@@ -21,16 +21,20 @@
 
 namespace ls {
 
+LineSpaceTracer::Selection LineSpaceTracer::voxel_list(uint32_t voxel) const {
+  return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
+}
+
 LineSpaceTracer::Selection LineSpaceTracer::select(const ls_ray& ray, const ls_dda& walk, uint32_t voxel,
                                                    TraceCounters& counters) const {
   // A voxel left without a line space: its whole list, exactly.
-  if (ls_.uses_voxel_list(voxel)) return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
+  if (ls_.uses_voxel_list(voxel)) return voxel_list(voxel);
   ++counters.shaft_lookups;
   const ls_shaft_choice choice = ls_choose_shaft(scene_.grid, ray, walk.cell[0], walk.cell[1], walk.cell[2]);
   if (choice.shaft < 0) {
     // Near a patch border: the voxel's whole list, exactly.
     ++counters.shaft_fallbacks;
-    return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
+    return voxel_list(voxel);
   }
   uint32_t begin, end;
   ls_.shaft_range(voxel, choice.shaft, begin, end);

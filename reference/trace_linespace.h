@@ -33,6 +33,8 @@ class LineSpaceTracer : public Tracer {
     bool exact;  // the voxel's whole list (fallback): closest hit, triangles
   };
   Selection select(const ls_ray& ray, const ls_dda& walk, uint32_t voxel, TraceCounters& counters) const;
+  // The voxel's whole list, exactly (as the grid tests it).
+  Selection voxel_list(uint32_t voxel) const;
   bool hit_candidate(const ls_ray& ray, const ls_ray_shear& shear, const ls_dda& walk, const Selection& sel,
                      uint32_t triangle, float& t) const;
   const GridScene& scene_;
