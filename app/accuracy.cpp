@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "common/camera_rays.h"
+#include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/output_files.h"
@@ -25,6 +26,7 @@
 #include "validation/flip_metric.h"
 #include "validation/frame_judgement.h"
 #include "validation/frame_metrics.h"
+#include "layout_option.h"
 #include "line_space_rule.h"
 #include "scene_summary.h"
 
@@ -80,6 +82,8 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   nlohmann::json result = scene_summary(scene, gs);
   result["frames"] = opt.frames;
   result["line_space"] = opt.line_space;
+  result["layout"] = opt.layout;
+  const bool compact = parse_layout(opt.layout) == LS_LAYOUT_COMPACT;
   result["rows"] = nlohmann::json::array();
   result["builds"] = nlohmann::json::array();
 
@@ -109,18 +113,41 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   const LineSpaceBuffers line_space = on_device ? opencl_build_line_space(*ctx, gs, grid, build_options)
                                                 : build_line_space(gs, grid, nullptr, build_options.min_candidates);
   const double ls_ms = ms_since(start);
-  const LineSpaceTracer unsorted_tracer(gs, grid, line_space);
-  result["builds"].push_back({{"sort", "none"}, {"build_ms", grid_ms + ls_ms}, {"bytes", total_bytes(unsorted_tracer.buffer_bytes())}});
+  // With the compact layout, each sort's lists (and the projection sort's
+  // back lists) are encoded too; its time counts in the build.
+  std::map<std::string, CompactLineSpace> compact_lists, compact_back;
+  auto encode = [&](const std::string& name, const SortedLineSpace* s) {
+    if (!compact) return 0.0;
+    const auto encode_start = std::chrono::steady_clock::now();
+    compact_lists.emplace(name, compact_line_space(line_space, s ? s->lsCandList : line_space.lsCandList, grid));
+    if (s && !s->lsCandListBack.empty()) compact_back.emplace(name, compact_line_space(line_space, s->lsCandListBack, grid));
+    return ms_since(encode_start);
+  };
+  // A line space tracer for a sort's lists ("none": unsorted) in the chosen layout.
+  auto line_space_tracer = [&](const std::string& name, const SortedLineSpace* s,
+                               ls_trace_method method) -> std::unique_ptr<Tracer> {
+    if (!compact) {
+      if (on_device) return std::make_unique<OpenClTracer>(ctx, gs, grid, &line_space, s, method);
+      return std::make_unique<LineSpaceTracer>(gs, grid, line_space, s, method);
+    }
+    const CompactLineSpace* back = compact_back.count(name) ? &compact_back.at(name) : nullptr;
+    if (on_device) return std::make_unique<OpenClTracer>(ctx, gs, grid, compact_lists.at(name), s != nullptr, back, method);
+    return std::make_unique<LineSpaceTracer>(gs, grid, compact_lists.at(name), s != nullptr, back, method);
+  };
+  const ls_trace_method closest{LS_TRACE_CLOSEST, 2, 1, 0};
+  const double unsorted_encode_ms = encode("none", nullptr);
+  result["builds"].push_back({{"sort", "none"},
+                              {"build_ms", grid_ms + ls_ms + unsorted_encode_ms},
+                              {"bytes", total_bytes(line_space_tracer("none", nullptr, closest)->buffer_bytes())}});
   std::map<std::string, SortedLineSpace> sorted;
   for (const char* name : {"intersection", "projection", "mean-projection"}) {
     start = std::chrono::steady_clock::now();
     const SortMethod method = parse_sort_method(name);
     sorted.emplace(name, on_device ? opencl_sort_line_space(*ctx, gs, line_space, method)
                                    : sort_line_space(gs, line_space, method));
-    const double sort_ms = ms_since(start);
-    const LineSpaceTracer t(gs, grid, line_space, &sorted.at(name));
+    const double sort_ms = ms_since(start) + encode(name, &sorted.at(name));
     result["builds"].push_back({{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
-                                {"bytes", total_bytes(t.buffer_bytes())}});
+                                {"bytes", total_bytes(line_space_tracer(name, &sorted.at(name), closest)->buffer_bytes())}});
   }
 
   // FLIP is optional: without it the rows still come, with "flip": null.
@@ -145,12 +172,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
 
   // A tracer for a row: the reference's classes, or the OpenCL tracer with the
   // same lists and method.
-  auto make_tracer = [&](bool with_line_space, const SortedLineSpace* s, ls_trace_method method) -> std::unique_ptr<Tracer> {
-    if (on_device) return std::make_unique<OpenClTracer>(ctx, gs, grid, with_line_space ? &line_space : nullptr, s, method);
-    if (!with_line_space) return std::make_unique<GridTracer>(gs, grid);
-    return std::make_unique<LineSpaceTracer>(gs, grid, line_space, s, method);
-  };
-  const std::unique_ptr<Tracer> grid_tracer = make_tracer(false, nullptr, {LS_TRACE_CLOSEST, 2, 1, 0});
+  const std::unique_ptr<Tracer> grid_tracer =
+      on_device ? std::unique_ptr<Tracer>(std::make_unique<OpenClTracer>(ctx, gs, grid, nullptr))
+                : std::unique_ptr<Tracer>(std::make_unique<GridTracer>(gs, grid));
   for (const RowSpec& spec : specs) {
     const std::string name = row_name(spec);
     std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), name.c_str());
@@ -166,7 +190,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       if (spec.trace == "first-nk") method.method = LS_TRACE_FIRST_NK;
       if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
       const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
-      const std::unique_ptr<Tracer> tracer = make_tracer(true, s, method);
+      const std::unique_ptr<Tracer> tracer = line_space_tracer(spec.sort, s, method);
       frame = timed_frames(gs, rays, *tracer, opt.frames, render_ms);
     }
     const FrameError e = frame_error(frame, truth);

@@ -25,6 +25,7 @@ struct AccuracyOptions {
   int k = 2;
   int min_candidates = 1;
   std::string line_space = "auto";  // which voxels get a line space (line_space_rule.h)
+  std::string layout = "compact";   // the line space's buffers (layout_option.h)
   std::string images;  // folder for each method's image and difference image ("" = none)
 };
 

@@ -9,6 +9,7 @@
 
 #include "accuracy.h"
 #include "commands.h"
+#include "layout_option.h"
 #include "line_space_rule.h"
 #include "common/error.h"
 #include "common/output_files.h"
@@ -156,9 +157,11 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "Write the rows as CSV");
   cmd->add_option("--images", args->options.images, "Folder for each method's image and difference image");
   add_line_space_option(cmd, args->options.line_space);
+  add_layout_option(cmd, args->options.layout);
   cmd->add_option("--plot", args->plot, "Write the error-against-time plot (PNG)");
   cmd->callback([args] {
-    line_space_min_candidates(args->options.line_space);  // a bad --line-space is refused before any work
+    line_space_min_candidates(args->options.line_space);  // a bad --line-space or --layout is refused before any work
+    parse_layout(args->options.layout);
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
       throw Error("--frames, --k and --min-candidates must be at least 1");
     const Scene scene = load_scene_with(args->scene, args->overrides);
@@ -177,6 +180,7 @@ void add_report_command(CLI::App& app) {
   auto frames = std::make_shared<int>(3);
   auto backend = std::make_shared<std::string>("reference");
   auto line_space = std::make_shared<std::string>("all");  // the thesis' tables: a line space in every voxel
+  auto layout = std::make_shared<std::string>("compact");  // the thesis' buffers: --layout thesis
   CLI::App* cmd = app.add_subcommand("report", "Run accuracy over scenes and write DIR/report.md (thesis tables redone)");
   cmd->add_option("scenes", *scenes, "Scenes (default: cornell)");
   cmd->add_option("-o,--output", *dir, "Output folder")->required();
@@ -184,17 +188,22 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--frames", *frames, "Frames per method (median time)")->capture_default_str();
   cmd->add_option("--backend", *backend, "reference | opencl")->capture_default_str();
   add_line_space_option(cmd, *line_space);
-  cmd->callback([scenes, dir, overrides, frames, backend, line_space] {
+  add_layout_option(cmd, *layout);
+  cmd->callback([scenes, dir, overrides, frames, backend, line_space, layout] {
     if (scenes->empty()) scenes->push_back("cornell");
-    line_space_min_candidates(*line_space);  // refused before the report folder is made
+    // Bad options and scenes are refused before the report folder is made.
+    line_space_min_candidates(*line_space);
+    parse_layout(*layout);
+    std::vector<Scene> loaded;
+    for (const std::string& s : *scenes) loaded.push_back(load_scene_with(s, *overrides));
     std::filesystem::create_directories(*dir);
     std::vector<nlohmann::json> results;
-    for (const std::string& s : *scenes) {
-      const Scene scene = load_scene_with(s, *overrides);
+    for (const Scene& scene : loaded) {
       AccuracyOptions options;
       options.frames = *frames;
       options.backend = *backend;
       options.line_space = *line_space;
+      options.layout = *layout;
       options.images = *dir + "/" + scene.name;
       results.push_back(run_accuracy(scene, options));
       write_text(*dir + "/" + scene.name + ".json", results.back().dump(2) + "\n");

@@ -3,8 +3,10 @@
 
 #include <chrono>
 
+#include "common/compact_line_space.h"
 #include "common/error.h"
 #include "gpu/opencl_build.h"
+#include "layout_option.h"
 #include "line_space_rule.h"
 #include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
@@ -41,7 +43,25 @@ struct KeptBuffers {
   std::shared_ptr<VoxelGridBuffers> grid;
   std::shared_ptr<LineSpaceBuffers> line_space;
   std::shared_ptr<SortedLineSpace> sorted;
+  std::shared_ptr<CompactLineSpace> compact, compact_back;
 };
+
+// The compact layout of the lists the trace method reads: the sorted lists
+// if there are any (and the projection sort's back lists), else the unsorted
+// ones. The thesis buffers are no longer needed afterwards.
+void encode_compact(const VoxelGridBuffers& grid, KeptBuffers& kept, BuiltBackend& built) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<uint32_t>& lists = kept.sorted ? kept.sorted->lsCandList : kept.line_space->lsCandList;
+  kept.compact = std::make_shared<CompactLineSpace>(compact_line_space(*kept.line_space, lists, grid));
+  if (kept.sorted && !kept.sorted->lsCandListBack.empty())
+    kept.compact_back =
+        std::make_shared<CompactLineSpace>(compact_line_space(*kept.line_space, kept.sorted->lsCandListBack, grid));
+  built.build_ms["compact_layout"] = ms_since(start);
+  built.counts["compact_lists"] = kept.compact->distinct_lists;
+  built.counts["compact_entries"] = kept.compact->distinct_entries;
+  kept.line_space.reset();
+  kept.sorted.reset();
+}
 
 // The OpenCL backend: build and sort on the device (gpu/opencl_build.h,
 // gpu/opencl_sort.h), trace whole frames on it (gpu/opencl_tracer.h), with
@@ -80,13 +100,18 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
       built.build_ms["sort"] = ms_since(start);
     }
   }
+  auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
+  const bool compact = line_space && parse_layout(options.layout) == LS_LAYOUT_COMPACT;
+  if (compact) encode_compact(*grid, *kept, built);
   start = std::chrono::steady_clock::now();
-  auto tracer = std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get(), sorted.get(), method);
+  auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *grid, *kept->compact, sorted != nullptr,
+                                                         kept->compact_back.get(), method)
+                        : std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get(), sorted.get(), method);
   built.build_ms["opencl_upload"] = ms_since(start);
   const OpenClTracer* device_tracer = tracer.get();
   built.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
   built.tracer = std::move(tracer);
-  built.buffers = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted});
+  built.buffers = kept;
   return built;
 }
 
@@ -128,7 +153,8 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
   if (options.structure != "grid" && options.structure != "linespace")
     throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
-  line_space_min_candidates(options.line_space);  // a bad --line-space is refused before any build
+  line_space_min_candidates(options.line_space);  // a bad --line-space or --layout is refused before any build
+  parse_layout(options.layout);
   if (options.backend == "opencl") return build_opencl_backend(scene, options);
 
   const auto start = std::chrono::steady_clock::now();
@@ -163,8 +189,15 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     sorted = std::make_shared<SortedLineSpace>(sort_line_space(scene, *line_space, sort));
     built.build_ms["sort"] = ms_since(sort_start);
   }
-  built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space, sorted.get(), method);
-  built.buffers = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted});
+  auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
+  if (parse_layout(options.layout) == LS_LAYOUT_COMPACT) {
+    encode_compact(*grid, *kept, built);
+    built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *kept->compact, sorted != nullptr,
+                                                     kept->compact_back.get(), method);
+  } else {
+    built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space, sorted.get(), method);
+  }
+  built.buffers = kept;
   return built;
 }
 

@@ -22,6 +22,7 @@ struct RenderOptions {
   std::string backend = "reference";   // reference | embree | opencl
   std::string structure = "linespace";  // grid | linespace
   std::string line_space = "auto";      // auto | all | none | N: which voxels get one (line_space_rule.h)
+  std::string layout = "compact";       // compact | thesis: the line space's buffers (common/compact_layout.h)
   std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
   std::string sort = "none";            // none | intersection | projection | mean-projection
   std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit
@@ -46,7 +47,7 @@ struct BuiltBackend {
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
 
-// Throws ls::Error for an unknown backend or structure.
+// Throws ls::Error for an unknown backend, structure or layout.
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options);
 
 }  // namespace ls

@@ -16,6 +16,7 @@
 
 #include "backend_factory.h"
 #include "commands.h"
+#include "layout_option.h"
 #include "line_space_rule.h"
 #include "common/camera_rays.h"
 #include "common/error.h"
@@ -32,12 +33,14 @@ struct BenchArgs {
   std::vector<std::string> backends{"embree", "reference", "opencl"};
   std::string device, json;
   std::string line_space = "auto";
+  std::string layout = "compact";
   int frames = 3;
 };
 
 void run_bench(const BenchArgs& args) {
   if (args.frames < 1) throw Error("--frames must be at least 1");
-  line_space_min_candidates(args.line_space);  // a bad --line-space is refused before any work
+  line_space_min_candidates(args.line_space);  // a bad --line-space or --layout is refused before any work
+  parse_layout(args.layout);
   const Scene scene = load_scene_with(args.scene, args.overrides);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
@@ -57,6 +60,7 @@ void run_bench(const BenchArgs& args) {
       options.structure = structure == "bvh" ? "grid" : structure;
       options.device = args.device;
       options.line_space = args.line_space;
+      options.layout = args.layout;
       BuiltBackend built;
       try {
         built = build_backend(gs, options);
@@ -93,7 +97,10 @@ void run_bench(const BenchArgs& args) {
                              frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays
                                                  : 0.0}};
       for (const auto& [step, ms] : built.build_ms) run["build_ms_by_step"][step] = ms;
-      if (structure == "linespace") run["line_space"] = args.line_space;
+      if (structure == "linespace") {
+        run["line_space"] = args.line_space;
+        run["layout"] = args.layout;
+      }
       for (const auto& [name, value] : built.counts) run[name] = value;
       uint64_t bytes_total = 0;
       for (const auto& [name, bytes] : built.tracer->buffer_bytes()) {
@@ -124,6 +131,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--device", args->device, "OpenCL device NAME or INDEX");
   cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
   add_line_space_option(cmd, args->line_space);
+  add_layout_option(cmd, args->layout);
   cmd->add_option("--json", args->json, "Also write the JSON to this file");
   cmd->callback([args] { run_bench(*args); });
 }

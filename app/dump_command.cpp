@@ -8,6 +8,12 @@
 // key of each entry), and for projection lsCandListBack.bin and
 // distancesBack.bin; lsCandList.bin stays the unsorted list. --sort none (the
 // default) writes no sorted buffers.
+// That is the thesis layout (--layout thesis). The compact layout (the
+// default, common/compact_layout.h) writes the grid's buffers and offset_LS.bin
+// (uint32) and lsCompact.bin (uint8) of the unsorted lists; with --sort also
+// offset_LS_sorted.bin and lsCompact_sorted.bin of the sorted lists, and for
+// projection offset_LSBack.bin and lsCompactBack.bin (no distances: no tracer
+// reads them).
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -19,9 +25,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "layout_option.h"
 #include "line_space_rule.h"
 #include "scene_options.h"
 #include "scene_summary.h"
+#include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/output_files.h"
@@ -43,6 +51,7 @@ struct DumpArgs {
   std::string folder;
   std::string sort = "none";
   std::string line_space = "auto";
+  std::string layout = "compact";
 };
 
 // One little-endian float32 per element (the bits as they are).
@@ -62,6 +71,7 @@ void run_dump(const DumpArgs& args) {
   const SortMethod sort = parse_sort_method(args.sort);
   if (sort != SortMethod::none && args.structure != "linespace") throw Error("--sort needs --structure linespace");
   const uint32_t min_candidates = line_space_min_candidates(args.line_space);
+  const bool compact = parse_layout(args.layout) == LS_LAYOUT_COMPACT;
   const Scene scene = load_scene_with(args.scene, args.overrides);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
@@ -100,7 +110,15 @@ void run_dump(const DumpArgs& args) {
     if (sort != SortMethod::none) sorted = opencl_sort_line_space(ctx, gs, line_space, sort);
     sort_ms = lap();
   }
-  const double ms = grid_ms + ls_ms + sort_ms;
+  // The compact layout: the same encoding for both backends (common/compact_line_space.h).
+  CompactLineSpace compact_unsorted, compact_sorted, compact_back;
+  if (compact && with_line_space) {
+    compact_unsorted = compact_line_space(line_space, line_space.lsCandList, grid);
+    if (sort != SortMethod::none) compact_sorted = compact_line_space(line_space, sorted.lsCandList, grid);
+    if (sort == SortMethod::projection) compact_back = compact_line_space(line_space, sorted.lsCandListBack, grid);
+  }
+  const double compact_ms = lap();
+  const double ms = grid_ms + ls_ms + sort_ms + compact_ms;
 
   // Write the buffers, then the index.
   std::error_code ec;
@@ -109,14 +127,26 @@ void run_dump(const DumpArgs& args) {
     throw Error("cannot create output folder '" + args.folder + "'" + (ec ? ": " + ec.message() : ""));
   std::vector<std::pair<std::string, const std::vector<uint32_t>*>> buffers = {
       {"offset_VoxelCandList", &grid.offset_VoxelCandList}, {"voxelCandList", &grid.voxelCandList}};
-  if (with_line_space) {
+  std::vector<std::pair<std::string, const std::vector<uint8_t>*>> byte_buffers;
+  if (with_line_space && compact) {
+    buffers.push_back({"offset_LS", &compact_unsorted.offset_LS});
+    byte_buffers.push_back({"lsCompact", &compact_unsorted.lsCompact});
+    if (sort != SortMethod::none) {
+      buffers.push_back({"offset_LS_sorted", &compact_sorted.offset_LS});
+      byte_buffers.push_back({"lsCompact_sorted", &compact_sorted.lsCompact});
+    }
+    if (sort == SortMethod::projection) {
+      buffers.push_back({"offset_LSBack", &compact_back.offset_LS});
+      byte_buffers.push_back({"lsCompactBack", &compact_back.lsCompact});
+    }
+  } else if (with_line_space) {
     buffers.push_back({"offset_LS", &line_space.offset_LS});
     buffers.push_back({"lineSpaces", &line_space.lineSpaces});
     buffers.push_back({"offset_LSCandList", &line_space.offset_LSCandList});
     buffers.push_back({"lsCandList", &line_space.lsCandList});
   }
   std::vector<std::pair<std::string, const std::vector<float>*>> float_buffers;
-  if (sort != SortMethod::none) {
+  if (sort != SortMethod::none && !compact) {
     buffers.push_back({"lsCandList_sorted", &sorted.lsCandList});
     float_buffers.push_back({"distances", &sorted.distances});
     if (sort == SortMethod::projection) {
@@ -131,6 +161,7 @@ void run_dump(const DumpArgs& args) {
     index["shafts_per_voxel"] = line_space.shafts_per_voxel;
     index["line_space"] = args.line_space;
     index["line_space_min_candidates"] = line_space.min_candidates;
+    index["layout"] = args.layout;
   }
   index["sort"] = sort_method_name(sort);
   index["buffers"] = nlohmann::json::array();
@@ -145,12 +176,17 @@ void run_dump(const DumpArgs& args) {
     index["buffers"].push_back(
         {{"name", name}, {"file", name + ".bin"}, {"type", "float32"}, {"byte_order", "little"}, {"count", data->size()}});
   }
+  for (const auto& [name, data] : byte_buffers) {
+    write_bytes((folder / (name + ".bin")).string(), *data);
+    index["buffers"].push_back({{"name", name}, {"file", name + ".bin"}, {"type", "uint8"}, {"count", data->size()}});
+  }
   write_text((folder / "index.json").string(), index.dump(2) + "\n");
   std::fprintf(stderr,
-               "%s: %s build of %s in %.1f ms (voxel grid %.1f ms, line space %.1f ms, sort %s %.1f ms; setup %.1f ms "
-               "apart), %zu buffers -> %s\n",
+               "%s: %s build of %s in %.1f ms (voxel grid %.1f ms, line space %.1f ms, sort %s %.1f ms, %s layout %.1f "
+               "ms; setup %.1f ms apart), %zu buffers -> %s\n",
                scene.name.c_str(), args.backend.c_str(), args.structure.c_str(), ms, grid_ms, ls_ms,
-               sort_method_name(sort), sort_ms, setup_ms, buffers.size() + float_buffers.size(), args.folder.c_str());
+               sort_method_name(sort), sort_ms, args.layout.c_str(), compact_ms, setup_ms,
+               buffers.size() + float_buffers.size() + byte_buffers.size(), args.folder.c_str());
 }
 
 }  // namespace
@@ -165,6 +201,7 @@ void add_dump_command(CLI::App& app) {
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
   add_scene_options(cmd, args->overrides, /*with_size=*/false);
   add_line_space_option(cmd, args->line_space);
+  add_layout_option(cmd, args->layout);
   cmd->add_option("--sort", args->sort,
                   "none | intersection | projection | mean-projection: also write the sorted lists and distances")
       ->capture_default_str();

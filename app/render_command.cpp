@@ -8,6 +8,7 @@
 
 #include "backend_factory.h"
 #include "commands.h"
+#include "layout_option.h"
 #include "line_space_rule.h"
 #include "scene_options.h"
 #include "scene_rays.h"
@@ -46,8 +47,10 @@ void run_render(const RenderArgs& args) {
     nlohmann::json j = scene_summary(scene, grid_scene);
     j["backend"] = args.options.backend;
     j["structure"] = args.options.backend == "embree" ? "bvh" : args.options.structure;
-    if (args.options.structure == "linespace" && args.options.backend != "embree")
+    if (args.options.structure == "linespace" && args.options.backend != "embree") {
       j["line_space"] = args.options.line_space;
+      j["layout"] = args.options.layout;
+    }
     j["sort"] = args.options.sort;
     j["trace"] = args.options.trace;
     j["k"] = args.options.k;
@@ -89,6 +92,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--device", args->options.device, "OpenCL device: index or name (see 'linespace devices')");
   cmd->add_option("--structure", args->options.structure, "grid | linespace (the exact line space)")->capture_default_str();
   add_line_space_option(cmd, args->options.line_space);
+  add_layout_option(cmd, args->options.layout);
   cmd->add_option("--sort", args->options.sort, "none | intersection | projection | mean-projection")
       ->capture_default_str();
   cmd->add_option("--trace", args->options.trace, "closest | first-candidate | first-nk | first-hit")

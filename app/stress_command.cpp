@@ -12,6 +12,7 @@
 #include "backend_factory.h"
 #include "line_space_rule.h"
 #include "commands.h"
+#include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/output_files.h"
 #include "gpu/opencl_build.h"
@@ -124,9 +125,10 @@ void add_grid_comparison(nlohmann::json& row, const StressCase& c, const Frame& 
   if (!g.examples.empty()) row["grid_examples"] = g.examples;
 }
 
-// The line space under the default rule (auto: voxels below 16 candidates
-// keep their list) against the one in every voxel: where they differ, the
-// difference is a near tie like those against the grid, never an error.
+// The line space with the defaults (the auto rule: voxels below 16
+// candidates keep their list; the compact layout) against the one in every
+// voxel: where they differ, the difference is a near tie like those against
+// the grid, never an error.
 void add_auto_rule_comparison(nlohmann::json& row, const StressCase& c, const Frame& all, const Frame& auto_rule) {
   const GridComparison g = compare_with_grid(c, all, auto_rule);
   row["differ_under_auto_rule"] = g.differ;
@@ -143,6 +145,7 @@ bool row_passes(const nlohmann::json& row) {
   if (row.contains("buffers_identical")) pass = pass && row["buffers_identical"].get<bool>();
   if (row.contains("differ_from_reference")) pass = pass && row["differ_from_reference"].get<uint64_t>() == 0;
   if (row.contains("auto_rule_proven_wrong")) pass = pass && row["auto_rule_proven_wrong"].get<uint64_t>() == 0;
+  if (row.contains("differ_between_layouts")) pass = pass && row["differ_between_layouts"].get<uint64_t>() == 0;
   return pass;
 }
 
@@ -225,6 +228,10 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
     // The default rule (line spaces only in voxels of at least 16 candidates,
     // app/line_space_rule.h) must give the same exact frame as a line space in every voxel.
     const LineSpaceBuffers auto_line_space = build_line_space(gs, grid, nullptr, kAutoLineSpaceMinCandidates);
+    // The same lists in the compact layout must give the same frame, pixel for pixel.
+    const CompactLineSpace compact_all = compact_line_space(line_space, line_space.lsCandList, grid);
+    const CompactLineSpace compact_auto = compact_line_space(auto_line_space, auto_line_space.lsCandList, grid);
+    const ls_trace_method closest{LS_TRACE_CLOSEST, 2, 1, 0};
     std::map<std::string, SortedLineSpace> sorted;
     for (const StressMethod& m : methods)
       if (m.sort != "none" && !sorted.count(m.sort)) sorted.emplace(m.sort, sort_line_space(gs, line_space, parse_sort_method(m.sort)));
@@ -250,7 +257,10 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         nlohmann::json row = row_of(c, "reference", m, check_frame(c, f, truth), f);
         if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, reference_frames.at("grid"));
         if (m.name == "linespace") {
-          add_auto_rule_comparison(row, c, f, render_frame(gs, c.rays, LineSpaceTracer(gs, grid, auto_line_space)));
+          row["differ_between_layouts"] =
+              frame_differences(f, render_frame(gs, c.rays, LineSpaceTracer(gs, grid, compact_all, false, nullptr, closest)));
+          add_auto_rule_comparison(row, c, f,
+                                   render_frame(gs, c.rays, LineSpaceTracer(gs, grid, compact_auto, false, nullptr, closest)));
           row["build_ms"] = build_ms;
           row["largest_voxel_list"] = largest_voxel;
           row["largest_shaft_list"] = largest_shaft;
@@ -266,6 +276,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
       OpenClBuildOptions auto_options;
       auto_options.min_candidates = kAutoLineSpaceMinCandidates;
       const LineSpaceBuffers ocl_auto_ls = opencl_build_line_space(*ctx, gs, ocl_grid, auto_options);
+      const CompactLineSpace ocl_compact_all = compact_line_space(ocl_ls, ocl_ls.lsCandList, ocl_grid);
+      const CompactLineSpace ocl_compact_auto = compact_line_space(ocl_auto_ls, ocl_auto_ls.lsCandList, ocl_grid);
       const bool grid_same = same_buffer(grid.offset_VoxelCandList, ocl_grid.offset_VoxelCandList) &&
                              same_buffer(grid.voxelCandList, ocl_grid.voxelCandList);
       const bool ls_same = line_space.shafts_per_voxel == ocl_ls.shafts_per_voxel &&
@@ -276,7 +288,11 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
                            same_buffer(auto_line_space.offset_LS, ocl_auto_ls.offset_LS) &&
                            same_buffer(auto_line_space.lineSpaces, ocl_auto_ls.lineSpaces) &&
                            same_buffer(auto_line_space.offset_LSCandList, ocl_auto_ls.offset_LSCandList) &&
-                           same_buffer(auto_line_space.lsCandList, ocl_auto_ls.lsCandList);
+                           same_buffer(auto_line_space.lsCandList, ocl_auto_ls.lsCandList) &&
+                           same_buffer(compact_all.offset_LS, ocl_compact_all.offset_LS) &&
+                           same_buffer(compact_all.lsCompact, ocl_compact_all.lsCompact) &&
+                           same_buffer(compact_auto.offset_LS, ocl_compact_auto.offset_LS) &&
+                           same_buffer(compact_auto.lsCompact, ocl_compact_auto.lsCompact);
       Frame ocl_grid_frame;
       for (const StressMethod& m : methods) {
         Frame f;
@@ -297,8 +313,12 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         nlohmann::json row = row_of(c, "opencl", m, check_frame(c, f, truth), f);
         if (m.name == "grid") ocl_grid_frame = f;
         else if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, ocl_grid_frame);
-        if (m.name == "linespace")
-          add_auto_rule_comparison(row, c, f, OpenClTracer(ctx, gs, ocl_grid, &ocl_auto_ls).render(c.rays));
+        if (m.name == "linespace") {
+          row["differ_between_layouts"] =
+              frame_differences(f, OpenClTracer(ctx, gs, ocl_grid, ocl_compact_all, false, nullptr, closest).render(c.rays));
+          add_auto_rule_comparison(row, c, f,
+                                   OpenClTracer(ctx, gs, ocl_grid, ocl_compact_auto, false, nullptr, closest).render(c.rays));
+        }
         row["buffers_identical"] = m.structure == "grid" ? grid_same : grid_same && ls_same;
         if (reference_frames.count(m.name)) row["differ_from_reference"] = frame_differences(reference_frames.at(m.name), f);
         emit(row, "opencl/" + m.name, f);

@@ -36,7 +36,7 @@ void write_atomically(const std::string& path, Fill fill) {
   }
 }
 
-void write_bytes(const std::string& path, const void* data, size_t size) {
+void write_stream(const std::string& path, const void* data, size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw Error("cannot open '" + path + "' for writing");
   out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
@@ -71,10 +71,14 @@ std::vector<uint8_t> read_image(const std::string& path, int& width, int& height
 }
 
 void write_ids(const std::string& path, const std::vector<uint32_t>& ids) {
-  std::vector<unsigned char> bytes(4 * ids.size());
+  std::vector<uint8_t> bytes(4 * ids.size());
   for (size_t i = 0; i < ids.size(); ++i)
     for (int b = 0; b < 4; ++b) bytes[4 * i + b] = static_cast<unsigned char>(ids[i] >> (8 * b));
-  write_atomically(path, [&](const std::string& tmp) { write_bytes(tmp, bytes.data(), bytes.size()); });
+  write_bytes(path, bytes);
+}
+
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+  write_atomically(path, [&](const std::string& tmp) { write_stream(tmp, bytes.data(), bytes.size()); });
 }
 
 std::vector<uint32_t> read_ids(const std::string& path) {
@@ -89,7 +93,7 @@ std::vector<uint32_t> read_ids(const std::string& path) {
 }
 
 void write_text(const std::string& path, const std::string& text) {
-  write_atomically(path, [&](const std::string& tmp) { write_bytes(tmp, text.data(), text.size()); });
+  write_atomically(path, [&](const std::string& tmp) { write_stream(tmp, text.data(), text.size()); });
 }
 
 }  // namespace ls

@@ -23,6 +23,8 @@ std::vector<uint8_t> read_image(const std::string& path, int& width, int& height
 void write_ids(const std::string& path, const std::vector<uint32_t>& ids);
 std::vector<uint32_t> read_ids(const std::string& path);
 
+// Raw bytes, written whole or not at all.
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
 void write_text(const std::string& path, const std::string& text);
 
 }  // namespace ls

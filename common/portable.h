@@ -16,6 +16,7 @@
 typedef long ls_i64;
 typedef int ls_i32;
 typedef uint ls_u32;
+typedef uchar ls_u8;
 // static inline: C99 inline rules would leave an external definition missing
 // on compilers that decide not to inline a function.
 #define LS_FN static inline
@@ -31,6 +32,7 @@ typedef uint ls_u32;
 typedef int64_t ls_i64;
 typedef int32_t ls_i32;
 typedef uint32_t ls_u32;
+typedef uint8_t ls_u8;
 #define LS_FN inline
 // A function called rarely from a hot loop: kept out of line on the host so
 // that the loop's common path stays small (the result is the same).

@@ -56,46 +56,19 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       grid_(grid),
       ls_(line_space),
       sorted_(line_space ? sorted : nullptr),
+      sorted_lists_(sorted_ != nullptr),
       method_(line_space ? method : ls_trace_method{LS_TRACE_CLOSEST, 2, 1, 0}) {
-  if (ls_ && method_.k < 1) throw Error("OpenCL tracer: k must be at least 1");
   if (sorted_ && (sorted_->lsCandList.size() != ls_->lsCandList.size() ||
                   (sorted_->method == SortMethod::projection &&
                    sorted_->lsCandListBack.size() != ls_->lsCandList.size())))
     throw Error("OpenCL tracer: the sorted lists do not belong to the line space");
-  opencl_prepare_trace(*ctx_);
-  const OpenClDeviceInfo& d = ctx_->device();
-
-  // The device's layout of what the host uploads as bytes.
-  {
-    OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
-    const OpenClBuffer out = ctx_->buffer(8, "layout sizes");
-    sizes.args(out);
-    ctx_->run(sizes, 1);
-    uint32_t got[2] = {0, 0};
-    ctx_->read(out, got, sizeof(got));
-    if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray))
-      throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
-                              "ls_ray {} vs {} bytes)",
-                              d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray)));
-  }
-
-  const std::vector<float> triangles = floats_of(scene.triangle_vertices);
-  const std::vector<float> albedo = floats_of(scene.albedo);
-  std::vector<float> lights;
-  for (const ls_light& l : scene.lights)
-    for (float f : {l.position.x, l.position.y, l.position.z, l.color.x, l.color.y, l.color.z}) lights.push_back(f);
-  uint64_t bytes = (triangles.size() + albedo.size() + lights.size()) * 4 +
-                   (grid.offset_VoxelCandList.size() + grid.voxelCandList.size()) * 4;
-  uint64_t largest = std::max<uint64_t>(triangles.size() * 4, grid.voxelCandList.size() * 4);
+  uint64_t bytes = 0, largest = 0;
   if (ls_) {
     bytes += (ls_->offset_LS.size() + ls_->lineSpaces.size() + ls_->offset_LSCandList.size() + ls_->lsCandList.size()) * 4;
-    largest = std::max<uint64_t>({largest, uint64_t{ls_->lineSpaces.size() * 4}, uint64_t{ls_->lsCandList.size() * 4}});
+    largest = std::max<uint64_t>({uint64_t{ls_->lineSpaces.size() * 4}, uint64_t{ls_->lsCandList.size() * 4}});
     if (sorted_ && !sorted_->lsCandListBack.empty()) bytes += sorted_->lsCandListBack.size() * 4;
   }
-  ctx_->require_memory(bytes, largest, "tracing this structure");
-
-  offV_ = ctx_->buffer_from(grid.offset_VoxelCandList, "offset_VoxelCandList");
-  cand_ = ctx_->buffer_from(grid.voxelCandList, "voxelCandList");
+  upload_scene_and_grid(bytes, largest);
   if (ls_) {
     offLS_ = ctx_->buffer_from(ls_->offset_LS, "offset_LS");
     lineSpaces_ = ctx_->buffer_from(ls_->lineSpaces, "lineSpaces");
@@ -114,27 +87,92 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
     lsCand_ = ctx_->buffer(8, "lsCandList (unused)");
     lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
   }
+  lsCompact_ = ctx_->buffer(8, "lsCompact (unused)");
+  offLSBack_ = ctx_->buffer(8, "offset_LSBack (unused)");
+  lsCompactBack_ = ctx_->buffer(8, "lsCompactBack (unused)");
+}
+
+OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
+                           const CompactLineSpace& lists, bool sorted_lists, const CompactLineSpace* back,
+                           ls_trace_method method)
+    : ctx_(std::move(ctx)),
+      scene_(scene),
+      grid_(grid),
+      compact_(&lists),
+      compact_back_(back),
+      sorted_lists_(sorted_lists),
+      method_(method) {
+  uint64_t bytes = lists.bytes() + (back ? back->bytes() : 0);
+  uint64_t largest = std::max<uint64_t>(lists.lsCompact.size(), back ? back->lsCompact.size() : 0);
+  upload_scene_and_grid(bytes, largest);
+  // Device buffers take no zero sizes: an all-voxel-list line space has no records.
+  auto bytes_or_unused = [this](const CompactLineSpace* c, const char* name) {
+    if (!c || c->lsCompact.empty()) return ctx_->buffer(8, name);
+    return ctx_->buffer(c->lsCompact.size(), name, c->lsCompact.data());
+  };
+  offLS_ = ctx_->buffer_from(lists.offset_LS, "offset_LS (compact)");
+  lsCompact_ = bytes_or_unused(&lists, "lsCompact");
+  offLSBack_ = back ? ctx_->buffer_from(back->offset_LS, "offset_LSBack") : ctx_->buffer(8, "offset_LSBack (unused)");
+  lsCompactBack_ = bytes_or_unused(back, "lsCompactBack");
+  lineSpaces_ = ctx_->buffer(8, "lineSpaces (unused)");
+  offLSCand_ = ctx_->buffer(8, "offset_LSCandList (unused)");
+  lsCand_ = ctx_->buffer(8, "lsCandList (unused)");
+  lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
+}
+
+void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer) {
+  if (method_.k < 1) throw Error("OpenCL tracer: k must be at least 1");
+  opencl_prepare_trace(*ctx_);
+  const OpenClDeviceInfo& d = ctx_->device();
+  // The device's layout of what the host uploads as bytes.
+  {
+    OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
+    const OpenClBuffer out = ctx_->buffer(8, "layout sizes");
+    sizes.args(out);
+    ctx_->run(sizes, 1);
+    uint32_t got[2] = {0, 0};
+    ctx_->read(out, got, sizeof(got));
+    if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray))
+      throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
+                              "ls_ray {} vs {} bytes)",
+                              d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray)));
+  }
+  const std::vector<float> triangles = floats_of(scene_.triangle_vertices);
+  const std::vector<float> albedo = floats_of(scene_.albedo);
+  std::vector<float> lights;
+  for (const ls_light& l : scene_.lights)
+    for (float f : {l.position.x, l.position.y, l.position.z, l.color.x, l.color.y, l.color.z}) lights.push_back(f);
+  const uint64_t bytes = (triangles.size() + albedo.size() + lights.size()) * 4 +
+                         (grid_.offset_VoxelCandList.size() + grid_.voxelCandList.size()) * 4 + structure_bytes;
+  const uint64_t largest =
+      std::max<uint64_t>({triangles.size() * 4, grid_.voxelCandList.size() * 4, largest_structure_buffer});
+  ctx_->require_memory(bytes, largest, "tracing this structure");
+  offV_ = ctx_->buffer_from(grid_.offset_VoxelCandList, "offset_VoxelCandList");
+  cand_ = ctx_->buffer_from(grid_.voxelCandList, "voxelCandList");
   triangles_ = ctx_->buffer_from(triangles, "triangles");
   albedo_ = ctx_->buffer_from(albedo, "albedo");
   lights_ = ctx_->buffer_from(lights, "lights");
-  shading_ = ctx_->buffer(sizeof(ls_shading), "shading", &scene.shading);
+  shading_ = ctx_->buffer(sizeof(ls_shading), "shading", &scene_.shading);
 }
 
 OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
   OpenClKernel k = ctx_->kernel("trace.cl", name);
   const ls_grid& g = scene_.grid;
-  const cl_int structure = ls_ ? 1 : 0;
-  const cl_int shafts = ls_ ? ls_->shafts_per_voxel : 0;
-  const cl_int sorted = sorted_ ? 1 : 0;
-  const cl_int has_back = sorted_ && !sorted_->lsCandListBack.empty() ? 1 : 0;
+  const bool line_space = ls_ || compact_;
+  const cl_int structure = line_space ? 1 : 0;
+  const cl_int shafts = line_space ? ls_shaft_count(g.patches) : 0;
+  const cl_int sorted = sorted_lists_ ? 1 : 0;
+  const cl_int has_back = (sorted_ && !sorted_->lsCandListBack.empty()) || compact_back_ ? 1 : 0;
+  const cl_int layout = compact_ ? LS_LAYOUT_COMPACT : LS_LAYOUT_THESIS;
   k.args(cl_int{g.res[0]}, cl_int{g.res[1]}, cl_int{g.res[2]}, cl_int{g.voxel_units}, cl_int{g.patches}, structure,
          offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, shafts, triangles_, sorted, lsCandBack_, has_back,
-         cl_int{method_.method}, cl_int{method_.k}, cl_int{method_.min_candidates}, cl_int{method_.plane});
+         cl_int{method_.method}, cl_int{method_.k}, cl_int{method_.min_candidates}, cl_int{method_.plane}, layout,
+         lsCompact_, offLSBack_, lsCompactBack_);
   return k;
 }
 
-// Kernel arguments after the 21 of the structure.
-constexpr cl_uint kStructureArgs = 21;
+// Kernel arguments after the 25 of the structure.
+constexpr cl_uint kStructureArgs = 25;
 
 Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   Frame frame;
@@ -224,6 +262,14 @@ std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
       {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
       {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
+  if (compact_) {  // as the reference: what the tracer reads
+    out["offset_LS"] = compact_->offset_LS.size() * sizeof(uint32_t);
+    out["lsCompact"] = compact_->lsCompact.size();
+    if (compact_back_) {
+      out["offset_LSBack"] = compact_back_->offset_LS.size() * sizeof(uint32_t);
+      out["lsCompactBack"] = compact_back_->lsCompact.size();
+    }
+  }
   if (ls_) {
     out["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
     out["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);

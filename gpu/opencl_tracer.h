@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/compact_line_space.h"
 #include "common/frame.h"
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
@@ -38,6 +39,12 @@ class OpenClTracer : public Tracer {
   OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
                const LineSpaceBuffers* line_space, const SortedLineSpace* sorted = nullptr,
                ls_trace_method method = {LS_TRACE_CLOSEST, 2, 1, 0});
+  // The compact layout, as LineSpaceTracer's: `lists` encodes the unsorted
+  // lists, or with `sorted_lists` a sort's; `back` the projection sort's back
+  // lists (or null).
+  OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
+               const CompactLineSpace& lists, bool sorted_lists, const CompactLineSpace* back,
+               ls_trace_method method);
 
   // The whole frame of `rays` (one per pixel, row-major, as primary_rays
   // makes them), one work-item per pixel; render_ms covers uploading the rays,
@@ -53,16 +60,21 @@ class OpenClTracer : public Tracer {
 
  private:
   OpenClKernel kernel_with_structure(const char* name) const;
+  // What every structure uploads: the checks, the scene and the grid.
+  void upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer);
   void trace_one(const ls_ray& ray, int occluded, float& t, uint32_t& primitive, TraceCounters& counters) const;
 
   std::shared_ptr<OpenClContext> ctx_;
   const GridScene& scene_;
   const VoxelGridBuffers& grid_;
-  const LineSpaceBuffers* ls_;
-  const SortedLineSpace* sorted_;
+  const LineSpaceBuffers* ls_ = nullptr;  // thesis layout
+  const SortedLineSpace* sorted_ = nullptr;
+  const CompactLineSpace* compact_ = nullptr;  // compact layout
+  const CompactLineSpace* compact_back_ = nullptr;
+  bool sorted_lists_ = false;
   ls_trace_method method_;
-  OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, lsCandBack_, triangles_, albedo_, lights_,
-      shading_;
+  OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, lsCandBack_, lsCompact_, offLSBack_,
+      lsCompactBack_, triangles_, albedo_, lights_, shading_;
 };
 
 }  // namespace ls

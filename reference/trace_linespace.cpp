@@ -22,13 +22,38 @@
 namespace ls {
 
 LineSpaceTracer::Selection LineSpaceTracer::voxel_list(uint32_t voxel) const {
-  return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
+  Selection sel;
+  sel.list = grid_.voxelCandList.data();
+  sel.first = grid_.begin(voxel);
+  sel.count = grid_.count(voxel);
+  sel.exact = true;
+  return sel;
+}
+
+LineSpaceTracer::Selection LineSpaceTracer::compact_shaft(uint32_t voxel, int32_t shaft, bool front_to_back) const {
+  // From the back, the projection sort has lists of its own.
+  const bool back_lists = !front_to_back && compact_back_ != nullptr;
+  const CompactLineSpace& lists = back_lists ? *compact_back_ : *compact_;
+  Selection sel;
+  sel.list = nullptr;
+  sel.compact = lists.lsCompact.data();
+  sel.compact_list = ls_compact_shaft_list(sel.compact, lists.offset_LS[voxel], shaft,
+                                           ls_shaft_count(scene_.grid.patches), grid_.count(voxel));
+  sel.voxel_list = &grid_.voxelCandList[grid_.begin(voxel)];
+  sel.count = ls_candidates_to_test(method_, sel.compact_list.count);
+  sel.exact = !sorted_lists_ && method_.method == LS_TRACE_CLOSEST;
+  // A sorted list walked from the back without lists of its own: backwards.
+  if (sorted_lists_ && !front_to_back && !back_lists) {
+    sel.first = static_cast<int64_t>(sel.compact_list.count) - 1;
+    sel.step = -1;
+  }
+  return sel;
 }
 
 LineSpaceTracer::Selection LineSpaceTracer::select(const ls_ray& ray, const ls_dda& walk, uint32_t voxel,
                                                    TraceCounters& counters) const {
   // A voxel left without a line space: its whole list, exactly.
-  if (ls_.uses_voxel_list(voxel)) return voxel_list(voxel);
+  if (offset_LS_[voxel] == LS_VOXEL_LIST) return voxel_list(voxel);
   ++counters.shaft_lookups;
   const ls_shaft_choice choice = ls_choose_shaft(scene_.grid, ray, walk.cell[0], walk.cell[1], walk.cell[2]);
   if (choice.shaft < 0) {
@@ -36,15 +61,28 @@ LineSpaceTracer::Selection LineSpaceTracer::select(const ls_ray& ray, const ls_d
     ++counters.shaft_fallbacks;
     return voxel_list(voxel);
   }
+  if (compact_) return compact_shaft(voxel, choice.shaft, choice.front_to_back != 0);
   uint32_t begin, end;
-  ls_.shaft_range(voxel, choice.shaft, begin, end);
-  const uint32_t count = ls_candidates_to_test(method_, end - begin);
-  if (!sorted_) return {ls_.lsCandList.data(), begin, 1, count, method_.method == LS_TRACE_CLOSEST};
+  ls_->shaft_range(voxel, choice.shaft, begin, end);
+  Selection sel;
+  sel.first = begin;
+  sel.count = ls_candidates_to_test(method_, end - begin);
+  if (!sorted_) {
+    sel.list = ls_->lsCandList.data();
+    sel.exact = method_.method == LS_TRACE_CLOSEST;
+    return sel;
+  }
   // Walked from the front: the sorted list forwards. From the back: the
   // projection sort's back list forwards, or the sorted list backwards.
-  if (choice.front_to_back) return {sorted_->lsCandList.data(), begin, 1, count, false};
-  if (!sorted_->lsCandListBack.empty()) return {sorted_->lsCandListBack.data(), begin, 1, count, false};
-  return {sorted_->lsCandList.data(), static_cast<int64_t>(end) - 1, -1, count, false};
+  sel.list = sorted_->lsCandList.data();
+  if (choice.front_to_back) return sel;
+  if (!sorted_->lsCandListBack.empty()) {
+    sel.list = sorted_->lsCandListBack.data();
+    return sel;
+  }
+  sel.first = static_cast<int64_t>(end) - 1;
+  sel.step = -1;
+  return sel;
 }
 
 bool LineSpaceTracer::hit_candidate(const ls_ray& ray, const ls_ray_shear& shear, const ls_dda& walk,
@@ -63,11 +101,11 @@ Hit LineSpaceTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) con
   const bool stop_at_first_hit = method_.method == LS_TRACE_FIRST_HIT;
   do {
     const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
-    if (ls_.is_empty(v)) continue;
+    if (offset_LS_[v] == LS_NO_LINESPACE) continue;
     // Test the selected candidates of the ray's shaft in this voxel.
     const Selection sel = select(ray, walk, v, counters);
     for (uint32_t i = 0; i < sel.count; ++i) {
-      const uint32_t tri = sel.list[sel.first + sel.step * static_cast<int64_t>(i)];
+      const uint32_t tri = sel.triangle(i);
       float t;
       ++counters.triangle_tests;
       if (!hit_candidate(ray, shear, walk, sel, tri, t)) continue;
@@ -89,12 +127,12 @@ bool LineSpaceTracer::occluded(const ls_ray& ray, TraceCounters& counters) const
   const ls_ray_shear shear = ls_make_shear(ray.d);
   do {
     const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
-    if (ls_.is_empty(v)) continue;
+    if (offset_LS_[v] == LS_NO_LINESPACE) continue;
     const Selection sel = select(ray, walk, v, counters);
     for (uint32_t i = 0; i < sel.count; ++i) {
       float t;
       ++counters.triangle_tests;
-      if (hit_candidate(ray, shear, walk, sel, sel.list[sel.first + sel.step * static_cast<int64_t>(i)], t)) return true;
+      if (hit_candidate(ray, shear, walk, sel, sel.triangle(i), t)) return true;
     }
   } while (ls_dda_next(scene_.grid, ray, &walk));
   return false;
@@ -104,11 +142,21 @@ std::map<std::string, uint64_t> LineSpaceTracer::buffer_bytes() const {
   std::map<std::string, uint64_t> bytes = {
       {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
       {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
-      {"offset_LS", ls_.offset_LS.size() * sizeof(uint32_t)},
-      {"lineSpaces", ls_.lineSpaces.size() * sizeof(uint32_t)},
-      {"offset_LSCandList", ls_.offset_LSCandList.size() * sizeof(uint32_t)},
-      {"lsCandList", ls_.lsCandList.size() * sizeof(uint32_t)},
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
+  if (compact_) {
+    // The compact layout: what the tracer reads, nothing else.
+    bytes["offset_LS"] = compact_->offset_LS.size() * sizeof(uint32_t);
+    bytes["lsCompact"] = compact_->lsCompact.size();
+    if (compact_back_) {
+      bytes["offset_LSBack"] = compact_back_->offset_LS.size() * sizeof(uint32_t);
+      bytes["lsCompactBack"] = compact_back_->lsCompact.size();
+    }
+    return bytes;
+  }
+  bytes["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
+  bytes["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);
+  bytes["offset_LSCandList"] = ls_->offset_LSCandList.size() * sizeof(uint32_t);
+  bytes["lsCandList"] = ls_->lsCandList.size() * sizeof(uint32_t);
   // A sorted list replaces the unsorted one (same size); its distance buffers
   // and the projection sort's second pair come on top.
   if (sorted_)

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "common/camera_rays.h"
+#include "common/compact_line_space.h"
 #include "common/frame.h"
 #include "common/scene_loader.h"
 #include "reference/sort_candidates.h"
@@ -176,6 +177,13 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
     require_same_sorted(sort_name, ref_sorted, ocl_sorted);
     if (sort != SortMethod::none && !built.line_space.lsCandList.empty()) CHECK(stats.chunks >= 1);
     const SortedLineSpace* lists = sort == SortMethod::none ? nullptr : &ref_sorted;
+    // The same lists in the compact layout (common/compact_line_space.h).
+    const CompactLineSpace compact =
+        compact_line_space(built.line_space, lists ? lists->lsCandList : built.line_space.lsCandList, built.grid);
+    std::unique_ptr<CompactLineSpace> compact_back;
+    if (sort == SortMethod::projection)
+      compact_back = std::make_unique<CompactLineSpace>(
+          compact_line_space(built.line_space, ref_sorted.lsCandListBack, built.grid));
     uint64_t closest_tests = 0, first_candidate_tests = 0;
     for (const NamedMethod& m : kMethods) {
       const LineSpaceTracer ref(gs, built.grid, built.line_space, lists, m.method);
@@ -183,6 +191,12 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
       const Frame r = render_frame(gs, rays, ref);
       const Frame o = ocl.render(rays);
       require_same_frames(sort_name + " " + m.name + " frame", r, o);
+      // Either layout, either backend: the same frame.
+      const LineSpaceTracer ref_compact(gs, built.grid, compact, lists != nullptr, compact_back.get(), m.method);
+      const OpenClTracer ocl_compact(ctx, gs, built.grid, compact, lists != nullptr, compact_back.get(), m.method);
+      require_same_frames(sort_name + " " + m.name + " frame, compact layout (reference)", r,
+                          render_frame(gs, rays, ref_compact));
+      require_same_frames(sort_name + " " + m.name + " frame, compact layout (OpenCL)", r, ocl_compact.render(rays));
       if (m.method.method == LS_TRACE_CLOSEST) closest_tests = r.counters.triangle_tests;
       if (m.method.method == LS_TRACE_FIRST_CANDIDATE && !m.method.plane)
         first_candidate_tests = r.counters.triangle_tests;
@@ -451,39 +465,59 @@ TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl
     ss << in.rdbuf();
     return ss.str();
   };
-  const std::vector<std::string> unsorted = {"index.json",     "offset_VoxelCandList.bin", "voxelCandList.bin",
-                                             "offset_LS.bin",  "lineSpaces.bin",           "offset_LSCandList.bin",
-                                             "lsCandList.bin"};
-  for (const std::string sort : {"none", "intersection", "projection", "mean-projection", "all-voxels"}) {
-    // "all-voxels": the unsorted line space of the thesis' rule, a line space in every non-empty voxel.
-    const std::string options = sort == "all-voxels" ? "--line-space all" : "--sort " + sort;
-    for (const char* backend : {"reference", "opencl"}) {
-      const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
-                                  backend + " " + options + " -o " + (dir / sort / backend).string() + " 2> /dev/null";
-      REQUIRE(std::system(command.c_str()) == 0);
+  const std::vector<std::string> grid_files = {"index.json", "offset_VoxelCandList.bin", "voxelCandList.bin",
+                                               "offset_LS.bin"};
+  for (const std::string layout : {"thesis", "compact"}) {
+    for (const std::string sort : {"none", "intersection", "projection", "mean-projection", "all-voxels"}) {
+      // "all-voxels": the unsorted line space of the thesis' rule, a line space in every non-empty voxel.
+      const std::string options =
+          (sort == "all-voxels" ? "--line-space all" : "--sort " + sort) + " --layout " + layout;
+      const fs::path out = dir / layout / sort;
+      for (const char* backend : {"reference", "opencl"}) {
+        const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
+                                    backend + " " + options + " -o " + (out / backend).string() + " 2> /dev/null";
+        REQUIRE(std::system(command.c_str()) == 0);
+      }
+      const bool sorted = sort != "none" && sort != "all-voxels";
+      std::vector<std::string> files = grid_files;
+      if (layout == "thesis") {
+        files.insert(files.end(), {"lineSpaces.bin", "offset_LSCandList.bin", "lsCandList.bin"});
+        if (sorted) files.insert(files.end(), {"lsCandList_sorted.bin", "distances.bin"});
+        if (sort == "projection") files.insert(files.end(), {"lsCandListBack.bin", "distancesBack.bin"});
+      } else {
+        files.insert(files.end(), {"lsCompact.bin"});
+        if (sorted) files.insert(files.end(), {"offset_LS_sorted.bin", "lsCompact_sorted.bin"});
+        if (sort == "projection") files.insert(files.end(), {"offset_LSBack.bin", "lsCompactBack.bin"});
+      }
+      for (const std::string& file : files) {
+        INFO(layout << ", " << sort << ": " << file);
+        REQUIRE(fs::exists(out / "reference" / file));
+        CHECK(read(out / "reference" / file) == read(out / "opencl" / file));
+        if (file != "index.json")
+          CHECK(read(out / "reference" / "index.json").find("\"" + file + "\"") != std::string::npos);
+      }
+      // Each layout writes its own buffers only.
+      CHECK(fs::exists(out / "reference" / "lineSpaces.bin") == (layout == "thesis"));
+      CHECK(fs::exists(out / "reference" / "lsCompact.bin") == (layout == "compact"));
+      if (sort == "none") CHECK(!fs::exists(out / "reference" / "distances.bin"));
+      // The sorted list holds the same entries as the unsorted one, and the distances one float each.
+      if (sorted && layout == "thesis") {
+        const std::string list = read(out / "reference" / "lsCandList.bin");
+        CHECK(read(out / "reference" / "lsCandList_sorted.bin").size() == list.size());
+        CHECK(read(out / "reference" / "distances.bin").size() == list.size());
+        CHECK(read(out / "reference" / "index.json").find("\"float32\"") != std::string::npos);
+      }
     }
-    std::vector<std::string> files = unsorted;
-    if (sort != "none" && sort != "all-voxels") files.insert(files.end(), {"lsCandList_sorted.bin", "distances.bin"});
-    if (sort == "projection") files.insert(files.end(), {"lsCandListBack.bin", "distancesBack.bin"});
-    for (const std::string& file : files) {
-      INFO(sort << ": " << file);
-      REQUIRE(fs::exists(dir / sort / "reference" / file));
-      CHECK(read(dir / sort / "reference" / file) == read(dir / sort / "opencl" / file));
-      if (file != "index.json")
-        CHECK(read(dir / sort / "reference" / "index.json").find("\"" + file + "\"") != std::string::npos);
-    }
-    if (sort == "none") CHECK(!fs::exists(dir / sort / "reference" / "distances.bin"));
-    // The sorted list holds the same entries as the unsorted one, and the distances one float each.
-    if (sort != "none" && sort != "all-voxels") {
-      const std::string list = read(dir / sort / "reference" / "lsCandList.bin");
-      CHECK(read(dir / sort / "reference" / "lsCandList_sorted.bin").size() == list.size());
-      CHECK(read(dir / sort / "reference" / "distances.bin").size() == list.size());
-      CHECK(read(dir / sort / "reference" / "index.json").find("\"float32\"") != std::string::npos);
-    }
+    CHECK(read(dir / layout / "none" / "reference" / "index.json").find("\"count\"") != std::string::npos);
   }
-  CHECK(read(dir / "none" / "reference" / "index.json").find("\"count\"") != std::string::npos);
   // The default rule (auto) left some voxels without a line space.
-  CHECK(read(dir / "all-voxels" / "reference" / "lineSpaces.bin").size() >
-        read(dir / "none" / "reference" / "lineSpaces.bin").size());
+  CHECK(read(dir / "thesis" / "all-voxels" / "reference" / "lineSpaces.bin").size() >
+        read(dir / "thesis" / "none" / "reference" / "lineSpaces.bin").size());
+  CHECK(read(dir / "compact" / "all-voxels" / "reference" / "lsCompact.bin").size() >
+        read(dir / "compact" / "none" / "reference" / "lsCompact.bin").size());
+  // The compact layout is smaller than the thesis layout of the same line space.
+  CHECK(read(dir / "compact" / "all-voxels" / "reference" / "lsCompact.bin").size() <
+        read(dir / "thesis" / "all-voxels" / "reference" / "lineSpaces.bin").size() +
+            read(dir / "thesis" / "all-voxels" / "reference" / "lsCandList.bin").size());
   fs::remove_all(dir);
 }

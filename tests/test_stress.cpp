@@ -66,6 +66,8 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
     }
     if (r.contains("buffers_identical")) CHECK(r["buffers_identical"].get<bool>());
     if (r.contains("differ_from_reference")) CHECK(u(r, "differ_from_reference") == 0);
+    // The compact layout's frame is the thesis layout's, pixel for pixel.
+    if (r["method"] == "linespace") CHECK(u(r, "differ_between_layouts") == 0);
     CHECK(r["pass"].get<bool>());
     if (r["method"] == "linespace")
       table += fmt::format("\n  {:<26} {:>6} rays: {:>5} differ from Embree = {:>4} Embree proven wrong + {:>5} ties + {:>3} "
@@ -201,6 +203,8 @@ TEST_CASE("stress: OpenCL buffers and frames equal the reference on every hard c
     if (r["method"] == "linespace") {
       CHECK(u(r, "wrong_vs_grid") == 0);
       CHECK(u(r, "grid_wrong_vs_line_space") == 0);
+      CHECK(u(r, "differ_between_layouts") == 0);
+      CHECK(u(r, "auto_rule_proven_wrong") == 0);
     }
   }
   CHECK(rows == 2 * case_count(result));

@@ -23,6 +23,12 @@
 // the unsorted list when `sorted` is 0, else the sorted list (SortedLineSpace,
 // reference/sort_candidates.h), and lsCandListBack the projection sort's back
 // list when `has_back` is 1. method, k, min_candidates, plane: ls_trace_method.
+// `layout` LS_LAYOUT_COMPACT (common/compact_layout.h): offset_LS and lsCompact
+// hold the compact records of the lists the method reads (sorted when `sorted`
+// is 1), offset_LSBack and lsCompactBack the projection sort's back lists
+// (has_back); lineSpaces, offset_LSCandList, lsCandList and lsCandListBack are
+// then unused.
+#include "compact_layout.h"
 #include "dda.h"
 #include "linespace_layout.h"
 #include "ray_triangle.h"
@@ -54,6 +60,10 @@ typedef struct {
   __global const uint* lsCandListBack;
   int has_back;
   ls_trace_method method;
+  int layout;
+  __global const uchar* lsCompact;
+  __global const uint* offset_LSBack;
+  __global const uchar* lsCompactBack;
 } ls_structure;
 
 // common/tracer.h: closer()
@@ -63,14 +73,27 @@ int ls_closer(float t, uint primitive, ls_hit best) {
 
 // The candidates a ray tests in the walk's current voxel, in the order it
 // walks them: list[first], list[first + step], ... (count of them); exact: the
-// voxel's whole list or the exact method (closest hit on triangles).
+// voxel's whole list or the exact method (closest hit on triangles). The
+// entries are triangle ids in `list`, or (is_compact) local indices of a
+// compact list, looked up in the voxel's list.
 // (reference/trace_linespace.h: LineSpaceTracer::Selection)
 typedef struct {
   __global const uint* list;
+  int is_compact;
+  __global const uchar* compact;
+  ls_compact_list compact_list;
+  __global const uint* voxel_list;
   long first, step;
   uint count;
   int exact;
 } ls_selection;
+
+// Triangle i of the selection (LineSpaceTracer::Selection::triangle).
+uint ls_selection_triangle(const ls_selection* sel, uint i) {
+  const long at = sel->first + sel->step * (long)i;
+  if (!sel->is_compact) return sel->list[at];
+  return ls_compact_candidate(sel->compact, sel->compact_list, (uint)at, sel->voxel_list);
+}
 
 // Select voxel v's whole list, exactly.
 void ls_select_voxel_list(const ls_structure* S, uint v, ls_selection* sel) {
@@ -80,12 +103,35 @@ void ls_select_voxel_list(const ls_structure* S, uint v, ls_selection* sel) {
   sel->exact = 1;
 }
 
+// Shaft `shaft` of voxel v in the compact layout, walked from the front or
+// the back (reference/trace_linespace.cpp: LineSpaceTracer::compact_shaft).
+void ls_select_compact_shaft(const ls_structure* S, uint v, ls_i32 shaft, int front_to_back, ls_selection* sel) {
+  // From the back, the projection sort has lists of its own.
+  const int back_lists = !front_to_back && S->has_back;
+  sel->is_compact = 1;
+  sel->compact = back_lists ? S->lsCompactBack : S->lsCompact;
+  const uint record = back_lists ? S->offset_LSBack[v] : S->offset_LS[v];
+  const uint first = S->offset_VoxelCandList[v];
+  sel->compact_list =
+      ls_compact_shaft_list(sel->compact, record, shaft, S->shafts, S->offset_VoxelCandList[v + 1] - first);
+  sel->voxel_list = S->voxelCandList + first;
+  sel->count = ls_candidates_to_test(S->method, sel->compact_list.count);
+  sel->exact = !S->sorted && S->method.method == LS_TRACE_CLOSEST;
+  sel->first = 0;
+  // A sorted list walked from the back without lists of its own: backwards.
+  if (S->sorted && !front_to_back && !back_lists) {
+    sel->first = (long)sel->compact_list.count - 1;
+    sel->step = -1;
+  }
+}
+
 // 0 when the voxel is skipped (line space: an empty voxel); else the selection
 // (reference/trace_grid.cpp; reference/trace_linespace.cpp:
 // LineSpaceTracer::select).
 int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, ls_selection* sel, ls_counts* c) {
   const uint v = (uint)ls_dda_voxel(S->g, walk);
   sel->step = 1;
+  sel->is_compact = 0;
   if (S->structure == 0) {
     ls_select_voxel_list(S, v, sel);
     return 1;
@@ -102,6 +148,10 @@ int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, l
     // Near a patch border: the voxel's whole list, exactly.
     ++c->shaft_fallbacks;
     ls_select_voxel_list(S, v, sel);
+    return 1;
+  }
+  if (S->layout == LS_LAYOUT_COMPACT) {
+    ls_select_compact_shaft(S, v, choice.shaft, choice.front_to_back, sel);
     return 1;
   }
   uint begin, end;
@@ -153,7 +203,7 @@ ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
     ls_selection sel;
     if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
     for (uint i = 0; i < sel.count; ++i) {
-      const uint tri = sel.list[sel.first + sel.step * (long)i];
+      const uint tri = ls_selection_triangle(&sel, i);
       float t;
       ++c->triangle_tests;
       if (!ls_hit_candidate(S, ray, shear, &walk, &sel, tri, &t)) continue;
@@ -185,7 +235,7 @@ int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
     for (uint i = 0; i < sel.count; ++i) {
       float t;
       ++c->triangle_tests;
-      if (ls_hit_candidate(S, ray, shear, &walk, &sel, sel.list[sel.first + sel.step * (long)i], &t)) return 1;
+      if (ls_hit_candidate(S, ray, shear, &walk, &sel, ls_selection_triangle(&sel, i), &t)) return 1;
     }
   } while (ls_dda_next(S->g, ray, &walk));
   return 0;
@@ -205,14 +255,18 @@ ls_ray ls_load_ray(__global const float* r) {
       __global const uint *offset_VoxelCandList, __global const uint *voxelCandList,                         \
       __global const uint *offset_LS, __global const uint *lineSpaces, __global const uint *offset_LSCandList, \
       __global const uint *lsCandList, int shafts, __global const float *triangles, int sorted,                \
-      __global const uint *lsCandListBack, int has_back, int method, int method_k, int min_candidates, int plane
+      __global const uint *lsCandListBack, int has_back, int method, int method_k, int min_candidates, int plane, \
+      int layout, __global const uchar *lsCompact, __global const uint *offset_LSBack,                         \
+      __global const uchar *lsCompactBack
 
 ls_structure ls_make_structure(int rx, int ry, int rz, int voxel_units, int patches, int structure,
                                __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
                                __global const uint* offset_LS, __global const uint* lineSpaces,
                                __global const uint* offset_LSCandList, __global const uint* lsCandList, int shafts,
                                __global const float* triangles, int sorted, __global const uint* lsCandListBack,
-                               int has_back, int method, int method_k, int min_candidates, int plane) {
+                               int has_back, int method, int method_k, int min_candidates, int plane, int layout,
+                               __global const uchar* lsCompact, __global const uint* offset_LSBack,
+                               __global const uchar* lsCompactBack) {
   ls_structure S;
   S.g.res[0] = rx;
   S.g.res[1] = ry;
@@ -235,13 +289,17 @@ ls_structure ls_make_structure(int rx, int ry, int rz, int voxel_units, int patc
   S.method.k = method_k;
   S.method.min_candidates = min_candidates;
   S.method.plane = plane;
+  S.layout = layout;
+  S.lsCompact = lsCompact;
+  S.offset_LSBack = offset_LSBack;
+  S.lsCompactBack = lsCompactBack;
   return S;
 }
 
 #define LS_MAKE_STRUCTURE()                                                                                    \
   ls_make_structure(rx, ry, rz, voxel_units, patches, structure, offset_VoxelCandList, voxelCandList, offset_LS, \
                     lineSpaces, offset_LSCandList, lsCandList, shafts, triangles, sorted, lsCandListBack, has_back,  \
-                    method, method_k, min_candidates, plane)
+                    method, method_k, min_candidates, plane, layout, lsCompact, offset_LSBack, lsCompactBack)
 
 // One pixel of the frame (common/frame.cpp: render_frame's loop body).
 __kernel void render_pixels(LS_STRUCTURE_ARGS, uint pixel_count, __global const float* rays,
