@@ -17,6 +17,9 @@
 // the grid tests it. Closest hit and termination follow the grid tracer
 // (trace_grid.cpp). The approximate methods of §3.3.2 (common/trace_methods.h)
 // test only part of a sorted shaft list, or stop at the first hit.
+// The lists come from the thesis layout or from the compact layout
+// (common/compact_layout.h: distinct lists once per voxel, local indices);
+// both give the same candidates in the same order.
 #include "trace_linespace.h"
 
 namespace ls {
