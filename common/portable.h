@@ -21,6 +21,7 @@ typedef uchar ls_u8;
 // on compilers that decide not to inline a function.
 #define LS_FN static inline
 #define LS_RARE_FN static inline
+#define LS_HOT_FN static inline
 #define LS_GLOBAL __global
 #define LS_CONST __constant
 #define ls_sqrtf(x) sqrt(x)
@@ -37,6 +38,10 @@ typedef uint8_t ls_u8;
 // A function called rarely from a hot loop: kept out of line on the host so
 // that the loop's common path stays small (the result is the same).
 #define LS_RARE_FN __attribute__((noinline)) inline
+// A small function called in a hot loop: always inlined on the host, where
+// the compiler would otherwise keep some out of line and copy their struct
+// arguments at every call (the result is the same).
+#define LS_HOT_FN __attribute__((always_inline)) inline
 #define LS_GLOBAL
 #define LS_CONST const
 inline float ls_sqrtf(float x) { return std::sqrt(x); }

@@ -69,7 +69,7 @@ LS_RARE_FN float ls_plane_distance(ls_ray ray, ls_vec3f a, ls_vec3f b, ls_vec3f 
 
 // Intersect the ray with triangle (a, b, c). On a hit inside [ray.tmin, ray.tmax]
 // returns 1 and writes the distance to *t_hit.
-LS_FN int ls_intersect_triangle(ls_ray ray, ls_ray_shear s, ls_vec3f a, ls_vec3f b, ls_vec3f c, float* t_hit) {
+LS_HOT_FN int ls_intersect_triangle(ls_ray ray, ls_ray_shear s, ls_vec3f a, ls_vec3f b, ls_vec3f c, float* t_hit) {
   // Translate the vertices to the ray origin and shear them onto the ray's frame.
   ls_vec3f A = ls_sub(a, ray.o), B = ls_sub(b, ray.o), C = ls_sub(c, ray.o);
   float Az = ls_comp(A, s.kz), Bz = ls_comp(B, s.kz), Cz = ls_comp(C, s.kz);

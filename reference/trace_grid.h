@@ -3,6 +3,7 @@
 #define LINESPACE_REFERENCE_TRACE_GRID_H
 
 #include "common/grid_scene.h"
+#include "common/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
 
@@ -10,7 +11,7 @@ namespace ls {
 
 class GridTracer : public Tracer {
  public:
-  GridTracer(const GridScene& scene, const VoxelGridBuffers& grid) : scene_(scene), grid_(grid) {}
+  GridTracer(const GridScene& scene, const VoxelGridBuffers& grid);
   Hit closest_hit(const ls_ray& ray, TraceCounters& counters) const override;
   bool occluded(const ls_ray& ray, TraceCounters& counters) const override;
   std::map<std::string, uint64_t> buffer_bytes() const override;
@@ -18,6 +19,7 @@ class GridTracer : public Tracer {
  private:
   const GridScene& scene_;
   const VoxelGridBuffers& grid_;
+  ls_structure walk_;  // the buffers as common/trace_walk.h reads them
 };
 
 }  // namespace ls

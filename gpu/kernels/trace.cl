@@ -3,18 +3,16 @@
 // trace.cl: thesis §3.3.1 and §3.3.2, tracing the voxel grid and the line
 // space, one work-item per pixel (or per ray); mirrors common/frame.cpp
 // (primary ray, shading, one shadow ray per light facing the surface, 8-bit
-// output) with reference/trace_grid.cpp and reference/trace_linespace.cpp as
-// the tracers, including the trace methods of common/trace_methods.h on the
-// sorted lists (closest, first-candidate, first-nk, first-hit, the plane
-// variant) for primary and shadow rays.
+// output). The walk of each ray is common/trace_walk.h, the same functions
+// the reference tracers (reference/trace_grid.cpp, trace_linespace.cpp)
+// call: the grid, the line space in either layout, and the trace methods of
+// common/trace_methods.h on the sorted lists.
 // Everything a pixel computes is a common/ portable function, called in the
-// same order with the same float operations as on the host: the DDA
-// (dda.h), the shaft choice (linespace_layout.h), the watertight
-// ray-triangle test (ray_triangle.h; its double fallback needs cl_khr_fp64),
-// the plane test and candidate counts (trace_methods.h), the tie rule (the
-// lower primitive id wins at equal t, common/tracer.h) and shading
-// (shading.h). The primary rays are made on the host (common/camera_rays.cpp)
-// and uploaded.
+// same order with the same float operations as on the host: the walk
+// (trace_walk.h, with the DDA of dda.h, the shaft choice of
+// linespace_layout.h and the watertight ray-triangle test of ray_triangle.h,
+// whose double fallback needs cl_khr_fp64) and shading (shading.h). The
+// primary rays are made on the host (common/camera_rays.cpp) and uploaded.
 //
 // Buffers: rays 8 floats each (o, d, tmin, tmax, as ls_ray); triangles 9
 // floats each (grid space); albedo 3 floats per triangle; lights 6 floats each
@@ -28,218 +26,8 @@
 // is 1), offset_LSBack and lsCompactBack the projection sort's back lists
 // (has_back); lineSpaces, offset_LSCandList, lsCandList and lsCandListBack are
 // then unused.
-#include "compact_layout.h"
-#include "dda.h"
-#include "linespace_layout.h"
-#include "ray_triangle.h"
 #include "shading.h"
-#include "trace_methods.h"
-
-typedef struct {
-  float t;
-  uint primitive;
-} ls_hit;
-
-// Per-ray counters as common/tracer.h's TraceCounters (summed on the host).
-typedef struct {
-  uint rays, triangle_tests, shaft_lookups, shaft_fallbacks;
-} ls_counts;
-
-typedef struct {
-  ls_grid g;
-  int structure;
-  __global const uint* offset_VoxelCandList;
-  __global const uint* voxelCandList;
-  __global const uint* offset_LS;
-  __global const uint* lineSpaces;
-  __global const uint* offset_LSCandList;
-  __global const uint* lsCandList;
-  int shafts;
-  __global const float* triangles;
-  int sorted;
-  __global const uint* lsCandListBack;
-  int has_back;
-  ls_trace_method method;
-  int layout;
-  __global const uchar* lsCompact;
-  __global const uint* offset_LSBack;
-  __global const uchar* lsCompactBack;
-} ls_structure;
-
-// common/tracer.h: closer()
-int ls_closer(float t, uint primitive, ls_hit best) {
-  return t < best.t || (t == best.t && primitive < best.primitive);
-}
-
-// The candidates a ray tests in the walk's current voxel, in the order it
-// walks them: list[first], list[first + step], ... (count of them); exact: the
-// voxel's whole list or the exact method (closest hit on triangles). The
-// entries are triangle ids in `list`, or (is_compact) local indices of a
-// compact list, looked up in the voxel's list.
-// (reference/trace_linespace.h: LineSpaceTracer::Selection)
-typedef struct {
-  __global const uint* list;
-  int is_compact;
-  __global const uchar* compact;
-  ls_compact_list compact_list;
-  __global const uint* voxel_list;
-  long first, step;
-  uint count;
-  int exact;
-} ls_selection;
-
-// Triangle i of the selection (LineSpaceTracer::Selection::triangle).
-uint ls_selection_triangle(const ls_selection* sel, uint i) {
-  const long at = sel->first + sel->step * (long)i;
-  if (!sel->is_compact) return sel->list[at];
-  return ls_compact_candidate(sel->compact, sel->compact_list, (uint)at, sel->voxel_list);
-}
-
-// Select voxel v's whole list, exactly.
-void ls_select_voxel_list(const ls_structure* S, uint v, ls_selection* sel) {
-  sel->list = S->voxelCandList;
-  sel->first = S->offset_VoxelCandList[v];
-  sel->count = S->offset_VoxelCandList[v + 1] - S->offset_VoxelCandList[v];
-  sel->exact = 1;
-}
-
-// Shaft `shaft` of voxel v in the compact layout, walked from the front or
-// the back (reference/trace_linespace.cpp: LineSpaceTracer::compact_shaft).
-void ls_select_compact_shaft(const ls_structure* S, uint v, ls_i32 shaft, int front_to_back, ls_selection* sel) {
-  // From the back, the projection sort has lists of its own.
-  const int back_lists = !front_to_back && S->has_back;
-  sel->is_compact = 1;
-  sel->compact = back_lists ? S->lsCompactBack : S->lsCompact;
-  const uint record = back_lists ? S->offset_LSBack[v] : S->offset_LS[v];
-  const uint first = S->offset_VoxelCandList[v];
-  sel->compact_list =
-      ls_compact_shaft_list(sel->compact, record, shaft, S->shafts, S->offset_VoxelCandList[v + 1] - first);
-  sel->voxel_list = S->voxelCandList + first;
-  sel->count = ls_candidates_to_test(S->method, sel->compact_list.count);
-  sel->exact = !S->sorted && S->method.method == LS_TRACE_CLOSEST;
-  sel->first = 0;
-  // A sorted list walked from the back without lists of its own: backwards.
-  if (S->sorted && !front_to_back && !back_lists) {
-    sel->first = (long)sel->compact_list.count - 1;
-    sel->step = -1;
-  }
-}
-
-// 0 when the voxel is skipped (line space: an empty voxel); else the selection
-// (reference/trace_grid.cpp; reference/trace_linespace.cpp:
-// LineSpaceTracer::select).
-int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, ls_selection* sel, ls_counts* c) {
-  const uint v = (uint)ls_dda_voxel(S->g, walk);
-  sel->step = 1;
-  sel->is_compact = 0;
-  if (S->structure == 0) {
-    ls_select_voxel_list(S, v, sel);
-    return 1;
-  }
-  if (S->offset_LS[v] == LS_NO_LINESPACE) return 0;
-  if (S->offset_LS[v] == LS_VOXEL_LIST) {
-    // A voxel left without a line space: its whole list, exactly.
-    ls_select_voxel_list(S, v, sel);
-    return 1;
-  }
-  ++c->shaft_lookups;
-  ls_shaft_choice choice = ls_choose_shaft(S->g, ray, walk->cell[0], walk->cell[1], walk->cell[2]);
-  if (choice.shaft < 0) {
-    // Near a patch border: the voxel's whole list, exactly.
-    ++c->shaft_fallbacks;
-    ls_select_voxel_list(S, v, sel);
-    return 1;
-  }
-  if (S->layout == LS_LAYOUT_COMPACT) {
-    ls_select_compact_shaft(S, v, choice.shaft, choice.front_to_back, sel);
-    return 1;
-  }
-  uint begin, end;
-  ls_shaft_range(S->offset_LS, S->lineSpaces, S->offset_LSCandList, v, choice.shaft, S->shafts, &begin, &end);
-  sel->count = ls_candidates_to_test(S->method, end - begin);
-  sel->list = S->lsCandList;
-  sel->first = begin;
-  sel->exact = 0;
-  if (!S->sorted) {
-    sel->exact = S->method.method == LS_TRACE_CLOSEST;
-    return 1;
-  }
-  // Walked from the front: the sorted list forwards. From the back: the
-  // projection sort's back list forwards, or the sorted list backwards.
-  if (choice.front_to_back) return 1;
-  if (S->has_back) {
-    sel->list = S->lsCandListBack;
-    return 1;
-  }
-  sel->first = (long)end - 1;
-  sel->step = -1;
-  return 1;
-}
-
-ls_vec3f ls_load_vec3f(__global const float* p) { return ls_v3f(p[0], p[1], p[2]); }
-
-// reference/trace_linespace.cpp: LineSpaceTracer::hit_candidate (the grid
-// tracer's selections are exact: always the triangle).
-int ls_hit_candidate(const ls_structure* S, ls_ray ray, ls_ray_shear shear, const ls_dda* walk,
-                     const ls_selection* sel, uint tri, float* t) {
-  __global const float* p = S->triangles + 9 * (size_t)tri;
-  if (!sel->exact && ls_uses_planes(S->method))
-    return ls_intersect_plane(ray, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), walk->t_enter, t);
-  return ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), t);
-}
-
-// Closest hit, or the trace method's hit (reference/trace_grid.cpp and
-// trace_linespace.cpp: closest_hit).
-ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
-  ++c->rays;
-  ls_hit best;
-  best.t = LS_FLOAT_INF;
-  best.primitive = LS_NO_HIT;
-  ls_dda walk;
-  if (!ls_dda_begin(S->g, ray, &walk)) return best;
-  const ls_ray_shear shear = ls_make_shear(ray.d);
-  const int stop_at_first_hit = S->structure == 1 && S->method.method == LS_TRACE_FIRST_HIT;
-  do {
-    ls_selection sel;
-    if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
-    for (uint i = 0; i < sel.count; ++i) {
-      const uint tri = ls_selection_triangle(&sel, i);
-      float t;
-      ++c->triangle_tests;
-      if (!ls_hit_candidate(S, ray, shear, &walk, &sel, tri, &t)) continue;
-      if (stop_at_first_hit && !sel.exact) {
-        best.t = t;
-        best.primitive = tri;
-        return best;
-      }
-      if (ls_closer(t, tri, best)) {
-        best.t = t;
-        best.primitive = tri;
-      }
-    }
-    // A hit inside this voxel's interval cannot be beaten by a later voxel.
-    if (best.t <= walk.t_exit) break;
-  } while (ls_dda_next(S->g, ray, &walk));
-  return best;
-}
-
-// Any hit (reference/trace_grid.cpp and trace_linespace.cpp: occluded).
-int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
-  ++c->rays;
-  ls_dda walk;
-  if (!ls_dda_begin(S->g, ray, &walk)) return 0;
-  const ls_ray_shear shear = ls_make_shear(ray.d);
-  do {
-    ls_selection sel;
-    if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
-    for (uint i = 0; i < sel.count; ++i) {
-      float t;
-      ++c->triangle_tests;
-      if (ls_hit_candidate(S, ray, shear, &walk, &sel, ls_selection_triangle(&sel, i), &t)) return 1;
-    }
-  } while (ls_dda_next(S->g, ray, &walk));
-  return 0;
-}
+#include "trace_walk.h"
 
 ls_ray ls_load_ray(__global const float* r) {
   ls_ray ray;
