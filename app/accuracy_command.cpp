@@ -161,7 +161,7 @@ void add_accuracy_command(CLI::App& app) {
     line_space_min_candidates(args->options.line_space);  // a bad --line-space is refused before any work
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
       throw Error("--frames, --k and --min-candidates must be at least 1");
-    const Scene scene = load_scene_with(args->scene, args->overrides);
+    const Scene scene = load_scene_with(args->scene, args->overrides, args->options.line_space);
     const nlohmann::json result = run_accuracy(scene, args->options);
     if (!args->json.empty()) write_text(args->json, result.dump(2) + "\n");
     if (!args->csv.empty()) write_text(args->csv, to_csv(result));
@@ -190,7 +190,7 @@ void add_report_command(CLI::App& app) {
     std::filesystem::create_directories(*dir);
     std::vector<nlohmann::json> results;
     for (const std::string& s : *scenes) {
-      const Scene scene = load_scene_with(s, *overrides);
+      const Scene scene = load_scene_with(s, *overrides, *line_space);
       AccuracyOptions options;
       options.frames = *frames;
       options.backend = *backend;

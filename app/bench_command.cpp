@@ -38,7 +38,7 @@ struct BenchArgs {
 void run_bench(const BenchArgs& args) {
   if (args.frames < 1) throw Error("--frames must be at least 1");
   line_space_min_candidates(args.line_space);  // a bad --line-space is refused before any work
-  const Scene scene = load_scene_with(args.scene, args.overrides);
+  const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
   nlohmann::json out = scene_summary(scene, gs);

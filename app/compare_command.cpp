@@ -42,7 +42,7 @@ void print_class(const char* name, size_t count, const std::vector<size_t>& exam
 void run_compare(const CompareArgs& args) {
   // Options that only mean something with --judge are refused without it.
   const SceneOverrides& o = args.overrides;
-  if (args.judge.empty() && (!o.size.empty() || !o.grid.empty() || o.patches != 0 || !args.json.empty()))
+  if (args.judge.empty() && (!o.size.empty() || !o.grid.empty() || !o.patches.empty() || !args.json.empty()))
     throw Error("compare: --size, --grid, --patches and --json need --judge SCENE");
 
   const auto a = read_ids(args.a);
@@ -57,7 +57,9 @@ void run_compare(const CompareArgs& args) {
   }
 
   // Rebuild the rays `render SCENE` traced and check the maps answer them.
-  const SceneRays s = load_scene_rays(args.judge, o);
+  // Automatic settings as `render` chooses them under its default rule (auto);
+  // maps rendered with another --line-space need their --grid and --patches.
+  const SceneRays s = load_scene_rays(args.judge, o, "auto");
   const int width = s.scene.width, height = s.scene.height;
   if (a.size() != s.rays.size())
     throw Error("compare: the id maps have " + std::to_string(a.size()) + " pixels, but " + s.scene.name + " at " +

@@ -62,7 +62,7 @@ void run_dump(const DumpArgs& args) {
   const SortMethod sort = parse_sort_method(args.sort);
   if (sort != SortMethod::none && args.structure != "linespace") throw Error("--sort needs --structure linespace");
   const uint32_t min_candidates = line_space_min_candidates(args.line_space);
-  const Scene scene = load_scene_with(args.scene, args.overrides);
+  const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
   // Build with the chosen backend, timing each step (OpenCL: the context and

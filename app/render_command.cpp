@@ -30,7 +30,7 @@ struct RenderArgs {
 void run_render(const RenderArgs& args) {
   // Load the scene with the command-line overrides, snap it onto the lattice
   // and make the rays; build the structure, trace.
-  const SceneRays frame_setup = load_scene_rays(args.scene, args.overrides);
+  const SceneRays frame_setup = load_scene_rays(args.scene, args.overrides, args.options.line_space);
   const Scene& scene = frame_setup.scene;
   const GridScene& grid_scene = frame_setup.grid_scene;
   const std::vector<ls_ray>& rays = frame_setup.rays;

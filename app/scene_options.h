@@ -12,20 +12,26 @@
 namespace ls {
 
 struct SceneOverrides {
-  std::string grid;  // "R" or "RXxRYxRZ"
-  std::string size;  // "WxH"
-  int patches = 0;   // 0: keep the scene's
+  std::string grid;     // "R", "RXxRYxRZ" or "auto"; empty: keep the scene's
+  std::string size;     // "WxH"
+  std::string patches;  // "N" or "auto"; empty: keep the scene's
 };
 
 // Register --grid, --size (if with_size) and --patches on `cmd`.
 void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_size = true);
 
-// load_scene(argument) with the overrides applied; ls::Error on bad values.
-// Prints the scene's load warnings on stderr, one line each ("warning: ...").
-Scene load_scene_with(const std::string& argument, const SceneOverrides& overrides);
+// load_scene(argument) with the overrides applied and what is left "auto"
+// (grid, patches) chosen by app/auto_settings.h for the --line-space rule
+// `line_space` the command builds with; ls::Error on bad values. Prints the
+// scene's load warnings on stderr, one line each ("warning: ..."), and the
+// automatic choice ("auto settings: ...").
+Scene load_scene_with(const std::string& argument, const SceneOverrides& overrides, const std::string& line_space);
 
-// "--grid 32" or "--grid 32x16x8".
+// "--grid 32", "--grid 32x16x8" or "--grid auto" (an empty, automatic request).
 GridRequest parse_grid(const std::string& text);
+
+// "--patches 5" (1..kMaxPatches) or "--patches auto" (kAutoPatches).
+int parse_patches(const std::string& text);
 
 }  // namespace ls
 

@@ -21,7 +21,8 @@ struct SceneRays {
   std::vector<ls_ray> rays;  // row-major from the top-left pixel
 };
 
-SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides);
+// `line_space`: the --line-space rule of the build, for the automatic settings.
+SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides, const std::string& line_space);
 
 }  // namespace ls
 

@@ -1,6 +1,6 @@
 // scene_summary.h: the description of the traced scene that every command's
 // JSON output starts with (scene name, triangle count, grid, patches, image
-// size, and the warnings of loading it).
+// size, what the automatic settings chose, and the warnings of loading it).
 #ifndef LINESPACE_APP_SCENE_SUMMARY_H
 #define LINESPACE_APP_SCENE_SUMMARY_H
 

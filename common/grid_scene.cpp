@@ -11,9 +11,11 @@
 
 namespace ls {
 
-int automatic_grid_resolution(size_t triangle_count) {
-  double r = std::round(2.0 * std::cbrt(static_cast<double>(triangle_count)));
-  return static_cast<int>(std::clamp(r, 4.0, 64.0));
+std::array<int, 3> cubic_grid_resolution(const std::array<double, 3>& extent, int longest_axis) {
+  const double voxel = std::max({extent[0], extent[1], extent[2]}) / longest_axis;
+  std::array<int, 3> res;
+  for (int k = 0; k < 3; ++k) res[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / voxel - 1e-9)));
+  return res;
 }
 
 void GridScene::lattice_triangle(size_t t, ls_vec3l& a, ls_vec3l& b, ls_vec3l& c) const {
@@ -43,6 +45,8 @@ ls_vec3f GridScene::to_grid(ls_vec3f world) const {
 
 GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int patches) {
   if (scene.triangles.empty()) throw Error("scene '" + scene.name + "' has no triangles");
+  if (request.is_automatic() || patches == kAutoPatches)
+    throw Error("scene '" + scene.name + "': grid and patches 'auto' must be chosen (resolve_auto_settings) before snapping");
   if (patches < 1 || patches > kMaxPatches)
     throw Error(fmt::format("patches must be in 1..{}, got {}", kMaxPatches, patches));
   // A scene made in code has not been through the loaders' checks: every index
@@ -83,13 +87,10 @@ GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int pa
       voxel_world[k] = extent[k] > 0.0 ? extent[k] / res[k] : longest / res[k];
     }
   } else {
-    const int r = request.is_automatic() ? automatic_grid_resolution(scene.triangles.size()) : request.longest_axis;
+    const int r = request.longest_axis;
     if (r < 1) throw Error(fmt::format("grid resolution must be positive, got {}", r));
-    const double voxel = longest / r;
-    for (int k = 0; k < 3; ++k) {
-      voxel_world[k] = voxel;
-      res[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / voxel - 1e-9)));
-    }
+    res = cubic_grid_resolution(extent, r);
+    for (int k = 0; k < 3; ++k) voxel_world[k] = longest / r;
   }
 
   // Voxel ids are int32 (grid_layout.h).

@@ -50,13 +50,14 @@ struct GridScene {
   ls_vec3f to_grid(ls_vec3f world) const;
 };
 
-// Resolve the grid resolution (automatic when the request is empty), choose the
-// lattice and snap the scene onto it. Throws ls::Error on impossible requests.
+// Resolve the grid resolution, choose the lattice and snap the scene onto it.
+// Throws ls::Error on impossible requests, and on "auto" grid or patches: those
+// are chosen first by app/auto_settings.h (resolve_auto_settings).
 GridScene snap_to_lattice(const Scene& scene, const GridRequest& grid, int patches);
 
-// The automatic grid resolution for a mesh of `triangle_count` triangles:
-// voxels along the longest axis = clamp(round(2 * cbrt(triangle_count)), 4, 64).
-int automatic_grid_resolution(size_t triangle_count);
+// Voxels per axis of a grid of cubic voxels with `longest_axis` voxels along
+// the longest side of a box of this `extent` (a flat axis gets one voxel).
+std::array<int, 3> cubic_grid_resolution(const std::array<double, 3>& extent, int longest_axis);
 
 }  // namespace ls
 

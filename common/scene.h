@@ -29,12 +29,32 @@ struct PointLight {
 };
 
 // Grid resolution as requested: either voxels along the longest axis of the
-// scene bounds (cubic voxels), or an explicit count per axis. 0 means "choose".
+// scene bounds (cubic voxels), or an explicit count per axis. 0 means "auto":
+// chosen by the cost model of app/auto_settings.h before the scene is snapped.
 struct GridRequest {
   int longest_axis = 0;
   std::array<int, 3> per_axis{0, 0, 0};
   bool is_per_axis() const { return per_axis[0] > 0; }
   bool is_automatic() const { return longest_axis == 0 && !is_per_axis(); }
+};
+
+// Patches per voxel face edge "auto": chosen with the grid (app/auto_settings.h).
+constexpr int kAutoPatches = 0;
+
+// What the automatic settings chose and what their cost model expects of it
+// (app/auto_settings.h); `grid_auto` and `patches_auto` both false when the
+// scene gave its settings explicitly.
+struct AutoSettingsChoice {
+  bool grid_auto = false, patches_auto = false;
+  int longest_axis = 0;                     // voxels along the longest axis
+  std::array<int, 3> resolution{0, 0, 0};   // voxels per axis
+  int patches = 0;
+  double expected_tests_per_ray = 0.0;      // triangle tests of one ray
+  double expected_cost_per_ray = 0.0;       // in triangle tests: tests + voxel steps + shaft lookups
+  double expected_bytes = 0.0;              // all buffers
+  double expected_build_ms = 0.0;           // reference build, single thread
+  double line_space_voxels = 0.0, shafts = 0.0, shaft_candidates = 0.0;
+  bool any() const { return grid_auto || patches_auto; }
 };
 
 struct Scene {
@@ -46,8 +66,9 @@ struct Scene {
   std::vector<PointLight> lights;
   ls_vec3f background{0.0f, 0.0f, 0.0f};
   GridRequest grid;
-  int patches = 5;
+  int patches = 5;                                 // or kAutoPatches
   int width = 850, height = 850;
+  AutoSettingsChoice auto_settings;                // filled when grid or patches were "auto"
   std::vector<LoadWarning> warnings;               // problems of the files the loader worked around
 };
 

@@ -213,22 +213,32 @@ SceneFile read_scene_file(const std::string& path) {
 
   if (root.contains("background")) scene.background = keys.vec3(root["background"], "background", 0.0);
 
-  // Grid: R along the longest axis, or [rx, ry, rz].
+  // Grid: R along the longest axis, [rx, ry, rz], or "auto" (app/auto_settings.h).
   if (root.contains("grid")) {
     const json& g = root["grid"];
     GridRequest grid;
-    if (g.is_array()) {
-      if (g.size() != 3) keys.fail("grid", "must be an integer or an array of 3 integers");
+    if (g.is_string()) {
+      if (g.get<std::string>() != "auto") keys.fail("grid", "must be an integer, an array of 3 integers or \"auto\"");
+    } else if (g.is_array()) {
+      if (g.size() != 3) keys.fail("grid", "must be an integer, an array of 3 integers or \"auto\"");
       for (int k = 0; k < 3; ++k) grid.per_axis[k] = keys.integer(g[k], fmt::format("grid[{}]", k), 1, kMaxGrid);
     } else if (g.is_number()) {
       grid.longest_axis = keys.integer(g, "grid", 1, kMaxGrid);
     } else {
-      keys.fail("grid", "must be an integer or an array of 3 integers");
+      keys.fail("grid", "must be an integer, an array of 3 integers or \"auto\"");
     }
     scene.grid = grid;
   }
 
-  if (root.contains("patches")) scene.patches = keys.integer(root["patches"], "patches", 1, kMaxPatches);
+  if (root.contains("patches")) {
+    const json& p = root["patches"];
+    if (p.is_string() && p.get<std::string>() == "auto")
+      scene.patches = kAutoPatches;
+    else if (p.is_string())
+      keys.fail("patches", fmt::format("must be an integer between 1 and {} or \"auto\"", kMaxPatches));
+    else
+      scene.patches = keys.integer(p, "patches", 1, kMaxPatches);
+  }
 
   if (root.contains("size")) {
     const json& s = root["size"];
@@ -340,8 +350,8 @@ void frame_mesh(Scene& scene) {
 
   scene.lights = {PointLight{eye, ls_v3f(1, 1, 1)}};
   scene.background = ls_v3f(0.1f, 0.1f, 0.1f);
-  scene.grid = GridRequest{};  // automatic: resolved where the grid is built
-  scene.patches = 5;
+  scene.grid = GridRequest{};  // both automatic: chosen by app/auto_settings.h
+  scene.patches = kAutoPatches;
   scene.width = scene.height = 850;
 }
 

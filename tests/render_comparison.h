@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <string>
 
+#include "app/auto_settings.h"
 #include "app/backend_factory.h"
+#include "app/line_space_rule.h"
 #include "common/camera_rays.h"
 #include "common/frame.h"
 #include "common/shading.h"
@@ -111,6 +113,7 @@ inline Comparison compare_backends(const std::string& scene_arg, int size, const
   Scene scene = load_scene(scene_arg);
   scene.width = scene.height = size;
   if (grid > 0) scene.grid = GridRequest{grid, {0, 0, 0}};
+  resolve_auto_settings(scene, kAutoLineSpaceMinCandidates);  // a bare mesh's "auto"
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const auto rays = primary_rays(scene.camera, gs);
   BuiltBackend a = build_backend(gs, first);

@@ -91,6 +91,7 @@ TEST_CASE("line space image agrees with the grid image on the teapot", "[linespa
   const std::string path = checkout_scene("teapot", "teapot.obj");
   LS_SKIP_UNLESS(!path.empty(), "teapot.obj under ../shared/scenes");
   Scene scene = load_scene(path);
+  resolve_auto_settings(scene, kAutoLineSpaceMinCandidates);  // the bare mesh's "auto" grid and patches
   scene.width = scene.height = 300;
   check_against_grid(scene);
 }

@@ -204,6 +204,7 @@ GridScene snapped(const std::string& scene_arg, int grid, int patches, int size)
   if (grid > 0) scene.grid = GridRequest{grid, {0, 0, 0}};
   if (patches > 0) scene.patches = patches;
   scene.width = scene.height = size;
+  resolve_auto_settings(scene, kAutoLineSpaceMinCandidates);  // a bare mesh's "auto"
   return snap_to_lattice(scene, scene.grid, scene.patches);
 }
 

@@ -564,7 +564,7 @@ TEST_CASE("scene: a bare mesh is framed by the camera", "[scene]") {
   CHECK(s.lights[0].position.z == s.camera.eye.z);
   CHECK(s.background.x == Approx(0.1f));
   CHECK(s.grid.is_automatic());
-  CHECK(s.patches == 5);
+  CHECK(s.patches == ls::kAutoPatches);
   CHECK(s.width == 850);
   CHECK(s.height == 850);
 }
@@ -783,8 +783,8 @@ TEST_CASE("scene: errors in scene files", "[scene]") {
     CHECK_THAT(key_error("\"grid\": -8"), Contains("key 'grid' must be between 1 and 1024"));
     CHECK_THAT(key_error("\"grid\": 5000"), Contains("key 'grid' must be between 1 and 1024"));
     CHECK_THAT(key_error("\"grid\": 8.5"), Contains("key 'grid' must be an integer"));
-    CHECK_THAT(key_error("\"grid\": \"fine\""), Contains("key 'grid' must be an integer or an array of 3 integers"));
-    CHECK_THAT(key_error("\"grid\": [8, 8]"), Contains("key 'grid' must be an integer or an array of 3 integers"));
+    CHECK_THAT(key_error("\"grid\": \"fine\""), Contains("key 'grid' must be an integer, an array of 3 integers or \"auto\""));
+    CHECK_THAT(key_error("\"grid\": [8, 8]"), Contains("key 'grid' must be an integer, an array of 3 integers or \"auto\""));
     CHECK_THAT(key_error("\"grid\": [8, 0, 8]"), Contains("key 'grid[1]' must be between 1 and 1024"));
   }
   SECTION("bad patches") {
