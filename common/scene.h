@@ -39,7 +39,7 @@ struct GridRequest {
 };
 
 // Patches per voxel face edge "auto": chosen with the grid (app/auto_settings.h).
-constexpr int kAutoPatches = 0;
+constexpr int kAutoPatches = -1;
 
 // What the automatic settings chose and what their cost model expects of it
 // (app/auto_settings.h); `grid_auto` and `patches_auto` both false when the

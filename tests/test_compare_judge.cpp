@@ -156,7 +156,9 @@ TEST_CASE("compare --judge counts and locates planted ties and proven-wrong pixe
                                  "compare " + (dir / "a.ids").string() + " " + (dir / "none.ids").string() + " --judge " + scene}) {
     INFO(bad);
     CHECK(run_linespace(bad + " --json " + json.string(), err) == 1);
-    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    // One error line (after the "auto settings:" line of the loaded mesh, if any).
+    const size_t auto_line = err.rfind("auto settings:", 0) == 0 ? err.find('\n') + 1 : 0;
+    CHECK(std::count(err.begin() + auto_line, err.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(json));
   }
   fs::remove_all(dir);
