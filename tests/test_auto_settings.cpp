@@ -76,7 +76,8 @@ TEST_CASE("auto settings: --grid auto and --patches auto parse, bad values are o
   CHECK_THROWS_WITH(ls::parse_patches("many"), Contains("got 'many'"));
   CHECK_THROWS_WITH(ls::parse_grid("automatic"), Contains("--grid expects R, RXxRYxRZ or auto"));
 
-  for (const std::string bad : {"--patches fine", "--patches 0", "--patches 30", "--grid auto2", "--grid 0"}) {
+  for (const std::string bad : {"--patches fine", "--patches 0", "--patches 30", "--grid auto2", "--grid 0",
+                                "--grid 4x4x4 --patches auto"}) {
     const ls::test::CliResult r = run_linespace("render cornell --size 8x8 " + bad + " -o " +
                                                 (ls::test::cli_scratch() / "never.png").string());
     INFO(bad << ": " << r.err);
