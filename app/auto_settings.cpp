@@ -79,6 +79,8 @@ VoxelOccupancy estimate_occupancy(const Scene& scene, int longest_axis) {
       p[i][1] = (v.y - bounds.lo[1]) / voxel;
       p[i][2] = (v.z - bounds.lo[2]) / voxel;
     }
+    // A non-finite corner is refused when the scene is snapped; not binned here.
+    if (!std::all_of(&p[0][0], &p[0][0] + 9, [](double x) { return std::isfinite(x); })) continue;
     int lo[3], hi[3];
     double longest_side = 0.0;
     for (int k = 0; k < 3; ++k) {
@@ -173,6 +175,10 @@ AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& oc
 AutoSettingsChoice choose_auto_settings(const Scene& scene, uint32_t min_candidates) {
   const bool grid_auto = scene.grid.is_automatic(), patches_auto = scene.patches == kAutoPatches;
   if (scene.triangles.empty()) throw Error("scene '" + scene.name + "' has no triangles");
+  const std::array<double, 3> extent = extent_of(scene_bounds(scene));
+  const double longest = std::max({extent[0], extent[1], extent[2]});
+  if (!std::isfinite(longest)) throw Error("scene '" + scene.name + "' is too large: its extent overflows");
+  if (!(longest > 0.0)) throw Error("scene '" + scene.name + "' has no extent: all vertices coincide");
   if (scene.grid.is_per_axis() && patches_auto)
     throw Error("--patches auto needs a grid given as R (voxels along the longest axis) or auto, not RXxRYxRZ");
 
@@ -180,7 +186,6 @@ AutoSettingsChoice choose_auto_settings(const Scene& scene, uint32_t min_candida
   if (!grid_auto) {
     grids.push_back(scene.grid.longest_axis);
   } else {
-    const std::array<double, 3> extent = extent_of(scene_bounds(scene));
     const double voxel_budget = std::max(kMinVoxelBudget, kMaxVoxelsPerTriangle * scene.triangles.size());
     for (int r : kGridCandidates) {
       const std::array<int, 3> res = cubic_grid_resolution(extent, r);

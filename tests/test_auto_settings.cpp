@@ -205,3 +205,12 @@ TEST_CASE("auto settings: printed, in render --json, and explicit values overrid
   REQUIRE(r.status == 0);
   CHECK(read_json(dir / "s.json")["auto_settings"]["grid"] == "auto");
 }
+
+TEST_CASE("auto settings: a mesh without extent is refused with the lattice's message", "[auto]") {
+  ls::Scene point = soup(3, 0.0f, 0.0f, false);  // every vertex at the origin
+  CHECK_THROWS_WITH(ls::choose_auto_settings(point, ls::kAutoLineSpaceMinCandidates),
+                    Contains("has no extent: all vertices coincide"));
+  ls::Scene empty = point;
+  empty.triangles.clear();
+  CHECK_THROWS_WITH(ls::choose_auto_settings(empty, ls::kAutoLineSpaceMinCandidates), Contains("has no triangles"));
+}
