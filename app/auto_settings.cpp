@@ -31,8 +31,11 @@ constexpr double kSizeWeight = 0.14;
 // grid = kVoxelsPerRay * mean candidates of a non-empty voxel.
 constexpr double kVoxelsPerRay = 1.8;
 // Cost of a shaft lookup and of one voxel step of the 3D-DDA, in triangle tests.
+// A ray crosses about 6 V / A voxels of a grid box of V voxels and surface A
+// (in voxel faces): Cauchy's mean chord 4 V / A, times 3/2 axis crossings per
+// unit length for directions of every kind; R for a cube of R^3 voxels.
 constexpr double kLookupCost = 16.0;
-constexpr double kStepCost = 0.2;  // per voxel of rx + ry + rz
+constexpr double kStepCost = 0.6;
 // Reference build (single thread): milliseconds per shaft and per entry.
 constexpr double kBuildMsPerShaft = 2.7e-3;
 constexpr double kBuildMsPerEntry = 1.4e-4;
@@ -46,13 +49,15 @@ constexpr double kBuildMsPerTriangle = 0.03;
 // Settings within this fraction of the cheapest ray count as equal; of those
 // the one of fewest bytes wins.
 constexpr double kCostTolerance = 0.03;
-// The search: N from 1 to kMaxAutoPatches, grids up to kMaxVoxelsPerTriangle
-// voxels per triangle (at least kMinVoxelBudget voxels).
+// The search: N from 1 to kMaxAutoPatches; R from kMinAutoGrid to
+// kMaxAutoGrid in steps of about kGridStep (4, 5, 6, 7, 8, 10, 12, 14, 17, ...),
+// up to kMaxVoxelsPerTriangle voxels per triangle (at least kMinVoxelBudget):
+// a long thin mesh gets R up to its aspect ratio, cubic voxels around it.
 constexpr int kMaxAutoPatches = 6;
+constexpr int kMinAutoGrid = 4, kMaxAutoGrid = 1024;
+constexpr double kGridStep = 1.2;
 constexpr double kMaxVoxelsPerTriangle = 4.0;
 constexpr double kMinVoxelBudget = 4096.0;
-constexpr int kGridCandidates[] = {4,  5,  6,  8,  10, 12,  14,  16,  20,  24,  28,  32,
-                                   40, 48, 56, 64, 80, 96, 112, 128, 160, 192, 224, 256};
 
 std::array<double, 3> extent_of(const Bounds& b) {
   return {b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]};
@@ -164,8 +169,11 @@ AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& oc
   const double nonempty = std::max<size_t>(1, occ.candidates.size());
   p.expected_tests_per_ray = kVoxelsPerRay * tests / nonempty;
   const std::array<int, 3>& r = occ.resolution;
-  p.expected_cost_per_ray =
-      p.expected_tests_per_ray + kVoxelsPerRay * kLookupCost * lookups / nonempty + kStepCost * (r[0] + r[1] + r[2]);
+  const double volume = static_cast<double>(r[0]) * r[1] * r[2];
+  const double surface = 2.0 * (static_cast<double>(r[0]) * r[1] + static_cast<double>(r[1]) * r[2] +
+                                static_cast<double>(r[2]) * r[0]);
+  const double steps = 6.0 * volume / surface;
+  p.expected_cost_per_ray = p.expected_tests_per_ray + kVoxelsPerRay * kLookupCost * lookups / nonempty + kStepCost * steps;
   p.expected_bytes =
       predicted_bytes(scene.triangles.size(), r, voxel_candidates, p.line_space_voxels, p.shafts, p.shaft_candidates);
   p.expected_build_ms = kBuildMsPerShaft * p.shafts + kBuildMsPerEntry * p.shaft_candidates;
@@ -187,9 +195,10 @@ AutoSettingsChoice choose_auto_settings(const Scene& scene, uint32_t min_candida
     grids.push_back(scene.grid.longest_axis);
   } else {
     const double voxel_budget = std::max(kMinVoxelBudget, kMaxVoxelsPerTriangle * scene.triangles.size());
-    for (int r : kGridCandidates) {
+    for (int r = kMinAutoGrid; r <= kMaxAutoGrid; r = std::max(r + 1, static_cast<int>(std::lround(r * kGridStep)))) {
       const std::array<int, 3> res = cubic_grid_resolution(extent, r);
-      if (grids.empty() || static_cast<double>(res[0]) * res[1] * res[2] <= voxel_budget) grids.push_back(r);
+      if (!grids.empty() && static_cast<double>(res[0]) * res[1] * res[2] > voxel_budget) break;
+      grids.push_back(r);
     }
   }
   std::vector<int> patch_counts;

@@ -113,7 +113,7 @@ TEST_CASE("auto settings: the choice keeps the model's bounds and budgets", "[au
   CHECK(c.grid_auto);
   CHECK(c.patches_auto);
   CHECK(c.longest_axis >= 4);
-  CHECK(c.longest_axis <= 256);
+  CHECK(c.longest_axis <= 1024);
   CHECK(c.patches >= 1);
   CHECK(c.patches <= 6);
   // At most 4 voxels per triangle (or 4096), within the bytes and build budgets.
@@ -213,4 +213,19 @@ TEST_CASE("auto settings: a mesh without extent is refused with the lattice's me
   ls::Scene empty = point;
   empty.triangles.clear();
   CHECK_THROWS_WITH(ls::choose_auto_settings(empty, ls::kAutoLineSpaceMinCandidates), Contains("has no triangles"));
+}
+
+TEST_CASE("auto settings: a long thin mesh gets cubic voxels about its thickness", "[auto]") {
+  // 20,000 small triangles in a 1000 x 1 x 1 rod: a ray across it crosses a
+  // voxel or two whatever R is, so R grows towards the rod's aspect ratio.
+  ls::Scene rod = soup(20000, 1.0f, 0.02f, false);
+  for (size_t v = 0; v < rod.positions.size(); v += 3) {  // move each triangle along x, unstretched
+    const float shift = 999.0f * rod.positions[v].x;
+    for (size_t i = v; i < v + 3; ++i) rod.positions[i].x += shift;
+  }
+  const ls::AutoSettingsChoice c = ls::choose_auto_settings(rod, ls::kAutoLineSpaceMinCandidates);
+  INFO("grid " << c.resolution[0] << "x" << c.resolution[1] << "x" << c.resolution[2]);
+  CHECK(c.resolution[0] >= 100);
+  CHECK(c.resolution[1] <= 2);
+  CHECK(c.resolution[2] <= 2);
 }
