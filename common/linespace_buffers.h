@@ -29,6 +29,15 @@ struct LineSpaceBuffers {
   }
 };
 
+// Does any voxel of this offset_LS (either layout) have a line space? Where
+// none has, the walk is the grid's (every non-empty voxel tests its list), and
+// the tracers take the grid's loop, which skips the per-voxel check.
+inline bool any_line_space(const std::vector<uint32_t>& offset_LS) {
+  for (uint32_t offset : offset_LS)
+    if (offset < LS_VOXEL_LIST) return true;
+  return false;
+}
+
 }  // namespace ls
 
 #endif

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/trace_walk.h"
 
 namespace ls {
 namespace {
@@ -159,7 +160,9 @@ OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
   OpenClKernel k = ctx_->kernel("trace.cl", name);
   const ls_grid& g = scene_.grid;
   const bool line_space = ls_ || compact_;
-  const cl_int structure = line_space ? 1 : 0;
+  // A line space without any voxel that has one walks as the grid (linespace_buffers.h: any_line_space).
+  const bool walks_line_space = line_space && any_line_space(ls_ ? ls_->offset_LS : compact_->offset_LS);
+  const cl_int structure = walks_line_space ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
   const cl_int shafts = line_space ? ls_shaft_count(g.patches) : 0;
   const cl_int sorted = sorted_lists_ ? 1 : 0;
   const cl_int has_back = (sorted_ && !sorted_->lsCandListBack.empty()) || compact_back_ ? 1 : 0;

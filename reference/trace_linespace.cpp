@@ -33,7 +33,7 @@ LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers&
                                  ls_trace_method method)
     : scene_(scene), grid_(grid), ls_(&line_space), sorted_(sorted), walk_(grid_walk_structure(scene, grid)) {
   // The thesis layout's buffers, with a sort's lists in place of the unsorted ones.
-  walk_.structure = LS_STRUCTURE_LINE_SPACE;
+  walk_.structure = any_line_space(line_space.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
   walk_.layout = LS_LAYOUT_THESIS;
   walk_.shafts = line_space.shafts_per_voxel;
   walk_.offset_LS = line_space.offset_LS.data();
@@ -50,7 +50,7 @@ LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers&
                                  bool sorted_lists, const CompactLineSpace* back, ls_trace_method method)
     : scene_(scene), grid_(grid), compact_(&lists), compact_back_(back), walk_(grid_walk_structure(scene, grid)) {
   // The compact layout's records (common/compact_layout.h).
-  walk_.structure = LS_STRUCTURE_LINE_SPACE;
+  walk_.structure = any_line_space(lists.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
   walk_.layout = LS_LAYOUT_COMPACT;
   walk_.shafts = ls_shaft_count(scene.grid.patches);
   walk_.offset_LS = lists.offset_LS.data();
