@@ -88,6 +88,9 @@ void run_bench(const BenchArgs& args) {
       if (backend == "embree") embree_frame_ms = frame_ms;
       nlohmann::json run = {{"backend", backend},
                             {"structure", structure},
+                            {"sort", "none"},                // bench times the exact structures:
+                            {"trace", "closest"},            // the unsorted lists, closest hit,
+                            {"ray_kind", "primary+shadow"},  // a frame's primary and shadow rays
                             {"build_ms", built.total_build_ms()},
                             {"frame_ms", frame_ms},
                             {"frame_cpu_ms", cpu_times[cpu_times.size() / 2]},

@@ -216,10 +216,15 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
     CHECK(run["rays"].get<uint64_t>() >= 48u * 48u);  // primary rays, then the shadow rays
     CHECK(run["bytes_total"].get<uint64_t>() > 0);
     CHECK(run["frame_time_vs_embree"].get<double>() > 0.0);
+    CHECK(run["ray_kind"] == "primary+shadow");
+    CHECK(run["sort"] == "none");
+    CHECK(run["trace"] == "closest");
   }
   // The line space kept exactly the voxels of at least 4 candidates; both backends agree.
   const nlohmann::json& ls = runs.at("reference/linespace");
   CHECK(ls["line_space"] == "4");
+  CHECK(ls["layout"] == "compact");  // the default
+  CHECK(ls["bytes"].contains("lsCompact"));
   CHECK(ls["line_space_min_candidates"] == 4);
   CHECK(ls["line_space_voxels"].get<uint64_t>() > 0);
   CHECK(ls["voxel_list_voxels"].get<uint64_t>() > 0);
@@ -232,7 +237,25 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
                             "triangle_tests_per_ray"})
       CHECK(ocl[key] == ls[key]);
   }
-  // A bad rule is refused with one line, and no JSON is written.
+  // The thesis layout: the same rays and tests, the thesis' buffers.
+  const Result thesis =
+      run_linespace("bench cornell --size 48x48 --frames 1 --line-space 4 --backends reference --layout thesis --json " +
+                    json_path.string());
+  REQUIRE(thesis.status == 0);
+  for (const nlohmann::json& run : read_json(json_path)["runs"]) {
+    if (run["structure"] != "linespace") continue;
+    CHECK(run["layout"] == "thesis");
+    CHECK(run["bytes"].contains("lineSpaces"));
+    CHECK(run["triangle_tests_per_ray"] == ls["triangle_tests_per_ray"]);
+    CHECK(run["bytes_total"].get<uint64_t>() > ls["bytes_total"].get<uint64_t>());
+  }
+  // A bad rule or layout is refused with one line, and no JSON is written.
+  fs::remove(json_path);
+  const Result bad_layout = run_linespace("bench cornell --layout small --json " + json_path.string());
+  CHECK(bad_layout.status == 1);
+  CHECK(line_count(bad_layout.err) == 1);
+  CHECK_THAT(bad_layout.err, Contains("layout"));
+  CHECK_FALSE(fs::exists(json_path));
   fs::remove(json_path);
   const Result bad = run_linespace("bench cornell --line-space some --json " + json_path.string());
   CHECK(bad.status == 1);
