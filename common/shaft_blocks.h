@@ -166,4 +166,87 @@ LS_FN int ls_triangle_covers_block(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_vec3l 
   return 1;
 }
 
+// ---------------------------------------------------------------------------
+// LINES OF SHAFTS: hits along a line form an interval (thesis §2.3.1's
+// numbering; the group decision of issue 11 part 4 after the block walk).
+//
+// A shaft of face pair (fa, fb) is (ia, ja, ib, jb): patch (ia, ja) of fa and
+// patch (ib, jb) of fb, id = pair N^4 + (ja N + ia) N^2 + jb N + ib
+// (ls_shaft_id's numbering, as ls_block_tiles reads it). Its 4 *axes* are the
+// 4 coordinates; the *line* of a shaft along axis x is the N shafts that
+// differ from it only in coordinate x.
+//
+// THEOREM. For a closed convex set T (a triangle, possibly degenerate) the
+// shafts of a line that meet T are consecutive.
+// PROOF (axis ib; jb alike, ia and ja with the faces' roles swapped). Fix the
+// patch pa of fa and the row jb of fb. Shaft (pa, pb) = conv(pa ∪ pb) is the
+// union of the segments [y, z], y in pa, z in pb (pa, pb convex), so it meets
+// T iff pb meets the shadow C = {z in fb's plane : [y, z] meets T for some y
+// in pa}. C is convex: if T meets pa, C is the whole plane; otherwise a point
+// of C is z = y + m (x - y), y in pa, x in T, m >= 1, and for two such points
+// z1, z2 (y1, x1, m1; y2, x2, m2) and w in [0, 1], w z1 + (1 - w) z2 is
+// the point of m = w m1 + (1 - w) m2 >= 1, x = (w m1 x1 + (1 - w) m2 x2) / m
+// (in T, convex) and y = (w (m1 - 1) y1 + (1 - w) (m2 - 1) y2) / (m - 1) (in
+// pa, convex; for m = 1 the point is x itself, in T and so in C). The patches
+// of row jb are the squares [ib s, (ib + 1) s] x [jb s, (jb + 1) s] (s = the
+// patch size) of the strip R = [0, N s] x [jb s, (jb + 1) s]; such a square
+// meets C iff its u-interval meets the u-projection of C ∩ R, an interval
+// (C ∩ R is convex). The ib whose [ib s, (ib + 1) s] meet one interval are
+// consecutive.
+// So, along a line, a shaft between two hits is a hit, and a shaft beyond a
+// miss that lies beyond a hit (hit, miss, shaft in this order, either way) is
+// a miss: both are exact consequences of exact decisions.
+//
+// PHASES. The phase of a shaft is how many of its 4 coordinates are odd. The
+// shafts are decided phase after phase (0 to 4). A shaft of phase p with an
+// odd coordinate c on axis x has, on its line along x, the shafts of even
+// coordinate t decided already (their phase is p - 1); from them
+// ls_line_inference proves it a hit or a miss where it can, and only the
+// others are tested. Within a phase no shaft waits for another, so a parallel
+// backend decides a phase at once.
+
+// Phase of a shaft: the number of odd coordinates among (ia, ja, ib, jb).
+LS_FN ls_i32 ls_shaft_phase(ls_i32 shaft, ls_i32 n) {
+  ls_i32 rest = shaft % (n * n * n * n);
+  ls_i32 la = rest / (n * n), lb = rest % (n * n);
+  return ((la % n) & 1) + ((la / n) & 1) + ((lb % n) & 1) + ((lb / n) & 1);
+}
+
+// Coordinate `axis` (0: ia, 1: ja, 2: ib, 3: jb) of a shaft, and the stride of
+// its id along that axis.
+LS_FN ls_i32 ls_shaft_coordinate(ls_i32 shaft, ls_i32 n, ls_i32 axis) {
+  ls_i32 rest = shaft % (n * n * n * n);
+  ls_i32 la = rest / (n * n), lb = rest % (n * n);
+  ls_i32 l = axis < 2 ? la : lb;
+  return (axis & 1) ? l / n : l % n;
+}
+LS_FN ls_i32 ls_shaft_axis_stride(ls_i32 n, ls_i32 axis) {
+  ls_i32 strides[4];
+  strides[0] = n * n;
+  strides[1] = n * n * n;
+  strides[2] = 1;
+  strides[3] = n;
+  return strides[axis];
+}
+
+// Along one line: c is the target's coordinate (odd), hit[t] for the even t
+// of [0, n) (t != c) the hit masks of the decided shafts of the line (bit i:
+// candidate i; 0 = a proven miss). Adds to *sure_hit the candidates with a
+// hit on both sides, to *sure_miss those with a hit and then a miss on the way
+// to c from either side (the theorem above).
+LS_FN void ls_line_inference(const ls_u32* hit, ls_i32 n, ls_i32 c, ls_u32* sure_hit, ls_u32* sure_miss) {
+  ls_u32 below = 0, miss = 0;  // below: a hit at some even t < c so far
+  for (ls_i32 t = 0; t < c; t += 2) {
+    miss |= below & ~hit[t];
+    below |= hit[t];
+  }
+  ls_u32 above = 0;
+  for (ls_i32 t = ((n - 1) & ~1); t > c; t -= 2) {
+    miss |= above & ~hit[t];
+    above |= hit[t];
+  }
+  *sure_hit |= below & above;
+  *sure_miss |= miss;
+}
+
 #endif

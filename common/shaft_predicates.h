@@ -57,9 +57,10 @@
 // proofs of a common point: a triangle vertex inside all facet half-spaces of
 // S lies in S (S is the intersection of its facet half-spaces); a triangle
 // edge whose 1D clip by those half-spaces is not empty
-// (ls_segment_meets_planes); a segment between two shaft points (inside S,
-// which is convex) from one side of T's plane to the other that crosses the
-// closed triangle (ls_line_meets_triangle).
+// (ls_segment_meets_planes). (The reference's ShaftClipper also accepts a
+// segment between two shaft points, inside S, which is convex, that crosses
+// the closed triangle (ls_line_meets_triangle); here the edge-edge axes
+// decide those pairs: they run anyway, and such pairs are rare.)
 #ifndef LINESPACE_SHAFT_PREDICATES_H
 #define LINESPACE_SHAFT_PREDICATES_H
 
@@ -399,24 +400,20 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
     if (ls_segment_meets_planes(dist[e], dist[(e + 1) % 3], s->nfaces)) return 1;
   const ls_vec3l* p = s->pts;
   int np = s->npts;
+  // The shaft's points against the triangle's plane: all strictly on one side
+  // separates (the triangle's normal, case (ii)).
   if (!ls_is_zerol(t->n)) {
-    // The shaft's points against the triangle's plane: all strictly on one
-    // side separates; a segment between two of them (inside the shaft, which
-    // is convex) from one side to the other that crosses the closed triangle
-    // is a common point.
-    ls_i64 side[8];
     int pos = 0, neg = 0;
     for (int m = 0; m < np; ++m) {
-      side[m] = ls_dotl(t->n, ls_subl(p[m], a));
-      pos |= side[m] >= 0;
-      neg |= side[m] <= 0;
+      ls_i64 side = ls_dotl(t->n, ls_subl(p[m], a));
+      pos |= side >= 0;
+      neg |= side <= 0;
     }
     if (!pos || !neg) return 0;
-    for (int i = 0; i < np; ++i)
-      for (int j = i + 1; j < np; ++j)
-        if (((side[i] > 0 && side[j] < 0) || (side[i] < 0 && side[j] > 0)) && ls_line_meets_triangle(p[i], p[j], a, b, c))
-          return 1;
   }
+  // The facet normals (the plane loop above) and the triangle's normal did
+  // not separate; the edge-edge axes, case (iii), are the last candidates:
+  // if none separates either, the two share a point.
   return !ls_edge_axes_separate(t, s);
 }
 

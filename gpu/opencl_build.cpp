@@ -178,7 +178,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   // of one voxel needs: checked before any work starts.
   const std::vector<int32_t> tri_host = scene.packed_lattice_triangles();
   const uint64_t resident = tri_host.size() * 4 + (static_cast<uint64_t>(V) + 1) * 4 * 5 +
-                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + (1u << 16);
+                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + S * 4 + (1u << 16);
   const uint64_t largest_words = (largest_count + 31) / 32;
   const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + largest_words * (S + 2 * H) * 4;
   ctx.require_memory(resident + one_voxel,
@@ -203,6 +203,17 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const OpenClBuffer nonempty_voxels = ctx.buffer(std::max<size_t>(nonempty, 1) * 4, "non-empty voxel ids");
   assign.args(offV, index, V, S, options.min_candidates, offset_LS, nonempty_voxels);
   ctx.run(assign, V);
+
+  // The shaft ids by phase, then by id (common/shaft_blocks.h, LINES OF
+  // SHAFTS): count_shafts runs once per phase.
+  std::vector<cl_uint> phase_order;
+  cl_uint phase_first[6] = {0, 0, 0, 0, 0, 0};
+  for (int phase = 0; phase <= 4; ++phase) {
+    for (cl_uint s = 0; s < S; ++s)
+      if (ls_shaft_phase(static_cast<ls_i32>(s), n) == phase) phase_order.push_back(s);
+    phase_first[phase + 1] = static_cast<cl_uint>(phase_order.size());
+  }
+  const OpenClBuffer phase_shafts = ctx.buffer_from(phase_order, "shafts by phase");
 
   // The shafts relative to a voxel's corner, prepared once.
   const OpenClBuffer table = ctx.buffer(static_cast<size_t>(S) * sat_bytes, "shaft table");
@@ -263,9 +274,13 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
                 parent_first, H, block_table, hull_bases, hull_bits);
       ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k), group);
     }
-    count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, H, table,
-               hull_bases, hull_bits, bases, bits, counts);
-    ctx.run(count, static_cast<size_t>(chunk_voxels) * S, group);
+    for (int phase = 0; phase <= 4; ++phase) {
+      const cl_uint size = phase_first[phase + 1] - phase_first[phase];
+      if (size == 0) continue;
+      count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S,
+                 phase_first[phase], size, phase_shafts, H, table, hull_bases, hull_bits, bases, bits, counts);
+      ctx.run(count, static_cast<size_t>(chunk_voxels) * size, group);
+    }
     ctx.finish();
     local_stats.count_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - count_start).count();

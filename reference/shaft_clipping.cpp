@@ -6,6 +6,8 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <stdexcept>
 #include <utility>
 
@@ -71,6 +73,13 @@ bool clip_triangle(const Point& a, const Point& b, const Point& c, const std::ve
   return true;
 }
 
+// States of a shaft in intersecting_shafts_relative's out[] (all made 0 or 1
+// at the end): a miss is 0 throughout.
+constexpr uint8_t kTestedHit = 1;  // a hit decided pair by pair
+constexpr uint8_t kBlockHit = 2;   // a hit with its covered block
+constexpr uint8_t kLineHit = 3;    // a hit between two hits of its line
+constexpr uint8_t kOpen = 4;       // left open by the block walk, not decided yet
+
 }  // namespace
 
 bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l shaft[8]) {
@@ -110,7 +119,7 @@ bool triangle_intersects_shaft_clipped(ls_vec3l a, ls_vec3l b, ls_vec3l c, const
   return clip_triangle(to_point(a), to_point(b), to_point(c), planes);
 }
 
-ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8]) {
+ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids) {
   Hull h;
   h.lo = v[0];
   h.hi = v[0];
@@ -146,7 +155,18 @@ ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8]) {
         bool dup = false;
         for (size_t q = h.begin; q < planes_.size() && !dup; ++q)
           dup = planes_[q].n.x == n.x && planes_[q].n.y == n.y && planes_[q].n.z == n.z;
-        if (!dup) planes_.push_back(Plane{n, v[i]});
+        if (dup) continue;
+        // The plane's number among the distinct planes of all shafts (shafts
+        // share most of their facet planes), keyed by normal and offset.
+        const ls_i64 offset = ls_dotl(n, v[i]);
+        const auto key = std::make_tuple(n.x, n.y, n.z, offset);
+        auto found = distinct_ids.find(key);
+        if (found == distinct_ids.end()) {
+          found = distinct_ids.emplace(key, static_cast<int>(distinct_.size())).first;
+          distinct_.push_back(Distinct{n, offset});
+        }
+        if (distinct_.size() > 65536) throw std::logic_error("ShaftClipper: more than 2^16 distinct shaft planes");
+        planes_.push_back(Plane{n, v[i], found->second});
       }
     }
   }
@@ -161,10 +181,20 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
   const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
   shafts_.reserve(count);
+  std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int> distinct_ids;
   for (int s = 0; s < count; ++s) {
     ls_vec3l v[8];
     ls_shaft_vertices(s, patches, voxel_units, origin, v);
-    shafts_.push_back(make_hull(v));
+    shafts_.push_back(make_hull(v, distinct_ids));
+    const Hull& hull = shafts_.back();
+    Hot hot;
+    for (int k = 0; k < 3; ++k) {
+      hot.lo[k] = static_cast<int32_t>(ls_compl(hull.lo, k));
+      hot.hi[k] = static_cast<int32_t>(ls_compl(hull.hi, k));
+    }
+    hot.planes = static_cast<uint8_t>(hull.end - hull.begin);
+    for (int q = hull.begin; q < hull.end; ++q) hot.plane[q - hull.begin] = static_cast<uint16_t>(planes_[q].distinct);
+    hot_.push_back(hot);
     corners_.insert(corners_.end(), v, v + 8);
     // The hull's edge directions as corner pairs, one pair parallel to each
     // (from the prepared record of the separating-axis test, which is not
@@ -184,6 +214,13 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     }
     edge_masks_.push_back(mask);
   }
+  // Each shaft's phase and coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
+  for (int s = 0; s < count; ++s) {
+    Lines l;
+    l.phase = static_cast<uint8_t>(ls_shaft_phase(s, patches));
+    for (int axis = 0; axis < 4; ++axis) l.coord[axis] = static_cast<uint8_t>(ls_shaft_coordinate(s, patches, axis));
+    shaft_lines_.push_back(l);
+  }
   // The blocks of levels 1..L (level 0 are the shafts above).
   levels_ = ls_block_levels(patches);
   block_corners_.resize(levels_ + 1);
@@ -201,7 +238,7 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
 // out[s] = 1 for every shaft s of block `block` of level `level`.
 void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
   if (level == 0) {
-    out[block] = 2;  // 2: accepted with its block (made 1 at the end)
+    out[block] = kBlockHit;  // made 1 at the end
     return;
   }
   int children[16];
@@ -209,12 +246,12 @@ void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
   for (int i = 0; i < count; ++i) accept_block(level - 1, children[i], out);
 }
 
-void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, int* tested,
-                               ShaftClipStats* stats) const {
+void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out,
+                               std::vector<int>* open, ShaftClipStats* stats) const {
   const ls_vec3l a = tri->v[0], b = tri->v[1], c = tri->v[2], normal = tri->n;
-  if (level == 0) {  // a shaft: the per-pair decision
-    out[block] = intersects_relative(block, a, b, c, stats);
-    ++*tested;
+  if (level == 0) {  // a shaft: left open, decided after the walk in its phase
+    out[block] = kOpen;
+    open[shaft_lines_[block].phase].push_back(block);
     return;
   }
   if (stats) stats->block_tests++;
@@ -228,7 +265,7 @@ void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint
   }
   int children[16];
   const int count = ls_block_children(block, level, n_, children);
-  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, out, tested, stats);
+  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, out, open, stats);
 }
 
 int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
@@ -236,18 +273,63 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   std::fill(out, out + shaft_count(), uint8_t{0});
   ls_tri_sat tri;
   ls_tri_sat_init(a, b, c, &tri);
-  int tested = 0;
-  // Level L's blocks are the 15 face pairs (ids 0..14).
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, out, &tested, stats);
-  int hits = 0;
-  for (int s = 0; s < shaft_count(); ++s) hits += out[s] != 0;
-  if (stats) {
-    int tested_hits = 0;  // hits decided pair by pair; the others came with a covered block
-    for (int s = 0; s < shaft_count(); ++s) tested_hits += out[s] == 1;
-    stats->block_accepts += hits - tested_hits;
-    stats->hull_skips += shaft_count() - tested - (hits - tested_hits);
+  // The triangle's vertices against every distinct shaft plane, once (shafts
+  // share most of their planes: 1,674 distinct planes for the 63,150 facets
+  // of the 9,375 shafts at N = 5): the signed distances n . v - offset of a,
+  // b, c, exact (as in decide()). The shafts below look their planes up here.
+  std::vector<ls_i64> dist(3 * distinct_.size());
+  for (size_t q = 0; q < distinct_.size(); ++q) {
+    const Distinct& pl = distinct_[q];
+    dist[3 * q] = ls_dotl(pl.n, a) - pl.offset;
+    dist[3 * q + 1] = ls_dotl(pl.n, b) - pl.offset;
+    dist[3 * q + 2] = ls_dotl(pl.n, c) - pl.offset;
   }
-  for (int s = 0; s < shaft_count(); ++s) out[s] = out[s] != 0;
+  // Level L's blocks are the 15 face pairs (ids 0..14). The walk leaves the
+  // shafts it cannot decide open, listed by phase.
+  std::vector<int> open[5];
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, out, open, stats);
+  // The open shafts, phase after phase (common/shaft_blocks.h, LINES OF
+  // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
+  // and a miss is a miss; only the others are decided pair by pair. A shaft's
+  // lines are read where its coordinate is odd, at the even coordinates:
+  // shafts of the phase before, all decided.
+  int tested = 0;
+  for (int phase = 0; phase <= 4; ++phase) {
+    for (const int s : open[phase]) {
+      ++tested;
+      uint32_t sure_hit = 0, sure_miss = 0;
+      for (int axis = 0; axis < 4; ++axis) {
+        const int coord = shaft_lines_[s].coord[axis];
+        if ((coord & 1) == 0) continue;
+        const int stride = ls_shaft_axis_stride(n_, axis);
+        uint32_t hit[32];
+        for (int t = 0; t < n_; t += 2) hit[t] = out[s + (t - coord) * stride] != 0;
+        ls_line_inference(hit, n_, coord, &sure_hit, &sure_miss);
+      }
+      if (sure_hit) {
+        out[s] = kLineHit;
+        if (stats) stats->line_accepts++;
+      } else if (sure_miss) {
+        out[s] = 0;
+        if (stats) stats->line_rejects++;
+      } else {
+        out[s] = decide(s, a, b, c, dist.data(), stats) ? kTestedHit : 0;
+      }
+    }
+  }
+  // One pass: count the hits and those that came with a covered block, and
+  // make every state 0 or 1.
+  int hits = 0, block_hits = 0;
+  for (int s = 0; s < shaft_count(); ++s) {
+    const uint8_t state = out[s];
+    hits += state != 0;
+    block_hits += state == kBlockHit;
+    out[s] = state != 0;
+  }
+  if (stats) {
+    stats->block_accepts += block_hits;
+    stats->hull_skips += shaft_count() - tested - block_hits;
+  }
   return hits;
 }
 
@@ -257,29 +339,46 @@ bool ShaftClipper::intersects(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_
 }
 
 bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ShaftClipStats* stats) const {
+  return decide(shaft, a, b, c, nullptr, stats);
+}
+
+bool ShaftClipper::decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_i64* table,
+                          ShaftClipStats* stats) const {
   if (stats) stats->pairs++;
-  const Hull& h = shafts_[shaft];
-  const ls_vec3l lo = h.lo, hi = h.hi;
+  // The shaft's compact record (bounding box, plane numbers): the hot data of
+  // all shafts fits a core's cache, the full planes would not.
+  const Hot& h = hot_[shaft];
   for (int k = 0; k < 3; ++k) {
     const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
     const ls_i64 tmin = pa < pb ? (pa < pc ? pa : pc) : (pb < pc ? pb : pc);
     const ls_i64 tmax = pa > pb ? (pa > pc ? pa : pc) : (pb > pc ? pb : pc);
-    if (tmax < ls_compl(lo, k) || tmin > ls_compl(hi, k)) {
+    if (tmax < h.lo[k] || tmin > h.hi[k]) {
       if (stats) stats->bbox_rejects++;
       return false;
     }
   }
   // Classify the vertices against every plane (exact int64).
-  const int begin = h.begin, end = h.end;
   int cutting[kMaxPlanes];
   ls_i64 dist[3][kMaxPlanes];  // n . (v - p0) of a, b, c for the cutting planes
   int ncut = 0;
   bool a_in = true, b_in = true, c_in = true;
-  for (int q = begin; q < end; ++q) {
-    const Plane& pl = planes_[q];
-    const ls_i64 da = ls_dotl(pl.n, ls_subl(a, pl.p0));
-    const ls_i64 db = ls_dotl(pl.n, ls_subl(b, pl.p0));
-    const ls_i64 dc = ls_dotl(pl.n, ls_subl(c, pl.p0));
+  for (int q = 0; q < h.planes; ++q) {
+    const ls_i64 *t = nullptr, *computed = nullptr;
+    ls_i64 own[3];
+    if (table) {
+      t = table + 3 * h.plane[q];  // this plane's distances, precomputed
+    } else {
+      const Distinct& pl = distinct_[h.plane[q]];
+      // n . a - offset = n . (a - p0) for a shaft corner p0 on the plane: both
+      // terms and the result are below 3 * 2^61 in magnitude (the bound of
+      // shaft_predicates.h), so int64 neither overflows nor rounds.
+      own[0] = ls_dotl(pl.n, a) - pl.offset;
+      own[1] = ls_dotl(pl.n, b) - pl.offset;
+      own[2] = ls_dotl(pl.n, c) - pl.offset;
+      computed = own;
+    }
+    if (!t) t = computed;
+    const ls_i64 da = t[0], db = t[1], dc = t[2];
     if (da > 0 && db > 0 && dc > 0) {
       if (stats) stats->plane_rejects++;
       return false;
@@ -305,40 +404,30 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
       return true;
     }
   // The triangle's plane against the shaft's corners: all strictly on one side
-  // means no; a segment between two corners (inside the shaft, which is convex)
-  // that crosses the plane inside the closed triangle means yes. Products of
-  // lattice differences (below 2^20) stay below 3 * 2^61: exact in int64.
-  {
-    const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
-    if (!ls_is_zerol(tn)) {
-      const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
-      ls_i64 side[8];
-      bool pos = false, neg = false;
-      for (int m = 0; m < 8; ++m) {
-        side[m] = ls_dotl(tn, ls_subl(v[m], a));
-        pos |= side[m] >= 0;
-        neg |= side[m] <= 0;
-      }
-      if (!pos || !neg) {
-        if (stats) stats->triangle_plane_rejects++;
-        return false;
-      }
-      for (int m1 = 0; m1 < 8; ++m1)
-        for (int m2 = m1 + 1; m2 < 8; ++m2) {
-          if ((side[m1] > 0 && side[m2] > 0) || (side[m1] < 0 && side[m2] < 0)) continue;
-          if (side[m1] == 0 && side[m2] == 0) continue;  // segment in the plane: undecided here
-          if (ls_line_meets_triangle(v[m1], v[m2], a, b, c)) {
-            if (stats) stats->shaft_segment_accepts++;
-            return true;
-          }
-        }
+  // means no. Products of lattice differences (below 2^20) stay below
+  // 3 * 2^61: exact in int64.
+  const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
+  const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
+  ls_i64 side[8];
+  if (!ls_is_zerol(tn)) {
+    bool pos = false, neg = false;
+    for (int m = 0; m < 8; ++m) {
+      side[m] = ls_dotl(tn, ls_subl(v[m], a));
+      pos |= side[m] >= 0;
+      neg |= side[m] <= 0;
+    }
+    if (!pos || !neg) {
+      if (stats) stats->triangle_plane_rejects++;
+      return false;
     }
   }
   // A separating axis (triangle edge) x (shaft edge) proves a miss; exact
   // int64 (shaft_predicates.h for the bound). These are the pairs that only
-  // an edge-edge axis separates: without it they would all go to CGAL.
+  // an edge-edge axis separates: without it they would all go to CGAL. (It
+  // runs before the costlier search for a crossing shaft segment below,
+  // which accepts far fewer pairs than this rejects: on the teapot 36,000
+  // against 1.4 million.)
   {
-    const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
     ls_vec3l dirs[LS_SHAFT_MAX_EDGES];
     int ndirs = 0;
     for (uint64_t m = edge_masks_[shaft]; m != 0 && ndirs < LS_SHAFT_MAX_EDGES; m &= m - 1) {
@@ -352,13 +441,25 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
       return false;
     }
   }
+  // A segment between two corners (inside the shaft, which is convex) that
+  // crosses the triangle's plane inside the closed triangle means yes.
+  if (!ls_is_zerol(tn))
+    for (int m1 = 0; m1 < 8; ++m1)
+      for (int m2 = m1 + 1; m2 < 8; ++m2) {
+        if ((side[m1] > 0 && side[m2] > 0) || (side[m1] < 0 && side[m2] < 0)) continue;
+        if (side[m1] == 0 && side[m2] == 0) continue;  // segment in the plane: undecided here
+        if (ls_line_meets_triangle(v[m1], v[m2], a, b, c)) {
+          if (stats) stats->shaft_segment_accepts++;
+          return true;
+        }
+      }
   // (Exactly one cutting plane never gets here: a vertex on its kept side is
   // inside every plane, and not all vertices are strictly outside it.)
   // CGAL: clip by the cutting planes only, the shaft on the positive side.
   std::vector<K::Plane_3> planes;
   planes.reserve(ncut);
   for (int i = 0; i < ncut; ++i) {
-    const Plane& pl = planes_[cutting[i]];
+    const Plane& pl = planes_[shafts_[shaft].begin + cutting[i]];
     planes.emplace_back(to_point(pl.p0), K::Vector_3(static_cast<double>(-pl.n.x), static_cast<double>(-pl.n.y),
                                                      static_cast<double>(-pl.n.z)));
   }

@@ -24,6 +24,8 @@
 #define LINESPACE_REFERENCE_SHAFT_CLIPPING_H
 
 #include <cstdint>
+#include <map>
+#include <tuple>
 #include <vector>
 
 #include "common/portable.h"
@@ -43,6 +45,8 @@ struct ShaftClipStats {
   uint64_t hull_skips = 0;      // pairs skipped by intersecting_shafts_relative's block culls
   uint64_t block_tests = 0;     // block hulls tested by intersecting_shafts_relative
   uint64_t block_accepts = 0;   // pairs accepted there as part of a whole block
+  uint64_t line_accepts = 0;    // open pairs proven hits by their line (between two hits)
+  uint64_t line_rejects = 0;    // open pairs proven misses by their line (beyond a hit and a miss)
   uint64_t bbox_rejects = 0;    // bounding boxes disjoint
   uint64_t plane_rejects = 0;   // all 3 vertices strictly outside one plane
   uint64_t vertex_accepts = 0;  // a vertex inside every plane
@@ -114,31 +118,53 @@ class ShaftClipper {
   //     the exact separating-axis test) -> every shaft of the block is a miss;
   //   * the triangle covers the block (ls_triangle_covers_block, proof in
   //     common/shaft_blocks.h) -> every shaft of the block is a hit;
-  //   * otherwise its children are visited; a shaft (level 0) is decided by
-  //     intersects_relative.
-  // Both block decisions are proofs, so out[] is the per-pair answer.
+  //   * otherwise its children are visited; a shaft (level 0) is left open.
+  // Then the open shafts are decided phase after phase (LINES OF SHAFTS in
+  // common/shaft_blocks.h): along each of its 4 patch coordinates, a shaft
+  // between two hits is a hit, one beyond a hit and then a miss is a miss;
+  // the others are decided by intersects_relative.
+  // All these decisions are proofs, so out[] is the per-pair answer.
   int intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                    ShaftClipStats* stats = nullptr) const;
 
  private:
   struct Plane {
-    ls_vec3l n;   // outward normal (gcd 1): the hull is where n . (x - p0) <= 0
-    ls_vec3l p0;  // a hull corner on the plane, relative to the voxel corner
+    ls_vec3l n;    // outward normal (gcd 1): the hull is where n . (x - p0) <= 0
+    ls_vec3l p0;   // a hull corner on the plane, relative to the voxel corner
+    int distinct;  // its index in distinct_
+  };
+  struct Distinct {  // a plane n . x = offset shared by shafts
+    ls_vec3l n;
+    ls_i64 offset;
   };
   struct Hull {
     int begin, end;   // planes_[begin .. end)
     ls_vec3l lo, hi;  // bounding box, relative
   };
-  Hull make_hull(const ls_vec3l v[8]);
+  Hull make_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
+  // intersects_relative's decision; table: the distances of the triangle's
+  // vertices from every distinct plane (3 per plane), or null to compute them.
+  bool decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_i64* table, ShaftClipStats* stats) const;
   void accept_block(int level, int block, uint8_t* out) const;
-  void visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, int* tested,
+  void visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, std::vector<int>* open,
                    ShaftClipStats* stats) const;
 
   int n_;
   int64_t units_;
   std::vector<Plane> planes_;
+  std::vector<Distinct> distinct_;  // the distinct planes of all shafts
+  struct Hot {  // what decide() reads first, compact: bounding box (relative), plane numbers in distinct_
+    int32_t lo[3], hi[3];
+    uint16_t plane[12];
+    uint8_t planes;
+  };
+  std::vector<Hot> hot_;  // by shaft id
   std::vector<Hull> shafts_;  // 15 N^4, by shaft id
   std::vector<ls_vec3l> corners_;  // 8 per shaft (ls_shaft_vertices), relative
+  struct Lines {  // a shaft's phase and its 4 coordinates (ia, ja, ib, jb), common/shaft_blocks.h
+    uint8_t phase, coord[4];
+  };
+  std::vector<Lines> shaft_lines_;  // by shaft id
   std::vector<uint64_t> edge_masks_;  // per shaft: bit 8 i + j (i < j) for a corner pair along each edge direction
   int levels_;                // L = ls_block_levels(N): level L's blocks are the face pairs
   std::vector<std::vector<ls_vec3l>> block_corners_;  // [level][8 * block + i], ls_block_vertices

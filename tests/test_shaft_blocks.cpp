@@ -30,6 +30,15 @@ struct Rng {
   ls_vec3l box(ls_i64 lo, ls_i64 hi) { return ls_v3l(in(lo, hi), in(lo, hi), in(lo, hi)); }
 };
 
+// A voxel's patches and lattice units, how many random triangles, and full
+// CGAL clipping on every k-th shaft.
+struct Config {
+  int n;
+  ls_i64 units;
+  int triangles;
+  int full_every;
+};
+
 struct Counts {
   long triangles = 0, pairs = 0, hits = 0, full_checked = 0, mismatches = 0;
 };
@@ -132,12 +141,7 @@ TEST_CASE("shaft blocks: the block walk equals the per-pair decisions on random 
   Rng r(20261216);
   Counts counts;
   ls::ShaftClipStats stats;
-  const struct {
-    int n;
-    ls_i64 units;
-    int triangles;
-    int full_every;  // full CGAL clipping on every k-th shaft
-  } configs[] = {{1, 16380, 150, 1}, {2, 16380, 120, 3}, {3, 16380, 60, 17}, {5, 16380, 40, 97}, {4, 8, 80, 11},
+  const Config configs[] = {{1, 16380, 150, 1}, {2, 16380, 120, 3}, {3, 16380, 60, 17}, {5, 16380, 40, 97}, {4, 8, 80, 11},
                  {5, 15, 60, 97}};
   for (const auto& cfg : configs) {
     const ls_i64 L = cfg.units;
@@ -209,4 +213,108 @@ TEST_CASE("shaft blocks: the block walk equals the per-pair decisions at extreme
   CHECK(counts.mismatches == 0);
   CHECK(stats.block_accepts > 0);
   CHECK(counts.hits > 0);
+}
+
+// LINES OF SHAFTS (common/shaft_blocks.h): along each of a shaft's 4 patch
+// coordinates the hits are consecutive, and the walk's line decisions (a hit
+// between two hits, a miss beyond a hit and a miss) equal the per-pair int64
+// test and CGAL's clipping, on random and adversarial triangles: degenerate
+// (a point, a segment, a sliver), in a patch plane, on patch borders, with an
+// edge along a shaft edge or a vertex at a shaft corner.
+TEST_CASE("shaft lines: hits along a line are consecutive, and line decisions equal CGAL on adversarial triangles",
+          "[shaft][blocks]") {
+  Rng r(4117);
+  long triangles = 0, lines = 0, not_consecutive = 0, mismatches = 0, cgal = 0;
+  const Config configs[] = {{2, 16380, 150, 1}, {3, 16380, 120, 1}, {3, 6, 80, 1}, {4, 16380, 50, 5}, {5, 16380, 50, 13},
+                 {5, 15, 50, 13}};
+  for (const auto& cfg : configs) {
+    const int n = cfg.n;
+    const ls_i64 L = cfg.units, s = L / n;
+    const ls_vec3l lo = ls_v3l(2 * L, 5 * L, 3 * L);
+    const ls::ShaftClipper clipper(n, L);
+    ls::ShaftClipStats stats;
+    const int shafts = clipper.shaft_count();
+    // A point of the patch lattice of the voxel's closed box (and a little beyond).
+    auto lattice = [&](int spread) {
+      return add(lo, ls_v3l(s * r.in(-spread, n + spread), s * r.in(-spread, n + spread), s * r.in(-spread, n + spread)));
+    };
+    for (int t = 0; t < cfg.triangles; ++t) {
+      const ls_i64 size = std::vector<ls_i64>{s / 3 + 1, s + 1, L, 2 * L}[t % 4];
+      const ls_vec3l centre = add(lo, r.box(-L / 4, L + L / 4));
+      ls_vec3l a = add(centre, r.box(-size, size)), b = add(centre, r.box(-size, size)),
+               c = add(centre, r.box(-size, size));
+      ls_vec3l corners[8];
+      ls_shaft_vertices(static_cast<int>(r.in(0, shafts - 1)), n, L, lo, corners);
+      switch (t % 10) {
+        case 0: b = a; c = a; break;                          // a point
+        case 1: c = add(a, ls_v3l((b.x - a.x) / 2, (b.y - a.y) / 2, (b.z - a.z) / 2)); break;  // a segment
+        case 2: c = add(add(a, ls_v3l((b.x - a.x) / 3, (b.y - a.y) / 3, (b.z - a.z) / 3)), r.box(-1, 1)); break;  // sliver
+        case 3: {  // in a patch plane (a face of the voxel or a plane between patches)
+          const int axis = static_cast<int>(r.in(0, 2));
+          const ls_i64 x = ls_compl(lo, axis) + s * r.in(0, n);
+          ls_vec3l* p[3] = {&a, &b, &c};
+          for (ls_vec3l* q : p) (axis == 0 ? q->x : axis == 1 ? q->y : q->z) = x;
+          break;
+        }
+        case 4: a = lattice(1); b = lattice(1); c = lattice(1); break;  // vertices on the patch lattice
+        case 5: {  // on patch borders: two coordinates on the lattice, one free
+          ls_vec3l* p[3] = {&a, &b, &c};
+          for (ls_vec3l* q : p) {
+            const ls_vec3l g = lattice(0);
+            const int free_axis = static_cast<int>(r.in(0, 2));
+            *q = ls_v3l(free_axis == 0 ? q->x : g.x, free_axis == 1 ? q->y : g.y, free_axis == 2 ? q->z : g.z);
+          }
+          break;
+        }
+        case 6: a = corners[r.in(0, 7)]; b = corners[r.in(0, 7)]; break;  // an edge along a shaft edge (or diagonal)
+        case 7: a = corners[r.in(0, 7)]; break;                          // a vertex at a shaft corner
+        case 8: {  // an edge along a shaft edge, extended beyond it, the third vertex in a face plane
+          const ls_vec3l p = corners[r.in(0, 3)], q = corners[4 + r.in(0, 3)];
+          a = add(p, ls_v3l(p.x - q.x, p.y - q.y, p.z - q.z));
+          b = add(q, ls_v3l(q.x - p.x, q.y - p.y, q.z - p.z));
+          c.z = lo.z + L * r.in(0, 1);
+          break;
+        }
+        default: break;  // random
+      }
+      ++triangles;
+      std::vector<uint8_t> out(shafts, 7), sat(shafts);
+      clipper.intersecting_shafts_relative(ls_subl(a, lo), ls_subl(b, lo), ls_subl(c, lo), out.data(), &stats);
+      for (int q = 0; q < shafts; ++q) {
+        ls_vec3l v[8];
+        ls_shaft_vertices(q, n, L, lo, v);
+        sat[q] = static_cast<uint8_t>(ls_triangle_overlaps_shaft(a, b, c, v));
+        bool ok = out[q] == sat[q];
+        if ((q + t) % cfg.full_every == 0) {
+          ok &= ls::triangle_intersects_shaft_clipped(a, b, c, v) == (sat[q] != 0);
+          ++cgal;
+        }
+        if (!ok && mismatches++ < 5)
+          std::printf("MISMATCH N=%d shaft %d tri (%lld,%lld,%lld) (%lld,%lld,%lld) (%lld,%lld,%lld): walk %d sat %d\n",
+                      n, q, (long long)a.x, (long long)a.y, (long long)a.z, (long long)b.x, (long long)b.y,
+                      (long long)b.z, (long long)c.x, (long long)c.y, (long long)c.z, out[q], sat[q]);
+      }
+      // The theorem itself, on the per-pair answers: every line's hits are consecutive.
+      for (int q = 0; q < shafts; ++q)
+        for (int axis = 0; axis < 4; ++axis) {
+          if (ls_shaft_coordinate(q, n, axis) != 0) continue;  // one shaft per line: its first
+          const int stride = ls_shaft_axis_stride(n, axis);
+          int runs = 0;
+          for (int i = 0; i < n; ++i) runs += sat[q + i * stride] && (i == 0 || !sat[q + (i - 1) * stride]);
+          ++lines;
+          not_consecutive += runs > 1;
+        }
+    }
+    INFO("N = " << n << ", units " << L);
+    // The rules must have been used, or the test proves nothing: a hit needs
+    // decided shafts on both sides of an odd coordinate (N >= 3), a miss two
+    // on one side (N >= 4).
+    if (n >= 3) CHECK(stats.line_accepts > 0);
+    if (n >= 4) CHECK(stats.line_rejects > 0);
+  }
+  std::printf("shaft lines: %ld triangles, %ld lines (%ld not consecutive), %ld pairs also clipped by CGAL, %ld "
+              "mismatches\n",
+              triangles, lines, not_consecutive, cgal, mismatches);
+  CHECK(not_consecutive == 0);
+  CHECK(mismatches == 0);
 }

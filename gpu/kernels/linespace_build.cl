@@ -16,9 +16,11 @@
 //      drops the candidate for every shaft of the block; a hit that covers the
 //      block (ls_triangle_covers_block) is a sure hit for every shaft of it.
 //      Candidates sure in the parent stay sure without a test. count_shafts,
-//      one work-item per (non-empty voxel, shaft), takes the sure candidates of
-//      its level-1 block as hits and tests the open ones in ascending order
-//      against its shaft (ls_triangle_overlaps_shaft_pre, equal to
+//      one work-item per (non-empty voxel, shaft), launched once per phase
+//      (common/shaft_blocks.h, LINES OF SHAFTS), takes the sure candidates of
+//      its level-1 block as hits, decides the open ones from the shaft's lines
+//      where that is proven (a hit between two hits, a miss beyond a hit and a
+//      miss) and tests the others in ascending order against its shaft (ls_triangle_overlaps_shaft_pre, equal to
 //      ls_triangle_overlaps_shaft and to the reference's exact decision), the
 //      triangle taken relative to the voxel's lower corner (a - voxel_lo)
 //      exactly as the reference does; it writes the count and one bit per
@@ -96,6 +98,24 @@ __kernel void init_block_table(int patches, int voxel_units, uint blocks_total, 
   table[h] = sat;
 }
 
+// A prepared hull from its table, copying only the entries it uses: the
+// record is sized for the largest hull (12 facets, 18 edge directions), a
+// shaft uses about half of it, and the whole copy was an eighth of the build.
+void ls_load_hull(__global const ls_shaft_sat* src, ls_shaft_sat* dst) {
+  dst->lo = src->lo;
+  dst->hi = src->hi;
+  dst->npts = src->npts;
+  dst->nfaces = src->nfaces;
+  dst->nedges = src->nedges;
+  for (int i = 0; i < dst->npts; ++i) dst->pts[i] = src->pts[i];
+  for (int f = 0; f < dst->nfaces; ++f) {
+    dst->face_n[f] = src->face_n[f];
+    dst->face_max[f] = src->face_max[f];
+    dst->face_min[f] = src->face_min[f];
+  }
+  for (int e = 0; e < dst->nedges; ++e) dst->edge_d[e] = src->edge_d[e];
+}
+
 // Does candidate triangle t meet the hull (a shaft or a block)?
 // The triangle is taken relative to the voxel's lower corner. The bounding-box
 // test that ls_triangle_overlaps_shaft_pre starts with is done first, before
@@ -162,7 +182,7 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
     while (open != 0) {  // ascending candidate order
       const uint bit = 31 - clz(open & (0u - open));
       if (!loaded) {
-        hull = block_table[level_first + blk];
+        ls_load_hull(block_table + level_first + blk, &hull);
         ls_block_vertices((int)blk, level, patches, voxel_units, ls_v3l(0, 0, 0), corners);
         loaded = 1;
       }
@@ -178,15 +198,22 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
   }
 }
 
+// One work-item per (chunk voxel, shaft of phase `phase`): the shafts
+// phase_order[phase_first .. phase_first + phase_size) (by phase, then by id;
+// common/shaft_blocks.h, LINES OF SHAFTS). The candidates its level-1 block
+// left open are decided from the shaft's 4 lines where that is proven (their
+// shafts of even coordinate were decided in the launches of earlier phases)
+// and tested otherwise, as the reference does.
 __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
                            __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
                            __global const int* tri, int rx, int ry, int voxel_units, int patches, uint shafts,
-                           uint blocks_total, __global const ls_shaft_sat* table, __global const ulong* hull_base,
+                           uint phase_first, uint phase_size, __global const uint* phase_order, uint blocks_total,
+                           __global const ls_shaft_sat* table, __global const ulong* hull_base,
                            __global const uint* hull_bits, __global const ulong* bit_base, __global uint* bits,
                            __global uint* counts) {
   const size_t gid = get_global_id(0);
-  if (gid >= (size_t)chunk_voxels * shafts) return;
-  const uint k = (uint)(gid / shafts), s = (uint)(gid % shafts);
+  if (gid >= (size_t)chunk_voxels * phase_size) return;
+  const uint k = (uint)(gid / phase_size), s = phase_order[phase_first + (uint)(gid % phase_size)];
   ls_vec3l lo;
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
@@ -197,26 +224,38 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
   const uint parent = has_parent ? (uint)ls_block_parent((int)s, 0, patches) : 0u;
   const uint words = (count + 31) / 32;
   __global const uint* base = hull_bits + hull_base[k];
-  __global uint* word_out = bits + bit_base[k] + s;
+  __global uint* word_base = bits + bit_base[k];
   uint hits = 0;
   for (uint w = 0; w < words; ++w) {
     const uint all = (w + 1 < words || count % 32 == 0) ? 0xFFFFFFFFu : (1u << (count % 32)) - 1u;
     const uint maybe = has_parent ? base[(size_t)parent * words + w] : all;
     const uint sure = has_parent ? base[(size_t)(blocks_total + parent) * words + w] : 0u;
     uint open = maybe & ~sure, word = sure;
+    if (open != 0) {  // the shaft's lines: the shafts of even coordinate are decided
+      uint sure_hit = 0, sure_miss = 0, hit[32];
+      for (int axis = 0; axis < 4; ++axis) {
+        const int coord = ls_shaft_coordinate((int)s, patches, axis);
+        if ((coord & 1) == 0) continue;
+        const int stride = ls_shaft_axis_stride(patches, axis);
+        for (int t = 0; t < patches; t += 2) hit[t] = word_base[(size_t)w * shafts + (uint)((int)s + (t - coord) * stride)];
+        ls_line_inference(hit, patches, coord, &sure_hit, &sure_miss);
+      }
+      word |= open & sure_hit;
+      open &= ~(sure_hit | sure_miss);
+    }
     while (open != 0) {  // candidates left open, in ascending order
       const uint bit = 31 - clz(open & (0u - open));
       if (!loaded) {
-        shaft = table[s];
+        ls_load_hull(table + s, &shaft);
         loaded = 1;
       }
       if (ls_candidate_meets(tri, voxelCandList[first + w * 32 + bit], lo, &shaft, 0, 0)) word |= 1u << bit;
       open &= open - 1;
     }
     hits += popcount(word);
-    word_out[(size_t)w * shafts] = word;
+    word_base[(size_t)w * shafts + s] = word;
   }
-  counts[gid] = hits;
+  counts[(size_t)k * shafts + s] = hits;
 }
 
 // line_spaces: the chunk's counts after the per-line-space prefix sums;
