@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <stdexcept>
 #include <utility>
@@ -165,7 +166,6 @@ ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8], std::map<std::tu
           found = distinct_ids.emplace(key, static_cast<int>(distinct_.size())).first;
           distinct_.push_back(Distinct{n, offset});
         }
-        if (distinct_.size() > 65536) throw std::logic_error("ShaftClipper: more than 2^16 distinct shaft planes");
         planes_.push_back(Plane{n, v[i], found->second});
       }
     }
@@ -175,45 +175,63 @@ ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8], std::map<std::tu
   return h;
 }
 
+void ShaftClipper::add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids) {
+  hulls_.push_back(make_hull(v, distinct_ids));
+  const Hull& hull = hulls_.back();
+  Hot hot;
+  for (int k = 0; k < 3; ++k) {
+    hot.lo[k] = static_cast<int32_t>(ls_compl(hull.lo, k));
+    hot.hi[k] = static_cast<int32_t>(ls_compl(hull.hi, k));
+  }
+  hot.planes = hull.end - hull.begin;
+  for (int q = hull.begin; q < hull.end; ++q) hot.plane[q - hull.begin] = planes_[q].distinct;
+  hot_.push_back(hot);
+  corners_.insert(corners_.end(), v, v + 8);
+  // The hull's edge directions as corner pairs, one pair parallel to each
+  // (from the prepared record of the separating-axis test, which is not
+  // kept: 1.2 KB a hull). A parallel pair gives the same axis up to scale.
+  ls_shaft_sat sat;
+  ls_shaft_sat_init(v, &sat);
+  uint64_t mask = 0;
+  for (int e = 0; e < sat.nedges; ++e) {
+    bool found = false;
+    for (int i = 0; i < 8 && !found; ++i)
+      for (int j = i + 1; j < 8 && !found; ++j) {
+        const ls_vec3l d = ls_subl(v[j], v[i]);
+        if (ls_is_zerol(d) || !ls_is_zerol(ls_crossl(d, sat.edge_d[e]))) continue;
+        mask |= uint64_t{1} << (8 * i + j);
+        found = true;
+      }
+  }
+  edge_masks_.push_back(mask);
+}
+
 ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), units_(voxel_units) {
   if (patches < 1 || voxel_units % patches != 0 || voxel_units > (int64_t{1} << 20))
     throw std::invalid_argument("ShaftClipper: voxel_units must be a positive multiple of the patch count, <= 2^20");
   const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
-  shafts_.reserve(count);
+  // The hulls: the 15 N^4 shafts (hull id = shaft id), then the blocks of
+  // levels 1..L (common/shaft_blocks.h; level 0's blocks are the shafts).
+  levels_ = ls_block_levels(patches);
   std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int> distinct_ids;
   for (int s = 0; s < count; ++s) {
     ls_vec3l v[8];
     ls_shaft_vertices(s, patches, voxel_units, origin, v);
-    shafts_.push_back(make_hull(v, distinct_ids));
-    const Hull& hull = shafts_.back();
-    Hot hot;
-    for (int k = 0; k < 3; ++k) {
-      hot.lo[k] = static_cast<int32_t>(ls_compl(hull.lo, k));
-      hot.hi[k] = static_cast<int32_t>(ls_compl(hull.hi, k));
-    }
-    hot.planes = static_cast<uint8_t>(hull.end - hull.begin);
-    for (int q = hull.begin; q < hull.end; ++q) hot.plane[q - hull.begin] = static_cast<uint16_t>(planes_[q].distinct);
-    hot_.push_back(hot);
-    corners_.insert(corners_.end(), v, v + 8);
-    // The hull's edge directions as corner pairs, one pair parallel to each
-    // (from the prepared record of the separating-axis test, which is not
-    // kept: 1.2 KB a shaft). A parallel pair gives the same axis up to scale.
-    ls_shaft_sat sat;
-    ls_shaft_sat_init(v, &sat);
-    uint64_t mask = 0;
-    for (int e = 0; e < sat.nedges; ++e) {
-      bool found = false;
-      for (int i = 0; i < 8 && !found; ++i)
-        for (int j = i + 1; j < 8 && !found; ++j) {
-          const ls_vec3l d = ls_subl(v[j], v[i]);
-          if (ls_is_zerol(d) || !ls_is_zerol(ls_crossl(d, sat.edge_d[e]))) continue;
-          mask |= uint64_t{1} << (8 * i + j);
-          found = true;
-        }
-    }
-    edge_masks_.push_back(mask);
+    add_hull(v, distinct_ids);
   }
+  block_first_.assign(levels_ + 1, 0);
+  for (int k = 1; k <= levels_; ++k) {
+    block_first_[k] = static_cast<int>(hulls_.size());
+    for (int b = 0; b < ls_block_count(patches, k); ++b) {
+      ls_vec3l v[8];
+      ls_block_vertices(b, k, patches, voxel_units, origin, v);
+      add_hull(v, distinct_ids);
+    }
+  }
+  // A table of the triangle's distances from the distinct planes pays while
+  // the planes are few (1,674 + 1,095 of the blocks at N = 5; they grow as N^3).
+  use_table_ = distinct_.size() <= 65536;
   // Each shaft's phase and coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
   for (int s = 0; s < count; ++s) {
     Lines l;
@@ -221,18 +239,6 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     for (int axis = 0; axis < 4; ++axis) l.coord[axis] = static_cast<uint8_t>(ls_shaft_coordinate(s, patches, axis));
     shaft_lines_.push_back(l);
   }
-  // The blocks of levels 1..L (level 0 are the shafts above).
-  levels_ = ls_block_levels(patches);
-  block_corners_.resize(levels_ + 1);
-  block_sats_.resize(levels_ + 1);
-  for (int k = 1; k <= levels_; ++k)
-    for (int b = 0; b < ls_block_count(patches, k); ++b) {
-      ls_vec3l v[8];
-      ls_block_vertices(b, k, patches, voxel_units, origin, v);
-      block_corners_[k].insert(block_corners_[k].end(), v, v + 8);
-      block_sats_[k].emplace_back();
-      ls_shaft_sat_init(v, &block_sats_[k].back());
-    }
 }
 
 // out[s] = 1 for every shaft s of block `block` of level `level`.
@@ -246,7 +252,7 @@ void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
   for (int i = 0; i < count; ++i) accept_block(level - 1, children[i], out);
 }
 
-void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out,
+void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, PlaneDistances* table, uint8_t* out,
                                std::vector<int>* open, ShaftClipStats* stats) const {
   const ls_vec3l a = tri->v[0], b = tri->v[1], c = tri->v[2], normal = tri->n;
   if (level == 0) {  // a shaft: left open, decided after the walk in its phase
@@ -255,17 +261,18 @@ void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, uint
     return;
   }
   if (stats) stats->block_tests++;
-  // Disjoint from the block's hull (the exact separating-axis test of
-  // common/shaft_predicates.h): every shaft of the block is a miss.
-  if (!ls_triangle_overlaps_shaft_pre(tri, &block_sats_[level][block])) return;
-  const ls_vec3l* corners = &block_corners_[level][static_cast<size_t>(block) * 8];
+  // Disjoint from the block's hull (the exact decision of a pair, decide(),
+  // for the hull of the block's 8 corners): every shaft of the block is a miss.
+  const int hull = block_first_[level] + block;
+  if (!decide(hull, a, b, c, table, nullptr)) return;
+  const ls_vec3l* corners = &corners_[static_cast<size_t>(hull) * 8];
   if (ls_triangle_covers_block(a, b, c, normal, corners)) {
     accept_block(level, block, out);
     return;
   }
   int children[16];
   const int count = ls_block_children(block, level, n_, children);
-  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, out, open, stats);
+  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, table, out, open, stats);
 }
 
 int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
@@ -273,21 +280,22 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   std::fill(out, out + shaft_count(), uint8_t{0});
   ls_tri_sat tri;
   ls_tri_sat_init(a, b, c, &tri);
-  // The triangle's vertices against every distinct shaft plane, once (shafts
-  // share most of their planes: 1,674 distinct planes for the 63,150 facets
-  // of the 9,375 shafts at N = 5): the signed distances n . v - offset of a,
-  // b, c, exact (as in decide()). The shafts below look their planes up here.
-  std::vector<ls_i64> dist(3 * distinct_.size());
-  for (size_t q = 0; q < distinct_.size(); ++q) {
-    const Distinct& pl = distinct_[q];
-    dist[3 * q] = ls_dotl(pl.n, a) - pl.offset;
-    dist[3 * q + 1] = ls_dotl(pl.n, b) - pl.offset;
-    dist[3 * q + 2] = ls_dotl(pl.n, c) - pl.offset;
+  // The triangle's vertices against the distinct planes (hulls share most of
+  // their planes: 1,674 distinct planes for the 63,150 facets of the 9,375
+  // shafts at N = 5, 1,095 more for the blocks), each computed when a hull
+  // first needs it and then looked up (for large N, where the planes
+  // outnumber the pairs a triangle reaches, each pair computes its own).
+  PlaneDistances distances;
+  PlaneDistances* table = nullptr;
+  if (use_table_) {
+    distances.d.reset(new ls_i64[3 * distinct_.size()]);
+    distances.known.assign(distinct_.size(), 0);
+    table = &distances;
   }
   // Level L's blocks are the 15 face pairs (ids 0..14). The walk leaves the
   // shafts it cannot decide open, listed by phase.
   std::vector<int> open[5];
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, out, open, stats);
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, table, out, open, stats);
   // The open shafts, phase after phase (common/shaft_blocks.h, LINES OF
   // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
   // and a miss is a miss; only the others are decided pair by pair. A shaft's
@@ -313,7 +321,7 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
         out[s] = 0;
         if (stats) stats->line_rejects++;
       } else {
-        out[s] = decide(s, a, b, c, dist.data(), stats) ? kTestedHit : 0;
+        out[s] = decide(s, a, b, c, table, stats) ? kTestedHit : 0;
       }
     }
   }
@@ -342,12 +350,13 @@ bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec
   return decide(shaft, a, b, c, nullptr, stats);
 }
 
-bool ShaftClipper::decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_i64* table,
+bool ShaftClipper::decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDistances* table,
                           ShaftClipStats* stats) const {
   if (stats) stats->pairs++;
-  // The shaft's compact record (bounding box, plane numbers): the hot data of
-  // all shafts fits a core's cache, the full planes would not.
-  const Hot& h = hot_[shaft];
+  // The hull's compact record (bounding box, plane numbers): the hot data of
+  // all hulls fits a core's cache, the full planes would not. (Below, "the
+  // shaft" is the hull: a shaft, or a block's hull for the block walk.)
+  const Hot& h = hot_[hull];
   for (int k = 0; k < 3; ++k) {
     const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
     const ls_i64 tmin = pa < pb ? (pa < pc ? pa : pc) : (pb < pc ? pb : pc);
@@ -363,21 +372,19 @@ bool ShaftClipper::decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const l
   int ncut = 0;
   bool a_in = true, b_in = true, c_in = true;
   for (int q = 0; q < h.planes; ++q) {
-    const ls_i64 *t = nullptr, *computed = nullptr;
+    // n . a - offset = n . (a - p0) for a hull corner p0 on the plane: both
+    // terms and the result are below 3 * 2^61 in magnitude (the bound of
+    // shaft_predicates.h), so int64 neither overflows nor rounds.
+    const int id = h.plane[q];
     ls_i64 own[3];
-    if (table) {
-      t = table + 3 * h.plane[q];  // this plane's distances, precomputed
-    } else {
-      const Distinct& pl = distinct_[h.plane[q]];
-      // n . a - offset = n . (a - p0) for a shaft corner p0 on the plane: both
-      // terms and the result are below 3 * 2^61 in magnitude (the bound of
-      // shaft_predicates.h), so int64 neither overflows nor rounds.
-      own[0] = ls_dotl(pl.n, a) - pl.offset;
-      own[1] = ls_dotl(pl.n, b) - pl.offset;
-      own[2] = ls_dotl(pl.n, c) - pl.offset;
-      computed = own;
+    ls_i64* t = table ? &table->d[3 * static_cast<size_t>(id)] : own;
+    if (!table || !table->known[id]) {
+      const Distinct& pl = distinct_[id];
+      t[0] = ls_dotl(pl.n, a) - pl.offset;
+      t[1] = ls_dotl(pl.n, b) - pl.offset;
+      t[2] = ls_dotl(pl.n, c) - pl.offset;
+      if (table) table->known[id] = 1;
     }
-    if (!t) t = computed;
     const ls_i64 da = t[0], db = t[1], dc = t[2];
     if (da > 0 && db > 0 && dc > 0) {
       if (stats) stats->plane_rejects++;
@@ -406,7 +413,7 @@ bool ShaftClipper::decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const l
   // The triangle's plane against the shaft's corners: all strictly on one side
   // means no. Products of lattice differences (below 2^20) stay below
   // 3 * 2^61: exact in int64.
-  const ls_vec3l* v = &corners_[static_cast<size_t>(shaft) * 8];
+  const ls_vec3l* v = &corners_[static_cast<size_t>(hull) * 8];
   const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
   ls_i64 side[8];
   if (!ls_is_zerol(tn)) {
@@ -430,7 +437,7 @@ bool ShaftClipper::decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const l
   {
     ls_vec3l dirs[LS_SHAFT_MAX_EDGES];
     int ndirs = 0;
-    for (uint64_t m = edge_masks_[shaft]; m != 0 && ndirs < LS_SHAFT_MAX_EDGES; m &= m - 1) {
+    for (uint64_t m = edge_masks_[hull]; m != 0 && ndirs < LS_SHAFT_MAX_EDGES; m &= m - 1) {
       const int bit = __builtin_ctzll(m);
       dirs[ndirs++] = ls_subl(v[bit % 8], v[bit / 8]);
     }
@@ -459,7 +466,7 @@ bool ShaftClipper::decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const l
   std::vector<K::Plane_3> planes;
   planes.reserve(ncut);
   for (int i = 0; i < ncut; ++i) {
-    const Plane& pl = planes_[shafts_[shaft].begin + cutting[i]];
+    const Plane& pl = planes_[hulls_[hull].begin + cutting[i]];
     planes.emplace_back(to_point(pl.p0), K::Vector_3(static_cast<double>(-pl.n.x), static_cast<double>(-pl.n.y),
                                                      static_cast<double>(-pl.n.z)));
   }

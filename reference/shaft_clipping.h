@@ -25,10 +25,12 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <vector>
 
 #include "common/portable.h"
+#include "common/shaft_index.h"
 #include "common/shaft_predicates.h"
 
 namespace ls {
@@ -97,9 +99,9 @@ class ShaftClipper {
 
   int patches() const { return n_; }
   int64_t voxel_units() const { return units_; }
-  int shaft_count() const { return static_cast<int>(shafts_.size()); }
+  int shaft_count() const { return ls_shaft_count(n_); }
   // Number of bounding planes (facets) of a shaft.
-  int plane_count(int shaft) const { return shafts_[shaft].end - shafts_[shaft].begin; }
+  int plane_count(int shaft) const { return hulls_[shaft].end - hulls_[shaft].begin; }
 
   // Does the closed triangle (a, b, c), absolute grid space, intersect shaft
   // `shaft` of the voxel whose lower corner is voxel_lo?
@@ -142,33 +144,41 @@ class ShaftClipper {
     ls_vec3l lo, hi;  // bounding box, relative
   };
   Hull make_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
-  // intersects_relative's decision; table: the distances of the triangle's
-  // vertices from every distinct plane (3 per plane), or null to compute them.
-  bool decide(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_i64* table, ShaftClipStats* stats) const;
+  void add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
+  // The exact decision for hull `hull` (a shaft, or a block: see hulls_);
+  // table: the distances of the triangle's vertices from the distinct planes,
+  // filled as needed, or null to compute them.
+  struct PlaneDistances {  // per triangle: d[3 q .. 3 q + 2] for plane q of distinct_ once known[q]
+    std::unique_ptr<ls_i64[]> d;
+    std::vector<uint8_t> known;
+  };
+  bool decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDistances* table, ShaftClipStats* stats) const;
   void accept_block(int level, int block, uint8_t* out) const;
-  void visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, std::vector<int>* open,
-                   ShaftClipStats* stats) const;
+  void visit_block(int level, int block, const ls_tri_sat* tri, PlaneDistances* table, uint8_t* out,
+                   std::vector<int>* open, ShaftClipStats* stats) const;
 
   int n_;
   int64_t units_;
-  std::vector<Plane> planes_;
-  std::vector<Distinct> distinct_;  // the distinct planes of all shafts
+  int levels_;  // L = ls_block_levels(N): level L's blocks are the face pairs
+  // Hulls: conv of 8 corners; ids 0 .. 15 N^4 - 1 are the shafts (by shaft
+  // id), then the blocks of level k from block_first_[k] (k = 1..L, by block id).
+  std::vector<Hull> hulls_;
+  std::vector<int> block_first_;
+  std::vector<Plane> planes_;       // the hulls' facets, hulls_[h].begin .. end
+  std::vector<Distinct> distinct_;  // the distinct planes of all hulls
+  bool use_table_;                  // few enough distinct planes for a table per triangle
   struct Hot {  // what decide() reads first, compact: bounding box (relative), plane numbers in distinct_
     int32_t lo[3], hi[3];
-    uint16_t plane[12];
-    uint8_t planes;
+    int32_t plane[12];
+    int32_t planes;
   };
-  std::vector<Hot> hot_;  // by shaft id
-  std::vector<Hull> shafts_;  // 15 N^4, by shaft id
-  std::vector<ls_vec3l> corners_;  // 8 per shaft (ls_shaft_vertices), relative
+  std::vector<Hot> hot_;               // by hull id
+  std::vector<ls_vec3l> corners_;      // 8 per hull (ls_shaft_vertices, ls_block_vertices), relative
+  std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
   struct Lines {  // a shaft's phase and its 4 coordinates (ia, ja, ib, jb), common/shaft_blocks.h
     uint8_t phase, coord[4];
   };
   std::vector<Lines> shaft_lines_;  // by shaft id
-  std::vector<uint64_t> edge_masks_;  // per shaft: bit 8 i + j (i < j) for a corner pair along each edge direction
-  int levels_;                // L = ls_block_levels(N): level L's blocks are the face pairs
-  std::vector<std::vector<ls_vec3l>> block_corners_;  // [level][8 * block + i], ls_block_vertices
-  std::vector<std::vector<ls_shaft_sat>> block_sats_;  // [level][block], levels 1..L (level 0: the shafts)
 };
 
 }  // namespace ls
