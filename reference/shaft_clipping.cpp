@@ -230,7 +230,7 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     }
   }
   // A table of the triangle's distances from the distinct planes pays while
-  // the planes are few (1,674 + 1,095 of the blocks at N = 5; they grow as N^3).
+  // the planes are few (1,674 at N = 5, 6,732 at N = 8; they grow as N^3).
   use_table_ = distinct_.size() <= 65536;
   // Each shaft's phase and coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
   for (int s = 0; s < count; ++s) {
@@ -282,9 +282,9 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   ls_tri_sat_init(a, b, c, &tri);
   // The triangle's vertices against the distinct planes (hulls share most of
   // their planes: 1,674 distinct planes for the 63,150 facets of the 9,375
-  // shafts at N = 5, 1,095 more for the blocks), each computed when a hull
-  // first needs it and then looked up (for large N, where the planes
-  // outnumber the pairs a triangle reaches, each pair computes its own).
+  // shafts at N = 5, and the blocks' facets are among them), each computed
+  // when a hull first needs it and then looked up (for large N, where the
+  // planes outnumber the pairs a triangle reaches, each pair computes its own).
   PlaneDistances distances;
   PlaneDistances* table = nullptr;
   if (use_table_) {

@@ -78,11 +78,11 @@ struct ShaftClipStats {
 //     (ls_segment_meets_planes: the crossing parameters dp / (dp - dq) are
 //     compared as fractions by exact 128-bit products);
 //   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
-//   * a segment between two shaft corners crosses the closed triangle -> yes;
 //   * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
 //     (ls_edge_axes_separate, common/shaft_predicates.h: int64, exact; on the
 //     teapot this decided all of the 5.5 million pairs that went to CGAL
 //     before, every one of them a miss);
+//   * a segment between two shaft corners crosses the closed triangle -> yes;
 //   * otherwise CGAL clips the triangle by the cutting planes, in order (with
 //     the steps above it ran for no pair of cornell, teapot or bunny, nor of
 //     the random tests: the int64 steps are, in effect, a complete decision;
