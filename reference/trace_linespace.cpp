@@ -17,98 +17,78 @@
 // the grid tests it. Closest hit and termination follow the grid tracer
 // (trace_grid.cpp). The approximate methods of §3.3.2 (common/trace_methods.h)
 // test only part of a sorted shaft list, or stop at the first hit.
+// The walk itself is common/trace_walk.h (ls_voxel_candidates selects each
+// voxel's candidates), the code the OpenCL kernels run too; this class hands
+// it the buffers. The lists come from the thesis layout or from the compact layout
+// (common/compact_layout.h: distinct lists once per voxel, local indices);
+// both give the same candidates in the same order.
 #include "trace_linespace.h"
+
+#include "walk_structure.h"
 
 namespace ls {
 
-LineSpaceTracer::Selection LineSpaceTracer::voxel_list(uint32_t voxel) const {
-  return {grid_.voxelCandList.data(), grid_.begin(voxel), 1, grid_.count(voxel), true};
+LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers& grid,
+                                 const LineSpaceBuffers& line_space, const SortedLineSpace* sorted,
+                                 ls_trace_method method)
+    : scene_(scene), grid_(grid), ls_(&line_space), sorted_(sorted), walk_(grid_walk_structure(scene, grid)) {
+  // The thesis layout's buffers, with a sort's lists in place of the unsorted ones.
+  walk_.structure = LS_STRUCTURE_LINE_SPACE;
+  walk_.layout = LS_LAYOUT_THESIS;
+  walk_.shafts = line_space.shafts_per_voxel;
+  walk_.offset_LS = line_space.offset_LS.data();
+  walk_.lineSpaces = line_space.lineSpaces.data();
+  walk_.offset_LSCandList = line_space.offset_LSCandList.data();
+  walk_.lsCandList = sorted ? sorted->lsCandList.data() : line_space.lsCandList.data();
+  walk_.sorted = sorted != nullptr;
+  walk_.has_back = sorted && !sorted->lsCandListBack.empty();
+  walk_.lsCandListBack = walk_.has_back ? sorted->lsCandListBack.data() : nullptr;
+  walk_.method = method;
 }
 
-LineSpaceTracer::Selection LineSpaceTracer::select(const ls_ray& ray, const ls_dda& walk, uint32_t voxel,
-                                                   TraceCounters& counters) const {
-  // A voxel left without a line space: its whole list, exactly.
-  if (ls_.uses_voxel_list(voxel)) return voxel_list(voxel);
-  ++counters.shaft_lookups;
-  const ls_shaft_choice choice = ls_choose_shaft(scene_.grid, ray, walk.cell[0], walk.cell[1], walk.cell[2]);
-  if (choice.shaft < 0) {
-    // Near a patch border: the voxel's whole list, exactly.
-    ++counters.shaft_fallbacks;
-    return voxel_list(voxel);
-  }
-  uint32_t begin, end;
-  ls_.shaft_range(voxel, choice.shaft, begin, end);
-  const uint32_t count = ls_candidates_to_test(method_, end - begin);
-  if (!sorted_) return {ls_.lsCandList.data(), begin, 1, count, method_.method == LS_TRACE_CLOSEST};
-  // Walked from the front: the sorted list forwards. From the back: the
-  // projection sort's back list forwards, or the sorted list backwards.
-  if (choice.front_to_back) return {sorted_->lsCandList.data(), begin, 1, count, false};
-  if (!sorted_->lsCandListBack.empty()) return {sorted_->lsCandListBack.data(), begin, 1, count, false};
-  return {sorted_->lsCandList.data(), static_cast<int64_t>(end) - 1, -1, count, false};
-}
-
-bool LineSpaceTracer::hit_candidate(const ls_ray& ray, const ls_ray_shear& shear, const ls_dda& walk,
-                                    const Selection& sel, uint32_t triangle, float& t) const {
-  const ls_vec3f* p = &scene_.triangle_vertices[3 * static_cast<size_t>(triangle)];
-  if (!sel.exact && ls_uses_planes(method_)) return ls_intersect_plane(ray, p[0], p[1], p[2], walk.t_enter, &t);
-  return ls_intersect_triangle(ray, shear, p[0], p[1], p[2], &t);
+LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers& grid, const CompactLineSpace& lists,
+                                 bool sorted_lists, const CompactLineSpace* back, ls_trace_method method)
+    : scene_(scene), grid_(grid), compact_(&lists), compact_back_(back), walk_(grid_walk_structure(scene, grid)) {
+  // The compact layout's records (common/compact_layout.h).
+  walk_.structure = LS_STRUCTURE_LINE_SPACE;
+  walk_.layout = LS_LAYOUT_COMPACT;
+  walk_.shafts = ls_shaft_count(scene.grid.patches);
+  walk_.offset_LS = lists.offset_LS.data();
+  walk_.lsCompact = lists.lsCompact.data();
+  walk_.sorted = sorted_lists;
+  walk_.has_back = back != nullptr;
+  walk_.offset_LSBack = back ? back->offset_LS.data() : nullptr;
+  walk_.lsCompactBack = back ? back->lsCompact.data() : nullptr;
+  walk_.method = method;
 }
 
 Hit LineSpaceTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) const {
-  ++counters.rays;
-  Hit best;
-  ls_dda walk;
-  if (!ls_dda_begin(scene_.grid, ray, &walk)) return best;
-  const ls_ray_shear shear = ls_make_shear(ray.d);
-  const bool stop_at_first_hit = method_.method == LS_TRACE_FIRST_HIT;
-  do {
-    const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
-    if (ls_.is_empty(v)) continue;
-    // Test the selected candidates of the ray's shaft in this voxel.
-    const Selection sel = select(ray, walk, v, counters);
-    for (uint32_t i = 0; i < sel.count; ++i) {
-      const uint32_t tri = sel.list[sel.first + sel.step * static_cast<int64_t>(i)];
-      float t;
-      ++counters.triangle_tests;
-      if (!hit_candidate(ray, shear, walk, sel, tri, t)) continue;
-      if (stop_at_first_hit && !sel.exact) return Hit{t, tri};
-      if (closer(t, tri, best)) {
-        best.t = t;
-        best.primitive = tri;
-      }
-    }
-    if (best.t <= walk.t_exit) break;
-  } while (ls_dda_next(scene_.grid, ray, &walk));
-  return best;
+  return walk_closest_hit(walk_, ray, counters);
 }
 
 bool LineSpaceTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
-  ++counters.rays;
-  ls_dda walk;
-  if (!ls_dda_begin(scene_.grid, ray, &walk)) return false;
-  const ls_ray_shear shear = ls_make_shear(ray.d);
-  do {
-    const uint32_t v = static_cast<uint32_t>(ls_dda_voxel(scene_.grid, &walk));
-    if (ls_.is_empty(v)) continue;
-    const Selection sel = select(ray, walk, v, counters);
-    for (uint32_t i = 0; i < sel.count; ++i) {
-      float t;
-      ++counters.triangle_tests;
-      if (hit_candidate(ray, shear, walk, sel, sel.list[sel.first + sel.step * static_cast<int64_t>(i)], t)) return true;
-    }
-  } while (ls_dda_next(scene_.grid, ray, &walk));
-  return false;
+  return walk_occluded(walk_, ray, counters);
 }
 
 std::map<std::string, uint64_t> LineSpaceTracer::buffer_bytes() const {
   std::map<std::string, uint64_t> bytes = {
       {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
       {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
-      {"offset_LS", ls_.offset_LS.size() * sizeof(uint32_t)},
-      {"lineSpaces", ls_.lineSpaces.size() * sizeof(uint32_t)},
-      {"offset_LSCandList", ls_.offset_LSCandList.size() * sizeof(uint32_t)},
-      {"lsCandList", ls_.lsCandList.size() * sizeof(uint32_t)},
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
+  if (compact_) {
+    // The compact layout: what the tracer reads, nothing else.
+    bytes["offset_LS"] = compact_->offset_LS.size() * sizeof(uint32_t);
+    bytes["lsCompact"] = compact_->lsCompact.size();
+    if (compact_back_) {
+      bytes["offset_LSBack"] = compact_back_->offset_LS.size() * sizeof(uint32_t);
+      bytes["lsCompactBack"] = compact_back_->lsCompact.size();
+    }
+    return bytes;
+  }
+  bytes["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
+  bytes["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);
+  bytes["offset_LSCandList"] = ls_->offset_LSCandList.size() * sizeof(uint32_t);
+  bytes["lsCandList"] = ls_->lsCandList.size() * sizeof(uint32_t);
   // A sorted list replaces the unsorted one (same size); its distance buffers
   // and the projection sort's second pair come on top.
   if (sorted_)
