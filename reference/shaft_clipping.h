@@ -24,9 +24,13 @@
 #define LINESPACE_REFERENCE_SHAFT_CLIPPING_H
 
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <tuple>
 #include <vector>
 
 #include "common/portable.h"
+#include "common/shaft_index.h"
 #include "common/shaft_predicates.h"
 
 namespace ls {
@@ -43,6 +47,8 @@ struct ShaftClipStats {
   uint64_t hull_skips = 0;      // pairs skipped by intersecting_shafts_relative's block culls
   uint64_t block_tests = 0;     // block hulls tested by intersecting_shafts_relative
   uint64_t block_accepts = 0;   // pairs accepted there as part of a whole block
+  uint64_t line_accepts = 0;    // open pairs proven hits by their line (between two hits)
+  uint64_t line_rejects = 0;    // open pairs proven misses by their line (beyond a hit and a miss)
   uint64_t bbox_rejects = 0;    // bounding boxes disjoint
   uint64_t plane_rejects = 0;   // all 3 vertices strictly outside one plane
   uint64_t vertex_accepts = 0;  // a vertex inside every plane
@@ -72,11 +78,11 @@ struct ShaftClipStats {
 //     (ls_segment_meets_planes: the crossing parameters dp / (dp - dq) are
 //     compared as fractions by exact 128-bit products);
 //   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
-//   * a segment between two shaft corners crosses the closed triangle -> yes;
 //   * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
 //     (ls_edge_axes_separate, common/shaft_predicates.h: int64, exact; on the
 //     teapot this decided all of the 5.5 million pairs that went to CGAL
 //     before, every one of them a miss);
+//   * a segment between two shaft corners crosses the closed triangle -> yes;
 //   * otherwise CGAL clips the triangle by the cutting planes, in order (with
 //     the steps above it ran for no pair of cornell, teapot or bunny, nor of
 //     the random tests: the int64 steps are, in effect, a complete decision;
@@ -93,9 +99,9 @@ class ShaftClipper {
 
   int patches() const { return n_; }
   int64_t voxel_units() const { return units_; }
-  int shaft_count() const { return static_cast<int>(shafts_.size()); }
+  int shaft_count() const { return ls_shaft_count(n_); }
   // Number of bounding planes (facets) of a shaft.
-  int plane_count(int shaft) const { return shafts_[shaft].end - shafts_[shaft].begin; }
+  int plane_count(int shaft) const { return hulls_[shaft].end - hulls_[shaft].begin; }
 
   // Does the closed triangle (a, b, c), absolute grid space, intersect shaft
   // `shaft` of the voxel whose lower corner is voxel_lo?
@@ -114,35 +120,65 @@ class ShaftClipper {
   //     the exact separating-axis test) -> every shaft of the block is a miss;
   //   * the triangle covers the block (ls_triangle_covers_block, proof in
   //     common/shaft_blocks.h) -> every shaft of the block is a hit;
-  //   * otherwise its children are visited; a shaft (level 0) is decided by
-  //     intersects_relative.
-  // Both block decisions are proofs, so out[] is the per-pair answer.
+  //   * otherwise its children are visited; a shaft (level 0) is left open.
+  // Then the open shafts are decided phase after phase (LINES OF SHAFTS in
+  // common/shaft_blocks.h): along each of its 4 patch coordinates, a shaft
+  // between two hits is a hit, one beyond a hit and then a miss is a miss;
+  // the others are decided by intersects_relative.
+  // All these decisions are proofs, so out[] is the per-pair answer.
   int intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                    ShaftClipStats* stats = nullptr) const;
 
  private:
   struct Plane {
-    ls_vec3l n;   // outward normal (gcd 1): the hull is where n . (x - p0) <= 0
-    ls_vec3l p0;  // a hull corner on the plane, relative to the voxel corner
+    ls_vec3l n;    // outward normal (gcd 1): the hull is where n . (x - p0) <= 0
+    ls_vec3l p0;   // a hull corner on the plane, relative to the voxel corner
+    int distinct;  // its index in distinct_
+  };
+  struct Distinct {  // a plane n . x = offset shared by shafts
+    ls_vec3l n;
+    ls_i64 offset;
   };
   struct Hull {
     int begin, end;   // planes_[begin .. end)
     ls_vec3l lo, hi;  // bounding box, relative
   };
-  Hull make_hull(const ls_vec3l v[8]);
+  Hull make_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
+  void add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
+  // The exact decision for hull `hull` (a shaft, or a block: see hulls_);
+  // table: the distances of the triangle's vertices from the distinct planes,
+  // filled as needed, or null to compute them.
+  struct PlaneDistances {  // per triangle: d[3 q .. 3 q + 2] for plane q of distinct_ once known[q]
+    std::unique_ptr<ls_i64[]> d;
+    std::vector<uint8_t> known;
+  };
+  bool decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDistances* table, ShaftClipStats* stats) const;
   void accept_block(int level, int block, uint8_t* out) const;
-  void visit_block(int level, int block, const ls_tri_sat* tri, uint8_t* out, int* tested,
-                   ShaftClipStats* stats) const;
+  void visit_block(int level, int block, const ls_tri_sat* tri, PlaneDistances* table, uint8_t* out,
+                   std::vector<int>* open, ShaftClipStats* stats) const;
 
   int n_;
   int64_t units_;
-  std::vector<Plane> planes_;
-  std::vector<Hull> shafts_;  // 15 N^4, by shaft id
-  std::vector<ls_vec3l> corners_;  // 8 per shaft (ls_shaft_vertices), relative
-  std::vector<uint64_t> edge_masks_;  // per shaft: bit 8 i + j (i < j) for a corner pair along each edge direction
-  int levels_;                // L = ls_block_levels(N): level L's blocks are the face pairs
-  std::vector<std::vector<ls_vec3l>> block_corners_;  // [level][8 * block + i], ls_block_vertices
-  std::vector<std::vector<ls_shaft_sat>> block_sats_;  // [level][block], levels 1..L (level 0: the shafts)
+  int levels_;  // L = ls_block_levels(N): level L's blocks are the face pairs
+  // Hulls: conv of 8 corners; ids 0 .. 15 N^4 - 1 are the shafts (by shaft
+  // id), then the blocks of level k from block_first_[k] (k = 1..L, by block id).
+  std::vector<Hull> hulls_;
+  std::vector<int> block_first_;
+  std::vector<Plane> planes_;       // the hulls' facets, hulls_[h].begin .. end
+  std::vector<Distinct> distinct_;  // the distinct planes of all hulls
+  bool use_table_;                  // few enough distinct planes for a table per triangle
+  struct Hot {  // what decide() reads first, compact: bounding box (relative), plane numbers in distinct_
+    int32_t lo[3], hi[3];
+    int32_t plane[12];
+    int32_t planes;
+  };
+  std::vector<Hot> hot_;               // by hull id
+  std::vector<ls_vec3l> corners_;      // 8 per hull (ls_shaft_vertices, ls_block_vertices), relative
+  std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
+  struct Lines {  // a shaft's phase and its 4 coordinates (ia, ja, ib, jb), common/shaft_blocks.h
+    uint8_t phase, coord[4];
+  };
+  std::vector<Lines> shaft_lines_;  // by shaft id
 };
 
 }  // namespace ls
