@@ -74,16 +74,18 @@ void run_bench(const BenchArgs& args) {
       // Wall time per frame, and the process' CPU time (all its threads): on a
       // machine shared with other work the CPU time of the single-threaded
       // reference varies far less than its wall time.
-      std::vector<double> times, cpu_times;
+      std::vector<double> times, cpu_times, kernel_times;
       Frame frame;
       for (int i = 0; i < args.frames; ++i) {
         const std::clock_t cpu_start = std::clock();
         frame = built.render(gs, rays);
         cpu_times.push_back(1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
         times.push_back(frame.render_ms);
+        kernel_times.push_back(frame.kernel_ms);
       }
       std::sort(times.begin(), times.end());
       std::sort(cpu_times.begin(), cpu_times.end());
+      std::sort(kernel_times.begin(), kernel_times.end());
       const double frame_ms = times[times.size() / 2];
       if (backend == "embree") embree_frame_ms = frame_ms;
       nlohmann::json run = {{"backend", backend},
@@ -99,6 +101,11 @@ void run_bench(const BenchArgs& args) {
                             {"triangle_tests_per_ray",
                              frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays
                                                  : 0.0}};
+      // OpenCL: the frame split into the kernel and the rest (uploading the
+      // rays, reading the results back); null where there is no split (host).
+      const double kernel_ms = kernel_times[kernel_times.size() / 2];
+      run["kernel_ms"] = kernel_ms >= 0 ? nlohmann::json(kernel_ms) : nlohmann::json(nullptr);
+      run["transfer_ms"] = kernel_ms >= 0 ? nlohmann::json(frame_ms - kernel_ms) : nlohmann::json(nullptr);
       for (const auto& [step, ms] : built.build_ms) run["build_ms_by_step"][step] = ms;
       if (structure == "linespace") {
         run["line_space"] = args.line_space;

@@ -24,6 +24,9 @@ struct Frame {
   std::vector<uint32_t> lit_lights;   // bit i set: light i reaches the hit point
   TraceCounters counters;             // primary and shadow rays together
   double render_ms = 0.0;
+  // Device backends: the part of render_ms spent inside the kernels (the rest
+  // moves rays and results); negative where nothing was timed apart (host).
+  double kernel_ms = -1.0;
 };
 
 Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& primary_rays, const Tracer& tracer);

@@ -283,7 +283,8 @@ OpenClContext::OpenClContext(const std::string& choice) {
                                               reinterpret_cast<cl_context_properties>(info_.platform), 0};
   context_ = clCreateContext(properties, 1, &info_.device, nullptr, nullptr, &status);
   cl_check(status, "clCreateContext(" + info_.name + ")");
-  queue_ = clCreateCommandQueue(context_, info_.device, 0, &status);
+  // Profiling on: kernels run through run_timed report their device time.
+  queue_ = clCreateCommandQueue(context_, info_.device, CL_QUEUE_PROFILING_ENABLE, &status);
   if (status != CL_SUCCESS) {
     clReleaseContext(context_);
     cl_check(status, "clCreateCommandQueue(" + info_.name + ")");
@@ -394,6 +395,24 @@ void OpenClContext::run(const OpenClKernel& k, size_t global, size_t local) {
   if (local) global = (global + local - 1) / local * local;
   cl_check(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, nullptr),
            fmt::format("clEnqueueNDRangeKernel({}, {} work-items)", k.name(), global));
+}
+
+double OpenClContext::run_timed(const OpenClKernel& k, size_t global, size_t local) {
+  if (global == 0) return 0.0;
+  if (local) global = (global + local - 1) / local * local;
+  cl_event done = nullptr;
+  cl_check(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, &done),
+           fmt::format("clEnqueueNDRangeKernel({}, {} work-items)", k.name(), global));
+  // The kernel's start and end on the device, in nanoseconds.
+  cl_ulong start = 0, end = 0;
+  cl_int status = clWaitForEvents(1, &done);
+  if (status == CL_SUCCESS)
+    status = clGetEventProfilingInfo(done, CL_PROFILING_COMMAND_START, sizeof(start), &start, nullptr);
+  if (status == CL_SUCCESS)
+    status = clGetEventProfilingInfo(done, CL_PROFILING_COMMAND_END, sizeof(end), &end, nullptr);
+  clReleaseEvent(done);
+  cl_check(status, fmt::format("timing kernel {}", k.name()));
+  return static_cast<double>(end - start) / 1e6;
 }
 
 void OpenClContext::finish() { cl_check(clFinish(queue_), "clFinish"); }

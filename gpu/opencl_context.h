@@ -162,6 +162,9 @@ class OpenClContext {
   // Enqueue a 1D range of `global` work-items (local size chosen by the
   // runtime when `local` is 0; otherwise `global` is rounded up to a multiple).
   void run(const OpenClKernel& k, size_t global, size_t local = 0);
+  // The same, waiting for the kernel; returns its time on the device in ms
+  // (the queue's profiling: CL_PROFILING_COMMAND_START to _END).
+  double run_timed(const OpenClKernel& k, size_t global, size_t local = 0);
   void finish();
 
  private:

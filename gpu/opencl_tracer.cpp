@@ -204,7 +204,7 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &light_count), "clSetKernelArg(render_pixels)");
   const cl_mem mems_after[] = {shading_.get(), rgb.get(), ids.get(), depth.get(), lit.get(), counters.get()};
   for (cl_mem m : mems_after) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(render_pixels)");
-  ctx_->run(k, pixels);
+  frame.kernel_ms = ctx_->run_timed(k, pixels);
 
   frame.rgb = ctx_->read_vector<uint8_t>(rgb, 3 * pixels);
   frame.ids = ctx_->read_vector<uint32_t>(ids, pixels);

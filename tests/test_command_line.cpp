@@ -219,6 +219,14 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
     CHECK(run["ray_kind"] == "primary+shadow");
     CHECK(run["sort"] == "none");
     CHECK(run["trace"] == "closest");
+    // The kernel's share of an OpenCL frame; no split on the host.
+    if (run["backend"] == "opencl") {
+      CHECK(run["kernel_ms"].get<double>() > 0.0);
+      CHECK(run["kernel_ms"].get<double>() <= run["frame_ms"].get<double>());
+      CHECK(run["transfer_ms"].get<double>() >= 0.0);
+    } else {
+      CHECK(run["kernel_ms"].is_null());
+    }
   }
   // The line space kept exactly the voxels of at least 4 candidates; both backends agree.
   const nlohmann::json& ls = runs.at("reference/linespace");
