@@ -114,11 +114,17 @@ include(Catch)
 # A test case that lacks an input (a mesh, an OpenCL device) exits with 77:
 # ctest reports it as skipped, not passed (tests/test_inputs.h).
 catch_discover_tests(linespace_tests PROPERTIES SKIP_RETURN_CODE 77)
+# The GPU run script (issue 12) in its quick mode, on whatever OpenCL device
+# this machine has, so that it keeps working where no GPU is lent.
+add_test(NAME gpu_run_on_device_quick
+         COMMAND bash ${CMAKE_SOURCE_DIR}/gpu/run-on-device.sh --no-build --quick ${CMAKE_BINARY_DIR}/device-run-test)
+set_tests_properties(gpu_run_on_device_quick PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "LINESPACE_BUILD=${CMAKE_BINARY_DIR}")
 
 # The stress suite alone (issue 6, tests/test_stress.cpp) with only the sources
 # it needs, for the sanitizer run of CI (.ci/run): a sanitizer build of every
 # test takes too long on 2 cores. Not built by default.
-add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp app/line_space_rule.cpp
+add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp app/layout_option.cpp app/line_space_rule.cpp
             app/stress_command.cpp)
 target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
 add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
