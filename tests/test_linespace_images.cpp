@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include "render_comparison.h"
 #include "test_inputs.h"
@@ -75,10 +76,47 @@ void check_against_grid(const Scene& scene) {
   }
 }
 
+// Both layouts give the same frame, bit for bit, under every rule; and
+// --line-space none (no voxel gets a line space) gives the grid's frame.
+void check_layouts_and_rules(const Scene& scene) {
+  const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
+  const auto rays = primary_rays(scene.camera, gs);
+  auto frame_of = [&](const RenderOptions& o) { return build_backend(gs, o).render(gs, rays); };
+  auto same = [](const Frame& a, const Frame& b) {
+    return a.ids == b.ids && a.rgb == b.rgb && a.lit_lights == b.lit_lights &&
+           std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0 &&
+           a.counters.triangle_tests == b.counters.triangle_tests;
+  };
+  const Frame grid = frame_of(RenderOptions{"reference", "grid"});
+  for (const char* rule : {"all", "auto", "none"}) {
+    INFO("--line-space " << rule);
+    RenderOptions o{"reference", "linespace"};
+    o.line_space = rule;
+    o.layout = "thesis";
+    const Frame thesis = frame_of(o);
+    o.layout = "compact";
+    const Frame compact = frame_of(o);
+    CHECK(same(thesis, compact));
+    if (std::string(rule) == "none") CHECK(same(thesis, grid));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("line space image agrees with the grid image on a small closed mesh", "[linespace][image]") {
   check_against_grid(sphere_on_floor(3));
+}
+
+TEST_CASE("both layouts give the same image under every --line-space rule", "[linespace][image][compact]") {
+  check_layouts_and_rules(sphere_on_floor(3));
+  Scene cornell = load_scene("cornell");
+  cornell.width = cornell.height = 200;
+  check_layouts_and_rules(cornell);
+  const std::string path = checkout_scene("teapot", "teapot.obj");
+  LS_SKIP_UNLESS(!path.empty(), "scenes/teapot.json and teapot.obj under ../shared/scenes");
+  Scene teapot = load_scene(path);
+  teapot.width = teapot.height = 200;
+  check_layouts_and_rules(teapot);
 }
 
 TEST_CASE("line space image agrees with the grid image on the Cornell box", "[linespace][image]") {
