@@ -204,7 +204,11 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &light_count), "clSetKernelArg(render_pixels)");
   const cl_mem mems_after[] = {shading_.get(), rgb.get(), ids.get(), depth.get(), lit.get(), counters.get()};
   for (cl_mem m : mems_after) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(render_pixels)");
-  frame.kernel_ms = ctx_->run_timed(k, pixels);
+  // Work-groups of 64 pixels (or the most the kernel allows): on PoCL's 2 CPU
+  // threads 8-12% faster than letting the runtime choose (teapot, 850 x 850:
+  // kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no local size); 64 is
+  // also a common good size on GPUs. The images do not depend on it.
+  frame.kernel_ms = ctx_->run_timed(k, pixels, ctx_->group_size(k, 64));
 
   frame.rgb = ctx_->read_vector<uint8_t>(rgb, 3 * pixels);
   frame.ids = ctx_->read_vector<uint32_t>(ids, pixels);
