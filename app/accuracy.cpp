@@ -123,22 +123,24 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
     if (s && !s->lsCandListBack.empty()) compact_back.emplace(name, compact_line_space(line_space, s->lsCandListBack, grid));
     return ms_since(encode_start);
   };
-  // A line space tracer for a sort's lists ("none": unsorted) in the chosen layout.
-  auto line_space_tracer = [&](const std::string& name, const SortedLineSpace* s,
-                               ls_trace_method method) -> std::unique_ptr<Tracer> {
+  // A line space tracer for a sort's lists ("none": unsorted) in the chosen
+  // layout; on the host unless `device` (the OpenCL backend's rows). The
+  // buffers' bytes are counted on a host tracer: the same buffers, no upload.
+  auto line_space_tracer = [&](const std::string& name, const SortedLineSpace* s, ls_trace_method method,
+                               bool device) -> std::unique_ptr<Tracer> {
     if (!compact) {
-      if (on_device) return std::make_unique<OpenClTracer>(ctx, gs, grid, &line_space, s, method);
+      if (device) return std::make_unique<OpenClTracer>(ctx, gs, grid, &line_space, s, method);
       return std::make_unique<LineSpaceTracer>(gs, grid, line_space, s, method);
     }
     const CompactLineSpace* back = compact_back.count(name) ? &compact_back.at(name) : nullptr;
-    if (on_device) return std::make_unique<OpenClTracer>(ctx, gs, grid, compact_lists.at(name), s != nullptr, back, method);
+    if (device) return std::make_unique<OpenClTracer>(ctx, gs, grid, compact_lists.at(name), s != nullptr, back, method);
     return std::make_unique<LineSpaceTracer>(gs, grid, compact_lists.at(name), s != nullptr, back, method);
   };
   const ls_trace_method closest{LS_TRACE_CLOSEST, 2, 1, 0};
   const double unsorted_encode_ms = encode("none", nullptr);
   result["builds"].push_back({{"sort", "none"},
                               {"build_ms", grid_ms + ls_ms + unsorted_encode_ms},
-                              {"bytes", total_bytes(line_space_tracer("none", nullptr, closest)->buffer_bytes())}});
+                              {"bytes", total_bytes(line_space_tracer("none", nullptr, closest, false)->buffer_bytes())}});
   std::map<std::string, SortedLineSpace> sorted;
   for (const char* name : {"intersection", "projection", "mean-projection"}) {
     start = std::chrono::steady_clock::now();
@@ -147,7 +149,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                                    : sort_line_space(gs, line_space, method));
     const double sort_ms = ms_since(start) + encode(name, &sorted.at(name));
     result["builds"].push_back({{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
-                                {"bytes", total_bytes(line_space_tracer(name, &sorted.at(name), closest)->buffer_bytes())}});
+                                {"bytes", total_bytes(line_space_tracer(name, &sorted.at(name), closest, false)->buffer_bytes())}});
   }
 
   // FLIP is optional: without it the rows still come, with "flip": null.
@@ -190,7 +192,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       if (spec.trace == "first-nk") method.method = LS_TRACE_FIRST_NK;
       if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
       const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
-      const std::unique_ptr<Tracer> tracer = line_space_tracer(spec.sort, s, method);
+      const std::unique_ptr<Tracer> tracer = line_space_tracer(spec.sort, s, method, on_device);
       frame = timed_frames(gs, rays, *tracer, opt.frames, render_ms);
     }
     const FrameError e = frame_error(frame, truth);

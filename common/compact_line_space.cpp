@@ -28,6 +28,15 @@ void append_narrow(std::vector<uint8_t>& out, uint32_t value, uint32_t width) {
 
 }  // namespace
 
+void add_compact_buffer_bytes(const CompactLineSpace& lists, const CompactLineSpace* back,
+                              std::map<std::string, uint64_t>& bytes) {
+  bytes["offset_LS"] = lists.offset_LS.size() * sizeof(uint32_t);
+  bytes["lsCompact"] = lists.lsCompact.size();
+  if (!back) return;
+  bytes["offset_LSBack"] = back->offset_LS.size() * sizeof(uint32_t);
+  bytes["lsCompactBack"] = back->lsCompact.size();
+}
+
 CompactLineSpace compact_line_space(const LineSpaceBuffers& ls, const std::vector<uint32_t>& list,
                                     const VoxelGridBuffers& grid) {
   if (list.size() != ls.lsCandList.size()) throw Error("compact layout: the list does not belong to the line space");

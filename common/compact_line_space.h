@@ -4,6 +4,8 @@
 #define LINESPACE_COMPACT_LINE_SPACE_H
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "compact_layout.h"
@@ -21,6 +23,11 @@ struct CompactLineSpace {
   bool has_line_space(uint32_t voxel) const { return offset_LS[voxel] < LS_VOXEL_LIST; }
   uint64_t bytes() const { return offset_LS.size() * sizeof(uint32_t) + lsCompact.size(); }
 };
+
+// The bytes of each compact buffer a tracer reads, by name: `lists`, and the
+// projection sort's `back` lists when given (for --json).
+void add_compact_buffer_bytes(const CompactLineSpace& lists, const CompactLineSpace* back,
+                              std::map<std::string, uint64_t>& bytes);
 
 // Encode the shaft lists of `line_space` in the compact layout. `list` holds
 // the entries the shafts' ranges index: line_space.lsCandList, or a sort's

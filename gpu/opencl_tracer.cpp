@@ -58,7 +58,9 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       ls_(line_space),
       sorted_(line_space ? sorted : nullptr),
       sorted_lists_(sorted_ != nullptr),
-      method_(line_space ? method : ls_trace_method{LS_TRACE_CLOSEST, 2, 1, 0}) {
+      method_(line_space ? method : ls_trace_method{LS_TRACE_CLOSEST, 2, 1, 0}),
+      // A line space without any voxel that has one walks as the grid (linespace_buffers.h).
+      walks_line_space_(line_space && any_line_space(line_space->offset_LS)) {
   if (sorted_ && (sorted_->lsCandList.size() != ls_->lsCandList.size() ||
                   (sorted_->method == SortMethod::projection &&
                    sorted_->lsCandListBack.size() != ls_->lsCandList.size())))
@@ -102,7 +104,8 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       compact_(&lists),
       compact_back_(back),
       sorted_lists_(sorted_lists),
-      method_(method) {
+      method_(method),
+      walks_line_space_(any_line_space(lists.offset_LS)) {
   uint64_t bytes = lists.bytes() + (back ? back->bytes() : 0);
   uint64_t largest = std::max<uint64_t>(lists.lsCompact.size(), back ? back->lsCompact.size() : 0);
   upload_scene_and_grid(bytes, largest);
@@ -160,9 +163,7 @@ OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
   OpenClKernel k = ctx_->kernel("trace.cl", name);
   const ls_grid& g = scene_.grid;
   const bool line_space = ls_ || compact_;
-  // A line space without any voxel that has one walks as the grid (linespace_buffers.h: any_line_space).
-  const bool walks_line_space = line_space && any_line_space(ls_ ? ls_->offset_LS : compact_->offset_LS);
-  const cl_int structure = walks_line_space ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
+  const cl_int structure = walks_line_space_ ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
   const cl_int shafts = line_space ? ls_shaft_count(g.patches) : 0;
   const cl_int sorted = sorted_lists_ ? 1 : 0;
   const cl_int has_back = (sorted_ && !sorted_->lsCandListBack.empty()) || compact_back_ ? 1 : 0;
@@ -269,14 +270,7 @@ std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
       {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
       {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
-  if (compact_) {  // as the reference: what the tracer reads
-    out["offset_LS"] = compact_->offset_LS.size() * sizeof(uint32_t);
-    out["lsCompact"] = compact_->lsCompact.size();
-    if (compact_back_) {
-      out["offset_LSBack"] = compact_back_->offset_LS.size() * sizeof(uint32_t);
-      out["lsCompactBack"] = compact_back_->lsCompact.size();
-    }
-  }
+  if (compact_) add_compact_buffer_bytes(*compact_, compact_back_, out);  // as the reference: what the tracer reads
   if (ls_) {
     out["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
     out["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);

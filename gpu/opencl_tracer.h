@@ -73,6 +73,7 @@ class OpenClTracer : public Tracer {
   const CompactLineSpace* compact_back_ = nullptr;
   bool sorted_lists_ = false;
   ls_trace_method method_;
+  bool walks_line_space_ = false;  // some voxel has a line space: the kernels walk the line space
   OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, lsCandBack_, lsCompact_, offLSBack_,
       lsCompactBack_, triangles_, albedo_, lights_, shading_;
 };

@@ -77,12 +77,7 @@ std::map<std::string, uint64_t> LineSpaceTracer::buffer_bytes() const {
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
   if (compact_) {
     // The compact layout: what the tracer reads, nothing else.
-    bytes["offset_LS"] = compact_->offset_LS.size() * sizeof(uint32_t);
-    bytes["lsCompact"] = compact_->lsCompact.size();
-    if (compact_back_) {
-      bytes["offset_LSBack"] = compact_back_->offset_LS.size() * sizeof(uint32_t);
-      bytes["lsCompactBack"] = compact_back_->lsCompact.size();
-    }
+    add_compact_buffer_bytes(*compact_, compact_back_, bytes);
     return bytes;
   }
   bytes["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);

@@ -258,16 +258,14 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
     CHECK(run["bytes_total"].get<uint64_t>() > ls["bytes_total"].get<uint64_t>());
   }
   // A bad rule or layout is refused with one line, and no JSON is written.
-  fs::remove(json_path);
-  const Result bad_layout = run_linespace("bench cornell --layout small --json " + json_path.string());
-  CHECK(bad_layout.status == 1);
-  CHECK(line_count(bad_layout.err) == 1);
-  CHECK_THAT(bad_layout.err, Contains("layout"));
-  CHECK_FALSE(fs::exists(json_path));
-  fs::remove(json_path);
-  const Result bad = run_linespace("bench cornell --line-space some --json " + json_path.string());
-  CHECK(bad.status == 1);
-  CHECK(line_count(bad.err) == 1);
-  CHECK_THAT(bad.err, Contains("--line-space"));
-  CHECK_FALSE(fs::exists(json_path));
+  for (const auto& [option, named] : std::vector<std::pair<std::string, std::string>>{
+           {"--layout small", "layout"}, {"--line-space some", "--line-space"}}) {
+    INFO(option);
+    fs::remove(json_path);
+    const Result bad = run_linespace("bench cornell " + option + " --json " + json_path.string());
+    CHECK(bad.status == 1);
+    CHECK(line_count(bad.err) == 1);
+    CHECK_THAT(bad.err, Contains(named));
+    CHECK_FALSE(fs::exists(json_path));
+  }
 }
