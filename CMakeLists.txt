@@ -80,7 +80,7 @@ target_link_libraries(linespace_validation PUBLIC linespace_common embree)
 file(GLOB GPU_KERNELS CONFIGURE_DEPENDS gpu/kernels/*.cl)
 set(GPU_EMBEDDED ${GPU_KERNELS})
 foreach(_header portable grid_layout exact_predicates shaft_index shaft_blocks shaft_predicates linespace_layout compact_layout trace_walk dda ray_triangle shading
-                sort_keys trace_methods)
+                sort_keys trace_methods early_out)
   list(APPEND GPU_EMBEDDED ${CMAKE_SOURCE_DIR}/common/${_header}.h)
 endforeach()
 string(REPLACE ";" "|" _gpu_embedded_arg "${GPU_EMBEDDED}")

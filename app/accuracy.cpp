@@ -142,7 +142,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                               {"build_ms", grid_ms + ls_ms + unsorted_encode_ms},
                               {"bytes", total_bytes(line_space_tracer("none", nullptr, closest, false)->buffer_bytes())}});
   std::map<std::string, SortedLineSpace> sorted;
-  for (const char* name : {"intersection", "projection", "mean-projection"}) {
+  for (const char* name : {"intersection", "projection", "mean-projection", "depth-bound"}) {
     start = std::chrono::steady_clock::now();
     const SortMethod method = parse_sort_method(name);
     sorted.emplace(name, on_device ? opencl_sort_line_space(*ctx, gs, line_space, method)
@@ -171,6 +171,8 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                                                                                 {"first-hit", false},
                                                                                 {"closest", false}})
       specs.push_back({"linespace", sort, trace, plane});
+  // Not the thesis': the exact early-out on its own sort (common/early_out.h).
+  specs.push_back({"linespace", "depth-bound", "exact-early-out", false});
 
   // A tracer for a row: the reference's classes, or the OpenCL tracer with the
   // same lists and method.
@@ -191,6 +193,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       if (spec.trace == "first-candidate") method.method = LS_TRACE_FIRST_CANDIDATE;
       if (spec.trace == "first-nk") method.method = LS_TRACE_FIRST_NK;
       if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
+      if (spec.trace == "exact-early-out") method.method = LS_TRACE_EXACT_EARLY_OUT;
       const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
       const std::unique_ptr<Tracer> tracer = line_space_tracer(spec.sort, s, method, on_device);
       frame = timed_frames(gs, rays, *tracer, opt.frames, render_ms);

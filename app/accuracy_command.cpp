@@ -123,6 +123,21 @@ std::string report_markdown(const std::vector<nlohmann::json>& results, const st
       md << "\n";
     }
   }
+  // Not the thesis': the exact early-out against closest on the unsorted line space.
+  md << fmt::format("\n## Table {}: exact early-out (not in the thesis; fps, change against the unsorted line "
+                    "space, triangle tests per ray against the unsorted line space's, wrong-id %)\n\n"
+                    "| Scene | exact early-out | tests/ray | unsorted tests/ray | wrong-id % |\n|---|---:|---:|---:|---:|\n",
+                    table++);
+  for (const auto& r : results) {
+    const nlohmann::json *early = find_row(r, "depth-bound", "exact-early-out", false), *unsorted = nullptr;
+    for (const auto& row : r["rows"])
+      if (row["structure"] == "linespace" && row["sort"] == "none") unsorted = &row;
+    if (!early || !unsorted) continue;
+    const double ms = (*early)["render_ms"], unsorted_ms = (*unsorted)["render_ms"];
+    md << fmt::format("| {} | {:.1f} ({:+.0f}%) | {:.2f} | {:.2f} | {:.4f} |\n", r["scene"].get<std::string>(), 1000.0 / ms,
+                      100.0 * (unsorted_ms / ms - 1), (*early)["triangle_tests_per_ray"].get<double>(),
+                      (*unsorted)["triangle_tests_per_ray"].get<double>(), (*early)["wrong_id_pct"].get<double>());
+  }
   md << "\n## Error against run time\n\n";
   for (const auto& r : results) {
     const std::string scene = r["scene"];

@@ -2,6 +2,7 @@
 #include "backend_factory.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "common/compact_line_space.h"
 #include "common/error.h"
@@ -68,7 +69,7 @@ void encode_compact(const VoxelGridBuffers& grid, KeptBuffers& kept, BuiltBacken
 // the same sorts and trace methods as the reference.
 BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
   const ls_trace_method method = parse_trace_method(options);
-  const SortMethod sort = parse_sort_method(options.sort);
+  const SortMethod sort = sort_for_trace(options);
   if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
     throw Error("--sort and --trace need --structure linespace");
   BuiltBackend built;
@@ -133,12 +134,25 @@ ls_trace_method parse_trace_method(const RenderOptions& o) {
   else if (o.trace == "first-candidate") m.method = LS_TRACE_FIRST_CANDIDATE;
   else if (o.trace == "first-nk") m.method = LS_TRACE_FIRST_NK;
   else if (o.trace == "first-hit") m.method = LS_TRACE_FIRST_HIT;
-  else throw Error("unknown trace method '" + o.trace + "' (choose closest, first-candidate, first-nk or first-hit)");
+  else if (o.trace == "exact-early-out") m.method = LS_TRACE_EXACT_EARLY_OUT;
+  else
+    throw Error("unknown trace method '" + o.trace +
+                "' (choose closest, first-candidate, first-nk, first-hit or exact-early-out)");
   if (o.k < 1) throw Error("--k must be at least 1");
   if (o.min_candidates < 1) throw Error("--min-candidates must be at least 1");
   if (o.plane && m.method != LS_TRACE_FIRST_CANDIDATE && m.method != LS_TRACE_FIRST_NK)
     throw Error("--plane applies to first-candidate and first-nk only");
   return m;
+}
+
+SortMethod sort_for_trace(const RenderOptions& options) {
+  const SortMethod named = parse_sort_method(options.sort);
+  if (options.trace != "exact-early-out") return named;
+  // The exact early-out needs the depth-bound order (common/early_out.h).
+  if (named != SortMethod::none && named != SortMethod::depth_bound)
+    std::fprintf(stderr, "linespace: note: --trace exact-early-out sorts by its depth bound; --sort %s is not used\n",
+                 options.sort.c_str());
+  return SortMethod::depth_bound;
 }
 
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options) {
@@ -165,7 +179,7 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   built.counts["nonempty_voxels"] = nonempty;
   built.counts["voxel_candidates"] = grid->voxelCandList.size();
   const ls_trace_method method = parse_trace_method(options);
-  const SortMethod sort = parse_sort_method(options.sort);
+  const SortMethod sort = sort_for_trace(options);
   if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
     throw Error("--sort and --trace need --structure linespace");
   if (options.structure == "grid") {

@@ -15,6 +15,7 @@
 #include "common/grid_scene.h"
 #include "common/trace_methods.h"
 #include "common/tracer.h"
+#include "reference/sort_candidates.h"
 
 namespace ls {
 
@@ -24,8 +25,8 @@ struct RenderOptions {
   std::string line_space = "auto";      // auto | all | none | N: which voxels get one (line_space_rule.h)
   std::string layout = "compact";       // compact | thesis: the line space's buffers (common/compact_layout.h)
   std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
-  std::string sort = "none";            // none | intersection | projection | mean-projection
-  std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit
+  std::string sort = "none";            // none | intersection | projection | mean-projection | depth-bound
+  std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit | exact-early-out
   int k = 2;                            // first-nk
   int min_candidates = 1;               // first-nk
   bool plane = false;                   // plane variant of first-candidate and first-nk
@@ -33,6 +34,9 @@ struct RenderOptions {
 
 // The trace method named by the options; throws ls::Error for unknown names.
 ls_trace_method parse_trace_method(const RenderOptions& options);
+// The sort the build makes: --sort's, except that exact-early-out always takes
+// its depth-bound sort (with a note on stderr when --sort named another).
+SortMethod sort_for_trace(const RenderOptions& options);
 
 struct BuiltBackend {
   std::unique_ptr<Tracer> tracer;

@@ -115,7 +115,7 @@ void run_dump(const DumpArgs& args) {
   if (compact && with_line_space) {
     compact_unsorted = compact_line_space(line_space, line_space.lsCandList, grid);
     if (sort != SortMethod::none) compact_sorted = compact_line_space(line_space, sorted.lsCandList, grid);
-    if (sort == SortMethod::projection) compact_back = compact_line_space(line_space, sorted.lsCandListBack, grid);
+    if (has_back_lists(sort)) compact_back = compact_line_space(line_space, sorted.lsCandListBack, grid);
   }
   const double compact_ms = lap();
   const double ms = grid_ms + ls_ms + sort_ms + compact_ms;
@@ -135,7 +135,7 @@ void run_dump(const DumpArgs& args) {
       buffers.push_back({"offset_LS_sorted", &compact_sorted.offset_LS});
       byte_buffers.push_back({"lsCompact_sorted", &compact_sorted.lsCompact});
     }
-    if (sort == SortMethod::projection) {
+    if (has_back_lists(sort)) {
       buffers.push_back({"offset_LSBack", &compact_back.offset_LS});
       byte_buffers.push_back({"lsCompactBack", &compact_back.lsCompact});
     }
@@ -149,7 +149,7 @@ void run_dump(const DumpArgs& args) {
   if (sort != SortMethod::none && !compact) {
     buffers.push_back({"lsCandList_sorted", &sorted.lsCandList});
     float_buffers.push_back({"distances", &sorted.distances});
-    if (sort == SortMethod::projection) {
+    if (has_back_lists(sort)) {
       buffers.push_back({"lsCandListBack", &sorted.lsCandListBack});
       float_buffers.push_back({"distancesBack", &sorted.distancesBack});
     }
@@ -203,7 +203,7 @@ void add_dump_command(CLI::App& app) {
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
   cmd->add_option("--sort", args->sort,
-                  "none | intersection | projection | mean-projection: also write the sorted lists and distances")
+                  "none | intersection | projection | mean-projection | depth-bound: also write the sorted lists and distances")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->folder, "Output folder (created if missing)")->required();
   cmd->callback([args] { run_dump(*args); });

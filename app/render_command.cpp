@@ -51,7 +51,7 @@ void run_render(const RenderArgs& args) {
       j["line_space"] = args.options.line_space;
       j["layout"] = args.options.layout;
     }
-    j["sort"] = args.options.sort;
+    j["sort"] = args.options.backend == "embree" ? "none" : sort_method_name(sort_for_trace(args.options));
     j["trace"] = args.options.trace;
     j["k"] = args.options.k;
     j["min_candidates"] = args.options.min_candidates;
@@ -93,9 +93,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--structure", args->options.structure, "grid | linespace (the exact line space)")->capture_default_str();
   add_line_space_option(cmd, args->options.line_space);
   add_layout_option(cmd, args->options.layout);
-  cmd->add_option("--sort", args->options.sort, "none | intersection | projection | mean-projection")
+  cmd->add_option("--sort", args->options.sort, "none | intersection | projection | mean-projection | depth-bound")
       ->capture_default_str();
-  cmd->add_option("--trace", args->options.trace, "closest | first-candidate | first-nk | first-hit")
+  cmd->add_option("--trace", args->options.trace, "closest | first-candidate | first-nk | first-hit | exact-early-out (sorts by depth-bound itself)")
       ->capture_default_str();
   cmd->add_option("--k", args->options.k, "first-nk: test the first n/k candidates")->capture_default_str();
   cmd->add_option("--min-candidates", args->options.min_candidates, "first-nk: test at least this many")

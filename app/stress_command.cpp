@@ -34,6 +34,8 @@ std::vector<StressMethod> stress_methods(bool approximate) {
                                  {"linespace", "linespace", "none", "closest", false, true}};
   const char* sorts[] = {"intersection", "projection", "mean-projection"};
   for (const char* sort : sorts) m.push_back({std::string(sort) + "_closest", "linespace", sort, "closest", false, true});
+  // The exact early-out (common/early_out.h): must equal closest pixel for pixel.
+  m.push_back({"exact-early-out", "linespace", "depth-bound", "exact-early-out", false, true});
   if (approximate)
     for (const char* sort : sorts)
       for (const auto& [trace, plane] : std::vector<std::pair<std::string, bool>>{
@@ -146,6 +148,7 @@ bool row_passes(const nlohmann::json& row) {
   if (row.contains("differ_from_reference")) pass = pass && row["differ_from_reference"].get<uint64_t>() == 0;
   if (row.contains("auto_rule_proven_wrong")) pass = pass && row["auto_rule_proven_wrong"].get<uint64_t>() == 0;
   if (row.contains("differ_between_layouts")) pass = pass && row["differ_between_layouts"].get<uint64_t>() == 0;
+  if (row.contains("differ_from_closest")) pass = pass && row["differ_from_closest"].get<uint64_t>() == 0;
   return pass;
 }
 
@@ -256,6 +259,7 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         const Frame f = render_frame(gs, c.rays, *tracer);
         nlohmann::json row = row_of(c, "reference", m, check_frame(c, f, truth), f);
         if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, reference_frames.at("grid"));
+        if (m.trace == "exact-early-out") row["differ_from_closest"] = frame_differences(f, reference_frames.at("linespace"));
         if (m.name == "linespace") {
           row["differ_between_layouts"] =
               frame_differences(f, render_frame(gs, c.rays, LineSpaceTracer(gs, grid, compact_all, false, nullptr, closest)));
@@ -293,7 +297,7 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
                            same_buffer(compact_all.lsCompact, ocl_compact_all.lsCompact) &&
                            same_buffer(compact_auto.offset_LS, ocl_compact_auto.offset_LS) &&
                            same_buffer(compact_auto.lsCompact, ocl_compact_auto.lsCompact);
-      Frame ocl_grid_frame;
+      Frame ocl_grid_frame, ocl_closest_frame;
       for (const StressMethod& m : methods) {
         Frame f;
         if (m.name == "grid" || m.name == "linespace") {
@@ -313,6 +317,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         nlohmann::json row = row_of(c, "opencl", m, check_frame(c, f, truth), f);
         if (m.name == "grid") ocl_grid_frame = f;
         else if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, ocl_grid_frame);
+        if (m.name == "linespace") ocl_closest_frame = f;
+        if (m.trace == "exact-early-out") row["differ_from_closest"] = frame_differences(f, ocl_closest_frame);
         if (m.name == "linespace") {
           row["differ_between_layouts"] =
               frame_differences(f, OpenClTracer(ctx, gs, ocl_grid, ocl_compact_all, false, nullptr, closest).render(c.rays));

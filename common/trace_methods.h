@@ -6,7 +6,10 @@
 //   first-candidate  test only the first candidate of the shaft;
 //   first-nk         of n candidates test the first max(min_candidates, n / k),
 //                    at most n (the thesis suggests min_candidates = 2);
-//   first-hit        test the candidates in order and stop the ray at the first hit.
+//   first-hit        test the candidates in order and stop the ray at the first hit;
+//   exact-early-out  (not the thesis') test the candidates of the depth-bound
+//                    sort in order until none of the rest can be closer than
+//                    the best hit so far (early_out.h): exact, like closest.
 // "First" is in the order the ray walks the shaft: front to back reads the
 // sorted list forwards; from the back, the projection sort has a list of its
 // own (read forwards), the other sorts read the list backwards.
@@ -24,6 +27,7 @@
 #define LS_TRACE_FIRST_CANDIDATE 1
 #define LS_TRACE_FIRST_NK 2
 #define LS_TRACE_FIRST_HIT 3
+#define LS_TRACE_EXACT_EARLY_OUT 4
 
 typedef struct {
   ls_i32 method;          // LS_TRACE_*
@@ -42,6 +46,11 @@ LS_FN ls_u32 ls_candidates_to_test(ls_trace_method m, ls_u32 n) {
     return count < n ? count : n;
   }
   return n;
+}
+
+// Does the method return the closest hit, exactly?
+LS_FN int ls_is_exact_method(ls_trace_method m) {
+  return m.method == LS_TRACE_CLOSEST || m.method == LS_TRACE_EXACT_EARLY_OUT;
 }
 
 // Does the method intersect planes instead of triangles?

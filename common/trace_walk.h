@@ -25,6 +25,7 @@
 
 #include "compact_layout.h"
 #include "dda.h"
+#include "early_out.h"
 #include "linespace_layout.h"
 #include "ray_triangle.h"
 #include "trace_methods.h"
@@ -77,8 +78,9 @@ LS_FN int ls_closer(float t, ls_u32 primitive, ls_hit best) {
 // The candidates a ray tests in the walk's current voxel, in the order it
 // walks them: entries first, first + step, ... (count of them), triangle ids
 // in `list`, or (is_compact) local indices of a compact list looked up in the
-// voxel's list. exact: the voxel's whole list or the exact method (closest
-// hit on triangles, whatever the trace method).
+// voxel's list. exact: the voxel's whole list or an exact method (closest
+// hit on triangles, whatever the trace method). early_out: the exact
+// early-out's stop rule applies to this shaft (early_out.h).
 typedef struct {
   LS_GLOBAL const ls_u32* list;
   ls_i32 is_compact;
@@ -88,6 +90,8 @@ typedef struct {
   ls_i64 first, step;
   ls_u32 count;
   ls_i32 exact;
+  ls_i32 early_out;
+  ls_early_out_shaft stop;
 } ls_selection;
 
 // Triangle i of the selection.
@@ -119,7 +123,7 @@ LS_FN void ls_select_compact_shaft(const ls_structure* S, ls_u32 v, ls_i32 shaft
       ls_compact_shaft_list(sel->compact, record, shaft, S->shafts, S->offset_VoxelCandList[v + 1] - first);
   sel->voxel_list = S->voxelCandList + first;
   sel->count = ls_candidates_to_test(S->method, sel->compact_list.count);
-  sel->exact = !S->sorted && S->method.method == LS_TRACE_CLOSEST;
+  sel->exact = ls_is_exact_method(S->method);
   sel->first = 0;
   // A sorted list walked from the back without lists of its own: backwards.
   if (S->sorted && !front_to_back && !back_lists) {
@@ -136,11 +140,8 @@ LS_FN void ls_select_thesis_shaft(const ls_structure* S, ls_u32 v, ls_i32 shaft,
   sel->count = ls_candidates_to_test(S->method, end - begin);
   sel->list = S->lsCandList;
   sel->first = begin;
-  sel->exact = 0;
-  if (!S->sorted) {
-    sel->exact = S->method.method == LS_TRACE_CLOSEST;
-    return;
-  }
+  sel->exact = ls_is_exact_method(S->method);
+  if (!S->sorted) return;
   // Walked from the front: the sorted list forwards. From the back: the
   // projection sort's back list forwards, or the sorted list backwards.
   if (front_to_back) return;
@@ -159,6 +160,7 @@ LS_HOT_FN int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dd
   const ls_u32 v = (ls_u32)ls_dda_voxel(S->g, walk);
   sel->step = 1;
   sel->is_compact = 0;
+  sel->early_out = 0;
   if (S->structure == LS_STRUCTURE_GRID) {
     ls_select_voxel_list(S, v, sel);
     return 1;
@@ -180,6 +182,13 @@ LS_HOT_FN int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dd
   }
   if (S->layout == LS_LAYOUT_COMPACT) ls_select_compact_shaft(S, v, choice.shaft, choice.front_to_back, sel);
   else ls_select_thesis_shaft(S, v, choice.shaft, choice.front_to_back, sel);
+  if (S->method.method == LS_TRACE_EXACT_EARLY_OUT && S->sorted) {
+    // The depth-bound sort's list: set up the stop rule for this shaft.
+    sel->early_out = 1;
+    const float unit = (float)S->g.voxel_units;
+    const ls_vec3f lo = ls_v3f((float)walk->cell[0] * unit, (float)walk->cell[1] * unit, (float)walk->cell[2] * unit);
+    sel->stop = ls_early_out_begin(ray, choice.shaft, choice.front_to_back, S->g, lo);
+  }
   return 1;
 }
 
@@ -212,6 +221,12 @@ LS_FN ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
     if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
     for (ls_u32 i = 0; i < sel.count; ++i) {
       const ls_u32 tri = ls_selection_triangle(&sel, i);
+      if (sel.early_out && best.primitive != LS_NO_HIT) {
+        // The exact early-out: no candidate from here on can be closer.
+        LS_GLOBAL const float* p = S->triangles + 9 * (ls_i64)tri;
+        if (ls_early_out_stop(&sel.stop, best.t, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6)))
+          break;
+      }
       float t;
       ++c->triangle_tests;
       if (!ls_hit_candidate(S, ray, shear, &walk, &sel, tri, &t)) continue;

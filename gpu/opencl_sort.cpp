@@ -19,6 +19,7 @@ cl_int device_method(SortMethod method) {
     case SortMethod::intersection: return 1;
     case SortMethod::projection: return 2;
     case SortMethod::mean_projection: return 3;
+    case SortMethod::depth_bound: return 4;
     case SortMethod::none: break;
   }
   return 0;
@@ -40,8 +41,8 @@ void opencl_prepare_sort(OpenClContext& ctx) {
   init.args(cl_int{1}, cl_int{1}, cl_uint{0}, dummy);
   const size_t init_group = ctx.group_size(init, kSortGroupCap), sort_group = ctx.group_size(sort, kSortGroupCap);
   ctx.run(init, init_group, init_group);
-  sort.args(cl_uint{0}, dummy, dummy, dummy, cl_uint{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1}, dummy, dummy,
-            dummy, dummy, dummy, dummy, dummy, dummy);
+  sort.args(cl_uint{0}, dummy, dummy, dummy, cl_uint{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1},
+            dummy, dummy, dummy, dummy, dummy, dummy, dummy, dummy);
   ctx.run(sort, sort_group, sort_group);
   ctx.finish();
 }
@@ -58,7 +59,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   if (method == SortMethod::none || ls.lsCandList.empty()) {
     sorted.lsCandList = ls.lsCandList;
     if (method != SortMethod::none) sorted.distances.assign(ls.lsCandList.size(), 0.0f);
-    if (method == SortMethod::projection) {
+    if (has_back_lists(method)) {
       sorted.lsCandListBack = ls.lsCandList;
       sorted.distancesBack.assign(ls.lsCandList.size(), 0.0f);
     }
@@ -69,7 +70,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
     throw Error("OpenCL device " + ctx.device().name +
                 " does not support double precision (cl_khr_fp64), which the sort keys (common/sort_keys.h) need; "
                 "choose another --device");
-  const bool two_lists = method == SortMethod::projection;
+  const bool two_lists = has_back_lists(method);
   const uint32_t S = static_cast<uint32_t>(ls.shafts_per_voxel);
   const uint32_t V = static_cast<uint32_t>(ls_voxel_count(g));
   if (ls.offset_LS.size() != V || ls.offset_LSCandList.size() != static_cast<size_t>(V) + 1)
@@ -160,7 +161,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
     const OpenClBuffer back_b = ctx.buffer(two_lists ? n_entries * 4 : 8, "lsCandListBack (chunk)");
     const OpenClBuffer back_keys_b = ctx.buffer(two_lists ? n_entries * 8 : 8, "back sort keys (chunk)");
     const OpenClBuffer back_dist_b = ctx.buffer(two_lists ? n_entries * 4 : 8, "distancesBack (chunk)");
-    sort.args(chunk_voxels, ids_b, offset_b, spaces_b, cl_uint{S}, rx, ry, units, device_sort, tri, geometry, list_b,
+    sort.args(chunk_voxels, ids_b, offset_b, spaces_b, cl_uint{S}, rx, ry, units, patches, device_sort, tri, geometry, list_b,
               keys_b, dist_b, back_b, back_keys_b, back_dist_b);
     ctx.run(sort, static_cast<size_t>(chunk_voxels) * S, group);
     ctx.read(list_b, sorted.lsCandList.data() + first_entry, n_entries * 4);

@@ -62,9 +62,10 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       // A line space without any voxel that has one walks as the grid (linespace_buffers.h).
       walks_line_space_(line_space && any_line_space(line_space->offset_LS)) {
   if (sorted_ && (sorted_->lsCandList.size() != ls_->lsCandList.size() ||
-                  (sorted_->method == SortMethod::projection &&
+                  (has_back_lists(sorted_->method) &&
                    sorted_->lsCandListBack.size() != ls_->lsCandList.size())))
     throw Error("OpenCL tracer: the sorted lists do not belong to the line space");
+  require_lists_of_method(method_.method, sorted_);
   uint64_t bytes = 0, largest = 0;
   if (ls_) {
     bytes += (ls_->offset_LS.size() + ls_->lineSpaces.size() + ls_->offset_LSCandList.size() + ls_->lsCandList.size()) * 4;
@@ -281,7 +282,7 @@ std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
     // projection sort's second pair come on top.
     if (sorted_ && sorted_->method != SortMethod::none) {
       out["distances"] = sorted_->distances.size() * sizeof(float);
-      if (sorted_->method == SortMethod::projection) {
+      if (has_back_lists(sorted_->method)) {
         out["lsCandListBack"] = sorted_->lsCandListBack.size() * sizeof(uint32_t);
         out["distancesBack"] = sorted_->distancesBack.size() * sizeof(float);
       }

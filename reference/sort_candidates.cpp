@@ -21,6 +21,8 @@
 //   3. Mean orthogonal projection: as 2, but the mean of all projected
 //      distances instead of the smallest (Fig. 13); one list serves both
 //      directions.
+//   4. Not the thesis': the depth bound of the exact early-out, a front and a
+//      back list, common/early_out.h.
 // The thesis sorts with selection sort, "absteigend" (descending); here the
 // order is ascending distance from the front (nearest first, the order a
 // tracer needs), with any deterministic sort. The exact definitions - rays,
@@ -41,6 +43,8 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/early_out.h"
+#include "common/trace_methods.h"
 #include "common/sort_keys.h"
 
 namespace ls {
@@ -50,7 +54,9 @@ SortMethod parse_sort_method(const std::string& name) {
   if (name == "intersection") return SortMethod::intersection;
   if (name == "projection") return SortMethod::projection;
   if (name == "mean-projection") return SortMethod::mean_projection;
-  throw Error("unknown sort method '" + name + "' (expected none, intersection, projection or mean-projection)");
+  if (name == "depth-bound") return SortMethod::depth_bound;
+  throw Error("unknown sort method '" + name +
+              "' (expected none, intersection, projection, mean-projection or depth-bound)");
 }
 
 const char* sort_method_name(SortMethod method) {
@@ -59,15 +65,25 @@ const char* sort_method_name(SortMethod method) {
     case SortMethod::intersection: return "intersection";
     case SortMethod::projection: return "projection";
     case SortMethod::mean_projection: return "mean-projection";
+    case SortMethod::depth_bound: return "depth-bound";
   }
   return "none";
+}
+
+bool has_back_lists(SortMethod method) {
+  return method == SortMethod::projection || method == SortMethod::depth_bound;
+}
+
+void require_lists_of_method(int trace_method, const SortedLineSpace* sorted) {
+  if (trace_method == LS_TRACE_EXACT_EARLY_OUT && sorted && sorted->method != SortMethod::depth_bound)
+    throw Error(std::string("the exact early-out needs depth-bound sorted lists, not ") + sort_method_name(sorted->method));
 }
 
 std::map<std::string, uint64_t> SortedLineSpace::buffer_bytes() const {
   std::map<std::string, uint64_t> bytes;
   bytes["lsCandList"] = lsCandList.size() * sizeof(uint32_t);
   if (method != SortMethod::none) bytes["distances"] = distances.size() * sizeof(float);
-  if (method == SortMethod::projection) {
+  if (has_back_lists(method)) {
     bytes["lsCandListBack"] = lsCandListBack.size() * sizeof(uint32_t);
     bytes["distancesBack"] = distancesBack.size() * sizeof(float);
   }
@@ -117,7 +133,7 @@ SortedLineSpace sort_line_space(const GridScene& scene, const LineSpaceBuffers& 
   sorted.lsCandList = ls.lsCandList;
   if (method == SortMethod::none) return sorted;
   sorted.distances.assign(ls.lsCandList.size(), 0.0f);
-  const bool two_lists = method == SortMethod::projection;
+  const bool two_lists = has_back_lists(method);
   if (two_lists) {
     sorted.lsCandListBack = ls.lsCandList;
     sorted.distancesBack.assign(ls.lsCandList.size(), 0.0f);
@@ -158,6 +174,13 @@ SortedLineSpace sort_line_space(const GridScene& scene, const LineSpaceBuffers& 
         c = ls_subl(c, lo);
         if (method == SortMethod::intersection) {
           front.push_back({ls_sort_key_intersection(&shaft, a, b, c), t});
+          continue;
+        }
+        if (method == SortMethod::depth_bound) {
+          double key_front, key_back;
+          ls_early_out_keys(s, n, g.voxel_units, a, b, c, &key_front, &key_back);
+          front.push_back({key_front, t});
+          back.push_back({key_back, t});
           continue;
         }
 

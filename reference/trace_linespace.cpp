@@ -32,6 +32,7 @@ LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers&
                                  const LineSpaceBuffers& line_space, const SortedLineSpace* sorted,
                                  ls_trace_method method)
     : scene_(scene), grid_(grid), ls_(&line_space), sorted_(sorted), walk_(grid_walk_structure(scene, grid)) {
+  require_lists_of_method(method.method, sorted);
   // The thesis layout's buffers, with a sort's lists in place of the unsorted ones.
   walk_.structure = any_line_space(line_space.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
   walk_.layout = LS_LAYOUT_THESIS;

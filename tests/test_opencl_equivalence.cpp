@@ -159,6 +159,7 @@ const NamedMethod kMethods[] = {
     {"first-nk", {LS_TRACE_FIRST_NK, 2, 1, 0}},
     {"first-nk --plane", {LS_TRACE_FIRST_NK, 2, 1, 1}},
     {"first-hit", {LS_TRACE_FIRST_HIT, 2, 1, 0}},
+    {"exact-early-out", {LS_TRACE_EXACT_EARLY_OUT, 2, 1, 0}},
 };
 
 // For every sort method: the OpenCL sort of the (reference) line space equals
@@ -169,7 +170,7 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
                              const std::vector<ls_ray>& rays, const Built& built,
                              const OpenClSortOptions& options = {}) {
   for (SortMethod sort : {SortMethod::none, SortMethod::intersection, SortMethod::projection,
-                          SortMethod::mean_projection}) {
+                          SortMethod::mean_projection, SortMethod::depth_bound}) {
     const std::string sort_name = name + " sort " + sort_method_name(sort);
     const SortedLineSpace ref_sorted = sort_line_space(gs, built.line_space, sort);
     OpenClSortStats stats;
@@ -181,11 +182,15 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
     const CompactLineSpace compact =
         compact_line_space(built.line_space, lists ? lists->lsCandList : built.line_space.lsCandList, built.grid);
     std::unique_ptr<CompactLineSpace> compact_back;
-    if (sort == SortMethod::projection)
+    if (has_back_lists(sort))
       compact_back = std::make_unique<CompactLineSpace>(
           compact_line_space(built.line_space, ref_sorted.lsCandListBack, built.grid));
     uint64_t closest_tests = 0, first_candidate_tests = 0;
+    Frame closest_frame;
     for (const NamedMethod& m : kMethods) {
+      // The exact early-out walks only its own order (or unsorted lists).
+      if (m.method.method == LS_TRACE_EXACT_EARLY_OUT && sort != SortMethod::none && sort != SortMethod::depth_bound)
+        continue;
       const LineSpaceTracer ref(gs, built.grid, built.line_space, lists, m.method);
       const OpenClTracer ocl(ctx, gs, built.grid, &built.line_space, lists, m.method);
       const Frame r = render_frame(gs, rays, ref);
@@ -197,7 +202,18 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
       require_same_frames(sort_name + " " + m.name + " frame, compact layout (reference)", r,
                           render_frame(gs, rays, ref_compact));
       require_same_frames(sort_name + " " + m.name + " frame, compact layout (OpenCL)", r, ocl_compact.render(rays));
-      if (m.method.method == LS_TRACE_CLOSEST) closest_tests = r.counters.triangle_tests;
+      if (m.method.method == LS_TRACE_CLOSEST) {
+        closest_tests = r.counters.triangle_tests;
+        closest_frame = r;
+      }
+      if (m.method.method == LS_TRACE_EXACT_EARLY_OUT) {
+        // The exact early-out returns what closest returns, on any lists, with no more tests.
+        require_same(sort_name + " exact-early-out = closest, rgb", closest_frame.rgb, r.rgb);
+        require_same(sort_name + " exact-early-out = closest, ids", closest_frame.ids, r.ids);
+        require_same(sort_name + " exact-early-out = closest, depth (bits)", closest_frame.depth, r.depth);
+        require_same(sort_name + " exact-early-out = closest, lit lights", closest_frame.lit_lights, r.lit_lights);
+        CHECK(r.counters.triangle_tests <= closest_tests);
+      }
       if (m.method.method == LS_TRACE_FIRST_CANDIDATE && !m.method.plane)
         first_candidate_tests = r.counters.triangle_tests;
       // The single-ray interface runs the same method.
@@ -409,7 +425,8 @@ TEST_CASE("OpenCL sort in many small chunks equals the reference", "[opencl]") {
   const LineSpaceBuffers ls = build_line_space(gs, grid);
   OpenClSortOptions options;
   options.chunk_bytes = 64 * 1024;  // a few line spaces per chunk
-  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection}) {
+  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection,
+                          SortMethod::depth_bound}) {
     OpenClSortStats stats;
     const SortedLineSpace ocl = opencl_sort_line_space(*ctx, gs, ls, sort, options, &stats);
     require_same_sorted(std::string("chunked soup ") + sort_method_name(sort), sort_line_space(gs, ls, sort), ocl);
@@ -428,7 +445,8 @@ TEST_CASE("OpenCL sorts equal the reference on the bunny at a reduced grid", "[o
   const GridScene gs = snapped(path, 6, 2, 64);
   const VoxelGridBuffers grid = voxelize(gs);
   const LineSpaceBuffers ls = build_line_space(gs, grid);
-  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection})
+  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection,
+                          SortMethod::depth_bound})
     require_same_sorted(std::string("bunny ") + sort_method_name(sort), sort_line_space(gs, ls, sort),
                         opencl_sort_line_space(*ctx, gs, ls, sort));
 }

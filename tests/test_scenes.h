@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "common/grid_scene.h"
@@ -55,6 +56,17 @@ struct TestScene {
 
 using LatticeTriangle = std::array<std::array<int, 3>, 3>;
 inline LatticeTriangle tri(std::array<int, 3> a, std::array<int, 3> b, std::array<int, 3> c) { return {a, b, c}; }
+
+// `count` triangles with random lattice vertices in [0, top]^3 (seeded).
+inline std::vector<LatticeTriangle> random_lattice_triangles(unsigned seed, int count, int top) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> coord(0, top);
+  std::vector<LatticeTriangle> tris;
+  for (int i = 0; i < count; ++i)
+    tris.push_back(tri({coord(rng), coord(rng), coord(rng)}, {coord(rng), coord(rng), coord(rng)},
+                       {coord(rng), coord(rng), coord(rng)}));
+  return tris;
+}
 
 inline TestScene make_test_scene(const std::vector<LatticeTriangle>& triangles, int resolution, int voxel_units,
                                  int patches = 5) {

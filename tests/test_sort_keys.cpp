@@ -19,6 +19,7 @@
 
 #include "common/error.h"
 #include "common/scene_loader.h"
+#include "common/early_out.h"
 #include "common/sort_keys.h"
 #include "reference/sort_candidates.h"
 #include "test_scenes.h"
@@ -306,12 +307,7 @@ TEST_CASE("projection sort builds a second list on the configuration of thesis F
 }
 
 TEST_CASE("sorted lists are permutations of the unsorted ones, in (key, index) order", "[sort]") {
-  std::mt19937 rng(2017);
-  std::uniform_int_distribution<int> coord(0, 60);
-  std::vector<LatticeTriangle> tris;
-  for (int i = 0; i < 14; ++i)
-    tris.push_back(tri({coord(rng), coord(rng), coord(rng)}, {coord(rng), coord(rng), coord(rng)},
-                       {coord(rng), coord(rng), coord(rng)}));
+  std::vector<LatticeTriangle> tris = random_lattice_triangles(2017, 14, 60);
   tris.push_back(tri({0, 30, 30}, {60, 30, 30}, {30, 50, 30}));  // in the face plane z = 30
   tris.push_back(tri({30, 30, 0}, {30, 30, 60}, {30, 31, 20}));  // along the voxel edge x = y = 30
   tris.push_back(tri({5, 5, 5}, {10, 10, 10}, {20, 20, 20}));    // degenerate (a segment)
@@ -323,8 +319,8 @@ TEST_CASE("sorted lists are permutations of the unsorted ones, in (key, index) o
   std::vector<ls_sort_shaft> geometry(static_cast<size_t>(L.shafts_per_voxel));
   for (int32_t sh = 0; sh < L.shafts_per_voxel; ++sh) ls_sort_shaft_make(sh, g.patches, g.voxel_units, &geometry[sh]);
 
-  for (SortMethod method :
-       {SortMethod::none, SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection}) {
+  for (SortMethod method : {SortMethod::none, SortMethod::intersection, SortMethod::projection,
+                            SortMethod::mean_projection, SortMethod::depth_bound}) {
     INFO("method " << sort_method_name(method));
     const SortedLineSpace sorted = sort_line_space(s.scene, L, method);
     REQUIRE(sorted.lsCandList.size() == L.lsCandList.size());
@@ -334,7 +330,7 @@ TEST_CASE("sorted lists are permutations of the unsorted ones, in (key, index) o
       continue;
     }
     REQUIRE(sorted.distances.size() == L.lsCandList.size());
-    const bool two = method == SortMethod::projection;
+    const bool two = has_back_lists(method);
     CHECK(sorted.lsCandListBack.size() == (two ? L.lsCandList.size() : 0u));
     uint64_t entries = 0;
     for (uint32_t v = 0; v < static_cast<uint32_t>(ls_voxel_count(g)); ++v) {
@@ -364,6 +360,10 @@ TEST_CASE("sorted lists are permutations of the unsorted ones, in (key, index) o
             double key;
             if (method == SortMethod::intersection) {
               key = ls_sort_key_intersection(&geometry[sh], a, b, c);
+            } else if (method == SortMethod::depth_bound) {
+              double front, back;
+              ls_early_out_keys(sh, g.patches, g.voxel_units, a, b, c, &front, &back);
+              key = list == 0 ? front : back;
             } else {
               ls_sort_vec3d poly[LS_SORT_POLY_MAX];
               const int count = ls_sort_clipped_polygon(&geometry[sh], g.voxel_units, a, b, c, poly);
@@ -416,9 +416,11 @@ TEST_CASE("sort method names", "[sort]") {
   CHECK(parse_sort_method("intersection") == SortMethod::intersection);
   CHECK(parse_sort_method("projection") == SortMethod::projection);
   CHECK(parse_sort_method("mean-projection") == SortMethod::mean_projection);
+  CHECK(parse_sort_method("depth-bound") == SortMethod::depth_bound);
   CHECK_THROWS_AS(parse_sort_method("mean_projection"), ls::Error);
   CHECK_THROWS_AS(parse_sort_method(""), ls::Error);
-  for (SortMethod m : {SortMethod::none, SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection})
+  for (SortMethod m : {SortMethod::none, SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection,
+                       SortMethod::depth_bound})
     CHECK(parse_sort_method(sort_method_name(m)) == m);
 }
 

@@ -1,5 +1,6 @@
 // The generated hard cases of issue 6 (validation/stress_cases.h), reduced
-// size: every exact method (grid, unsorted line space, closest on each sort)
+// size: every exact method (grid, unsorted line space, closest on each sort,
+// the exact early-out, which must also equal closest pixel for pixel)
 // agrees with Embree except where the exact check proves Embree wrong or the
 // ray passes through an edge or vertex (a tie, exact or within float
 // resolution); every exact line space method against the grid of its backend
@@ -68,6 +69,11 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
     if (r.contains("differ_from_reference")) CHECK(u(r, "differ_from_reference") == 0);
     // The compact layout's frame is the thesis layout's, pixel for pixel.
     if (r["method"] == "linespace") CHECK(u(r, "differ_between_layouts") == 0);
+    // The exact early-out returns closest's frame, pixel for pixel.
+    if (r["method"] == "exact-early-out") {
+      REQUIRE(r.contains("differ_from_closest"));
+      CHECK(u(r, "differ_from_closest") == 0);
+    }
     CHECK(r["pass"].get<bool>());
     if (r["method"] == "linespace")
       table += fmt::format("\n  {:<26} {:>6} rays: {:>5} differ from Embree = {:>4} Embree proven wrong + {:>5} ties + {:>3} "
@@ -78,7 +84,7 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
                            u(r, "leaks"), u(r, "acne"), r["worst_depth_rel_err"].get<double>());
   }
   CHECK(case_count(result) >= 35);
-  CHECK(rows == 5 * case_count(result));
+  CHECK(rows == 6 * case_count(result));
   WARN(backend << " exact line space on the stress cases (grid and closest on every sort alike):" << table);
 }
 

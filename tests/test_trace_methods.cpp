@@ -25,13 +25,7 @@ TEST_CASE("candidate counts of the trace methods", "[trace]") {
 
 namespace {
 TestScene sorted_test_scene() {
-  std::mt19937 rng(31);
-  std::uniform_int_distribution<int> coord(0, 120);
-  std::vector<LatticeTriangle> tris;
-  for (int i = 0; i < 40; ++i)
-    tris.push_back(tri({coord(rng), coord(rng), coord(rng)}, {coord(rng), coord(rng), coord(rng)},
-                       {coord(rng), coord(rng), coord(rng)}));
-  TestScene s = make_test_scene(tris, 2, 60, 2);
+  TestScene s = make_test_scene(random_lattice_triangles(31, 40, 120), 2, 60, 2);
   s.build_line_space();
   return s;
 }
@@ -125,7 +119,7 @@ TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accurac
   const nlohmann::json reference = run_accuracy(scene, options);
   options.backend = "opencl";
   const nlohmann::json opencl = run_accuracy(scene, options);
-  REQUIRE(reference["rows"].size() == 21);
+  REQUIRE(reference["rows"].size() == 22);
   REQUIRE(opencl["rows"].size() == reference["rows"].size());
   for (size_t i = 0; i < reference["rows"].size(); ++i) {
     const auto &r = reference["rows"][i], &o = opencl["rows"][i];
@@ -148,12 +142,14 @@ nlohmann::json small_cornell_accuracy() {
   options.frames = 1;
   return run_accuracy(scene, options);
 }
-bool is_exact_row(const nlohmann::json& r) { return r["structure"] != "linespace" || r["trace"] == "closest"; }
+bool is_exact_row(const nlohmann::json& r) {
+  return r["structure"] != "linespace" || r["trace"] == "closest" || r["trace"] == "exact-early-out";
+}
 }  // namespace
 
 TEST_CASE("accuracy rows: exact judgement of wrong ids", "[accuracy]") {
   const nlohmann::json result = small_cornell_accuracy();
-  REQUIRE(result["rows"].size() == 21);
+  REQUIRE(result["rows"].size() == 22);
   bool approximate_proven_seen = false;
   for (const auto& r : result["rows"]) {
     INFO(r["name"]);
@@ -170,13 +166,24 @@ TEST_CASE("accuracy rows: exact judgement of wrong ids", "[accuracy]") {
       approximate_proven_seen |= r["ids_proven_wrong"].get<double>() > 0;
   }
   CHECK(approximate_proven_seen);
+  // The exact early-out's frame is closest's: the same wrong ids against Embree (ties).
+  const nlohmann::json* early = nullptr;
+  const nlohmann::json* unsorted = nullptr;
+  for (const auto& r : result["rows"]) {
+    if (r["trace"] == "exact-early-out") early = &r;
+    if (r["structure"] == "linespace" && r["sort"] == "none") unsorted = &r;
+  }
+  REQUIRE(early);
+  REQUIRE(unsorted);
+  CHECK((*early)["wrong_id_pct"] == (*unsorted)["wrong_id_pct"]);
+  CHECK((*early)["triangle_tests_per_ray"].get<double>() <= (*unsorted)["triangle_tests_per_ray"].get<double>());
 }
 
 TEST_CASE("accuracy rows: FLIP is 0 for exact methods and positive where ids are wrong", "[accuracy]") {
   // FLIP is in build/venv, made by build.sh (tests/test_inputs.h: skipped without it, failed under CI).
   LS_SKIP_UNLESS(flip_available(), "NVIDIA FLIP at " << flip_program() << " (bash build.sh installs it)");
   const nlohmann::json result = small_cornell_accuracy();
-  REQUIRE(result["rows"].size() == 21);
+  REQUIRE(result["rows"].size() == 22);
   bool approximate_flip_seen = false;
   for (const auto& r : result["rows"]) {
     INFO(r["name"]);
@@ -199,6 +206,6 @@ TEST_CASE("accuracy runs without FLIP and leaves its column empty", "[accuracy]"
   const nlohmann::json result = run_accuracy(scene, options);
   if (before) ::setenv("LINESPACE_FLIP", saved.c_str(), 1);
   else ::unsetenv("LINESPACE_FLIP");
-  REQUIRE(result["rows"].size() == 21);
+  REQUIRE(result["rows"].size() == 22);
   for (const auto& r : result["rows"]) CHECK(r["flip"].is_null());
 }

@@ -21,8 +21,9 @@ def main():
         result = json.load(f)
     rows = result["rows"]
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    colors = {"none": "black", "intersection": "tab:blue", "projection": "tab:orange", "mean-projection": "tab:green"}
-    markers = {"closest": "o", "first-candidate": "v", "first-nk": "s", "first-hit": "D"}
+    colors = {"none": "black", "intersection": "tab:blue", "projection": "tab:orange", "mean-projection": "tab:green",
+              "depth-bound": "tab:purple"}
+    markers = {"closest": "o", "first-candidate": "v", "first-nk": "s", "first-hit": "D", "exact-early-out": "X"}
     for r in rows:
         x, y = r["render_ms"], r["wrong_id_pct"]
         if r["structure"] == "embree":

@@ -13,8 +13,9 @@
 //     the same sequence of operations, so the same bits), the triangle
 //     translated by -voxel_lo in int64 exactly as the reference; then sorts
 //     its slice in place by (double key, triangle index) ascending and stores
-//     each key as float (one rounding of the double). Projection sorts a second
-//     copy of the slice by the back key into lsCandListBack / distancesBack.
+//     each key as float (one rounding of the double). Projection and the
+//     depth bound (common/early_out.h) sort a second copy of the slice by the
+//     back key into lsCandListBack / distancesBack.
 // (key, triangle index) is a strict total order on a slice (its triangle
 // indices are distinct and every key is finite, see sort_keys.h), so the
 // sorted slice is unique: any correct sort gives the reference's std::sort
@@ -32,11 +33,13 @@
 // its candidates are list[list_offset[k] .. list_offset[k + 1]), positions
 // relative to the chunk's first entry in lsCandList.
 #include "grid_layout.h"
+#include "early_out.h"
 #include "sort_keys.h"
 
 #define LS_SORT_KEY_INTERSECTION 1
 #define LS_SORT_KEY_PROJECTION 2
 #define LS_SORT_KEY_MEAN_PROJECTION 3
+#define LS_SORT_KEY_DEPTH_BOUND 4  // the exact early-out's (common/early_out.h)
 
 // The bytes of ls_sort_shaft on this device (the host sizes the table with it).
 __kernel void sort_shaft_size(__global uint* out) { out[0] = (uint)sizeof(ls_sort_shaft); }
@@ -102,7 +105,8 @@ void ls_sort_keyed(__global uint* list, __global double* keys, uint n) {
 // exit; keys, distances (and for projection list_back, keys_back,
 // distances_back) are written for every entry of a non-empty shaft.
 __kernel void sort_shafts(uint chunk_voxels, __global const uint* voxel_ids, __global const uint* list_offset,
-                          __global const uint* line_spaces, uint shafts, int rx, int ry, int voxel_units, int method,
+                          __global const uint* line_spaces, uint shafts, int rx, int ry, int voxel_units, int patches,
+                          int method,
                           __global const int* tri, __global const ls_sort_shaft* geometry, __global uint* list,
                           __global double* keys, __global float* distances, __global uint* list_back,
                           __global double* keys_back, __global float* distances_back) {
@@ -132,6 +136,14 @@ __kernel void sort_shafts(uint chunk_voxels, __global const uint* voxel_ids, __g
       keys[e] = ls_sort_key_intersection(&shaft, a, b, c);
       continue;
     }
+    if (method == LS_SORT_KEY_DEPTH_BOUND) {
+      double front, back;
+      ls_early_out_keys((ls_i32)s, patches, (ls_i64)voxel_units, a, b, c, &front, &back);
+      keys[e] = front;
+      keys_back[e] = back;
+      list_back[e] = t;
+      continue;
+    }
     ls_sort_vec3d poly[LS_SORT_POLY_MAX];
     const ls_i32 count = ls_sort_clipped_polygon(&shaft, (ls_i64)voxel_units, a, b, c, poly);
     if (method == LS_SORT_KEY_PROJECTION) {
@@ -149,7 +161,7 @@ __kernel void sort_shafts(uint chunk_voxels, __global const uint* voxel_ids, __g
   const uint n = end - begin;
   ls_sort_keyed(list + begin, keys + begin, n);
   for (uint e = begin; e < end; ++e) distances[e] = (float)keys[e];
-  if (method == LS_SORT_KEY_PROJECTION) {
+  if (method == LS_SORT_KEY_PROJECTION || method == LS_SORT_KEY_DEPTH_BOUND) {
     ls_sort_keyed(list_back + begin, keys_back + begin, n);
     for (uint e = begin; e < end; ++e) distances_back[e] = (float)keys_back[e];
   }
