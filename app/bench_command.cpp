@@ -7,7 +7,13 @@
 // taken against Embree's frame time measured in the same run on the same
 // machine, so the numbers can be compared across machines. Speed goals live
 // here, never in tests.
+//
+// --rays adds ray kinds beyond the frame (common/secondary_rays.h): the ao and
+// bounce rays of the exact primary hits (the reference grid's frame), made
+// once and traced by every configuration, each a row of its own with its rays
+// per second and how many answers differ from Embree's.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -21,6 +27,9 @@
 #include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/output_files.h"
+#include "common/secondary_rays.h"
+#include "reference/trace_grid.h"
+#include "reference/voxelize.h"
 #include "scene_options.h"
 #include "scene_summary.h"
 
@@ -34,8 +43,73 @@ struct BenchArgs {
   std::string device, json;
   std::string line_space = "auto";
   std::string layout = "compact";
+  std::vector<std::string> rays{"primary+shadow"};
   int frames = 3;
 };
+
+// Median of a list of timings (sorted in place).
+double median(std::vector<double>& v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The secondary rays of each kind asked for, and Embree's answers to them.
+struct RaySet {
+  RayKind kind;
+  std::vector<ls_ray> rays;
+  RayBatch truth;
+};
+
+std::vector<RaySet> make_ray_sets(const std::vector<RayKind>& kinds, const GridScene& gs,
+                                  const std::vector<ls_ray>& primary) {
+  std::vector<RaySet> sets;
+  Frame exact;
+  for (RayKind kind : kinds) {
+    if (kind == RayKind::primary_shadow) continue;
+    if (exact.ids.empty()) {
+      // The exact primary hits, from the reference grid.
+      const VoxelGridBuffers grid = voxelize(gs);
+      exact = render_frame(gs, primary, GridTracer(gs, grid));
+    }
+    sets.push_back({kind, secondary_rays(gs, primary, exact, kind), {}});
+  }
+  return sets;
+}
+
+// A row for one ray set traced F times by one configuration.
+nlohmann::json bench_ray_set(RaySet& set, const Tracer& tracer, int frames, bool is_truth) {
+  std::vector<double> times, kernel_times;
+  // One untimed batch of a work-group first: a device compiles its kernel for
+  // a work-group size at the first launch.
+  tracer.trace_batch(std::vector<ls_ray>(set.rays.begin(), set.rays.begin() + std::min<size_t>(64, set.rays.size())),
+                     is_any_hit(set.kind));
+  RayBatch batch;
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    batch = tracer.trace_batch(set.rays, is_any_hit(set.kind));
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    kernel_times.push_back(batch.kernel_ms);
+  }
+  if (is_truth) set.truth = batch;
+  // Answers that differ from Embree's, ray for ray (ids for bounce, blocked for ao).
+  uint64_t differ = 0;
+  const bool any_hit = is_any_hit(set.kind);
+  const size_t truth_size = any_hit ? set.truth.blocked.size() : set.truth.hits.size();
+  for (size_t r = 0; r < truth_size; ++r)
+    differ += any_hit ? batch.blocked[r] != set.truth.blocked[r] : batch.hits[r].primitive != set.truth.hits[r].primitive;
+  const double ms = median(times), kernel_ms = median(kernel_times);
+  nlohmann::json row = {{"ray_kind", ray_kind_name(set.kind)},
+                        {"frame_ms", ms},
+                        {"rays", batch.counters.rays},
+                        {"rays_per_s", batch.counters.rays / (ms / 1000.0)},
+                        {"triangle_tests_per_ray", batch.counters.rays ? static_cast<double>(batch.counters.triangle_tests) /
+                                                                             batch.counters.rays
+                                                                       : 0.0},
+                        {"kernel_ms", kernel_ms >= 0 ? nlohmann::json(kernel_ms) : nlohmann::json(nullptr)},
+                        {"transfer_ms", kernel_ms >= 0 ? nlohmann::json(ms - kernel_ms) : nlohmann::json(nullptr)}};
+  if (truth_size > 0) row["differ_from_embree"] = differ;
+  return row;
+}
 
 void run_bench(const BenchArgs& args) {
   if (args.frames < 1) throw Error("--frames must be at least 1");
@@ -44,6 +118,10 @@ void run_bench(const BenchArgs& args) {
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
+  std::vector<RayKind> kinds;
+  for (const std::string& name : args.rays) kinds.push_back(parse_ray_kind(name));
+  std::vector<RaySet> ray_sets = make_ray_sets(kinds, gs, rays);
+  const bool frame_rows = std::find(kinds.begin(), kinds.end(), RayKind::primary_shadow) != kinds.end();
   nlohmann::json out = scene_summary(scene, gs);
   out["frames"] = args.frames;
   out["runs"] = nlohmann::json::array();
@@ -71,6 +149,22 @@ void run_bench(const BenchArgs& args) {
         std::fprintf(stderr, "bench: %s skipped: %s\n", backend.c_str(), e.what());
         break;
       }
+      // What describes the configuration in each of its rows.
+      nlohmann::json config = {{"backend", backend}, {"structure", structure}, {"sort", "none"}, {"trace", "closest"},
+                               {"build_ms", built.total_build_ms()}};
+      if (structure == "linespace") {
+        config["line_space"] = args.line_space;
+        config["layout"] = args.layout;
+      }
+      for (RaySet& set : ray_sets) {
+        nlohmann::json row = bench_ray_set(set, *built.tracer, args.frames, backend == "embree");
+        row.update(config);
+        std::fprintf(stderr, "bench %s: %s %s, %s rays: %.1f ms, %.2f Mrays/s\n", scene.name.c_str(), backend.c_str(),
+                     structure.c_str(), ray_kind_name(set.kind), row["frame_ms"].get<double>(),
+                     row["rays_per_s"].get<double>() / 1e6);
+        out["runs"].push_back(row);
+      }
+      if (!frame_rows) continue;
       // Wall time per frame, and the process' CPU time (all its threads): on a
       // machine shared with other work the CPU time of the single-threaded
       // reference varies far less than its wall time.
@@ -83,34 +177,25 @@ void run_bench(const BenchArgs& args) {
         times.push_back(frame.render_ms);
         kernel_times.push_back(frame.kernel_ms);
       }
-      std::sort(times.begin(), times.end());
-      std::sort(cpu_times.begin(), cpu_times.end());
-      std::sort(kernel_times.begin(), kernel_times.end());
-      const double frame_ms = times[times.size() / 2];
+      const double frame_ms = median(times);
       if (backend == "embree") embree_frame_ms = frame_ms;
-      nlohmann::json run = {{"backend", backend},
-                            {"structure", structure},
-                            {"sort", "none"},                // bench times the exact structures:
-                            {"trace", "closest"},            // the unsorted lists, closest hit,
-                            {"ray_kind", "primary+shadow"},  // a frame's primary and shadow rays
-                            {"build_ms", built.total_build_ms()},
+      // bench times the exact structures (the unsorted lists, closest hit) on
+      // a frame's primary and shadow rays.
+      nlohmann::json run = config;
+      run.update({{"ray_kind", "primary+shadow"},
                             {"frame_ms", frame_ms},
-                            {"frame_cpu_ms", cpu_times[cpu_times.size() / 2]},
+                            {"frame_cpu_ms", median(cpu_times)},
                             {"rays", frame.counters.rays},
                             {"rays_per_s", frame.counters.rays / (frame_ms / 1000.0)},
                             {"triangle_tests_per_ray",
                              frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays
-                                                 : 0.0}};
+                                                 : 0.0}});
       // OpenCL: the frame split into the kernel and the rest (uploading the
       // rays, reading the results back); null where there is no split (host).
-      const double kernel_ms = kernel_times[kernel_times.size() / 2];
+      const double kernel_ms = median(kernel_times);
       run["kernel_ms"] = kernel_ms >= 0 ? nlohmann::json(kernel_ms) : nlohmann::json(nullptr);
       run["transfer_ms"] = kernel_ms >= 0 ? nlohmann::json(frame_ms - kernel_ms) : nlohmann::json(nullptr);
       for (const auto& [step, ms] : built.build_ms) run["build_ms_by_step"][step] = ms;
-      if (structure == "linespace") {
-        run["line_space"] = args.line_space;
-        run["layout"] = args.layout;
-      }
       for (const auto& [name, value] : built.counts) run[name] = value;
       uint64_t bytes_total = 0;
       for (const auto& [name, bytes] : built.tracer->buffer_bytes()) {
@@ -142,6 +227,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
+  cmd->add_option("--rays", args->rays,
+                  "Ray kinds, comma-separated: primary+shadow (the frame), ao, bounce (common/secondary_rays.h)")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "Also write the JSON to this file");
   cmd->callback([args] { run_bench(*args); });
 }

@@ -14,6 +14,19 @@
 namespace ls {
 namespace {
 
+// The kernels' per-ray counters (4 per work-item: rays, triangle tests, shaft
+// lookups, fallbacks), summed.
+TraceCounters summed_counters(const std::vector<uint32_t>& c) {
+  TraceCounters sum;
+  for (size_t i = 0; i + 3 < c.size(); i += 4) {
+    sum.rays += c[i];
+    sum.triangle_tests += c[i + 1];
+    sum.shaft_lookups += c[i + 2];
+    sum.shaft_fallbacks += c[i + 3];
+  }
+  return sum;
+}
+
 static_assert(sizeof(ls_ray) == 8 * sizeof(float) && std::is_trivially_copyable_v<ls_ray>,
               "trace.cl reads a ray as 8 floats: o, d, tmin, tmax");
 static_assert(sizeof(ls_vec3f) == 3 * sizeof(float), "trace.cl reads vectors as 3 floats");
@@ -218,52 +231,51 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   frame.lit_lights = ctx_->read_vector<uint32_t>(lit, pixels);
   const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(counters, 4 * pixels);
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  for (size_t p = 0; p < pixels; ++p) {
-    frame.counters.rays += c[4 * p + 0];
-    frame.counters.triangle_tests += c[4 * p + 1];
-    frame.counters.shaft_lookups += c[4 * p + 2];
-    frame.counters.shaft_fallbacks += c[4 * p + 3];
-  }
+  frame.counters = summed_counters(c);
   return frame;
 }
 
-void OpenClTracer::trace_one(const ls_ray& ray, int occluded, float& t, uint32_t& primitive,
-                             TraceCounters& counters) const {
+RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit) const {
+  RayBatch batch;
+  if (rays.empty()) return batch;
   OpenClKernel k = kernel_with_structure("trace_rays");
-  const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(std::vector<ls_ray>{ray}), "ray");
-  const OpenClBuffer t_out = ctx_->buffer(4, "t");
-  const OpenClBuffer p_out = ctx_->buffer(4, "primitive");
-  const OpenClBuffer c_out = ctx_->buffer(16, "counters");
-  const cl_uint one = 1;
-  const cl_int mode = occluded;
+  const size_t n = rays.size();
+  const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "rays");
+  const OpenClBuffer t_out = ctx_->buffer(4 * n, "t");
+  const OpenClBuffer p_out = ctx_->buffer(4 * n, "primitive");
+  const OpenClBuffer c_out = ctx_->buffer(16 * n, "counters");
+  const cl_uint count = static_cast<cl_uint>(n);
+  const cl_int mode = any_hit ? 1 : 0;
   cl_uint i = kStructureArgs;
   const cl_mem rb = ray_buffer.get(), tb = t_out.get(), pb = p_out.get(), cb = c_out.get();
-  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &one), "clSetKernelArg(trace_rays)");
+  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &count), "clSetKernelArg(trace_rays)");
   cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &rb), "clSetKernelArg(trace_rays)");
   cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_int), &mode), "clSetKernelArg(trace_rays)");
   for (cl_mem m : {tb, pb, cb}) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(trace_rays)");
-  ctx_->run(k, 1);
-  ctx_->read(t_out, &t, 4);
-  ctx_->read(p_out, &primitive, 4);
-  uint32_t c[4];
-  ctx_->read(c_out, c, sizeof(c));
-  counters.rays += c[0];
-  counters.triangle_tests += c[1];
-  counters.shaft_lookups += c[2];
-  counters.shaft_fallbacks += c[3];
+  batch.kernel_ms = ctx_->run_timed(k, n, ctx_->group_size(k, 64));
+  const std::vector<float> t = ctx_->read_vector<float>(t_out, n);
+  const std::vector<uint32_t> p = ctx_->read_vector<uint32_t>(p_out, n);
+  const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(c_out, 4 * n);
+  if (any_hit) batch.blocked.resize(n);
+  else batch.hits.resize(n);
+  for (size_t r = 0; r < n; ++r) {
+    if (any_hit) batch.blocked[r] = p[r] != 0;
+    else batch.hits[r] = Hit{t[r], p[r]};
+  }
+  batch.counters = summed_counters(c);
+  return batch;
 }
 
 Hit OpenClTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) const {
-  Hit hit;
-  trace_one(ray, 0, hit.t, hit.primitive, counters);
-  return hit;
+  const RayBatch b = trace_batch({ray}, false);
+  counters += b.counters;
+  return b.hits[0];
 }
 
 bool OpenClTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
-  float t;
-  uint32_t blocked = 0;
-  trace_one(ray, 1, t, blocked, counters);
-  return blocked != 0;
+  const RayBatch b = trace_batch({ray}, true);
+  counters += b.counters;
+  return b.blocked[0] != 0;
 }
 
 std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {

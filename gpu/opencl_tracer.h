@@ -51,9 +51,12 @@ class OpenClTracer : public Tracer {
   // the kernel and reading the results back.
   Frame render(const std::vector<ls_ray>& rays) const;
 
-  // One ray per kernel launch: correct but slow; render() is the fast path.
+  // One ray per kernel launch: correct but slow; render() and trace_batch()
+  // are the fast paths.
   Hit closest_hit(const ls_ray& ray, TraceCounters& counters) const override;
   bool occluded(const ls_ray& ray, TraceCounters& counters) const override;
+  // All rays in one launch (trace.cl's trace_rays), one work-item per ray.
+  RayBatch trace_batch(const std::vector<ls_ray>& rays, bool any_hit) const override;
   std::map<std::string, uint64_t> buffer_bytes() const override;
 
   OpenClContext& context() const { return *ctx_; }
@@ -62,7 +65,6 @@ class OpenClTracer : public Tracer {
   OpenClKernel kernel_with_structure(const char* name) const;
   // What every structure uploads: the checks, the scene and the grid.
   void upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer);
-  void trace_one(const ls_ray& ray, int occluded, float& t, uint32_t& primitive, TraceCounters& counters) const;
 
   std::shared_ptr<OpenClContext> ctx_;
   const GridScene& scene_;

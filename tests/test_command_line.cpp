@@ -250,16 +250,17 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
       run_linespace("bench cornell --size 48x48 --frames 1 --line-space 4 --backends reference --layout thesis --json " +
                     json_path.string());
   REQUIRE(thesis.status == 0);
-  for (const nlohmann::json& run : read_json(json_path)["runs"]) {
+  const nlohmann::json thesis_json = read_json(json_path);
+  for (const nlohmann::json& run : thesis_json["runs"]) {
     if (run["structure"] != "linespace") continue;
     CHECK(run["layout"] == "thesis");
     CHECK(run["bytes"].contains("lineSpaces"));
     CHECK(run["triangle_tests_per_ray"] == ls["triangle_tests_per_ray"]);
     CHECK(run["bytes_total"].get<uint64_t>() > ls["bytes_total"].get<uint64_t>());
   }
-  // A bad rule or layout is refused with one line, and no JSON is written.
+  // A bad rule, layout or ray kind is refused with one line, and no JSON is written.
   for (const auto& [option, named] : std::vector<std::pair<std::string, std::string>>{
-           {"--layout small", "layout"}, {"--line-space some", "--line-space"}}) {
+           {"--layout small", "layout"}, {"--line-space some", "--line-space"}, {"--rays glossy", "ray kind"}}) {
     INFO(option);
     fs::remove(json_path);
     const Result bad = run_linespace("bench cornell " + option + " --json " + json_path.string());
@@ -268,4 +269,32 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
     CHECK_THAT(bad.err, Contains(named));
     CHECK_FALSE(fs::exists(json_path));
   }
+}
+
+TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays for all", "[cli]") {
+  const fs::path dir = scratch();
+  const fs::path json_path = dir / "bench_rays.json";
+  fs::remove(json_path);
+  const Result r = run_linespace("bench cornell --size 40x40 --frames 1 --line-space 4 --rays ao,bounce --json " +
+                                 json_path.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  std::map<std::string, uint64_t> rays_of_kind;
+  size_t rows = 0;
+  const nlohmann::json j = read_json(json_path);
+  for (const nlohmann::json& run : j["runs"]) {
+    if (run.contains("skipped")) continue;
+    ++rows;
+    const std::string kind = run["ray_kind"];
+    INFO(run["backend"] << "/" << run["structure"] << " " << kind);
+    REQUIRE((kind == "ao" || kind == "bounce"));  // no frame rows: only the kinds asked for
+    CHECK(run["rays"].get<uint64_t>() > 0);
+    CHECK(run["rays_per_s"].get<double>() > 0.0);
+    // Every configuration traces the same rays (one set per kind), and the exact ones answer as Embree.
+    if (rays_of_kind.count(kind)) CHECK(run["rays"].get<uint64_t>() == rays_of_kind.at(kind));
+    rays_of_kind[kind] = run["rays"].get<uint64_t>();
+    CHECK(run["differ_from_embree"].get<uint64_t>() <= run["rays"].get<uint64_t>() / 1000);
+  }
+  CHECK(rows >= 6);  // Embree, reference grid and line space, each with both kinds
+  CHECK(rays_of_kind.at("ao") == 4 * rays_of_kind.at("bounce"));  // 4 ao samples per hit, 1 bounce
 }

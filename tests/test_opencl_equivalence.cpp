@@ -18,6 +18,7 @@
 
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
+#include "common/secondary_rays.h"
 #include "common/frame.h"
 #include "common/scene_loader.h"
 #include "reference/sort_candidates.h"
@@ -347,6 +348,45 @@ TEST_CASE("OpenCL build and frames equal the reference on random triangle soups"
     const std::vector<ls_ray> rays = soup_rays(gs, s.seed);
     check_frames(ctx, name, gs, rays, built);
     check_sorts_and_methods(ctx, name, gs, rays, built);
+  }
+}
+
+TEST_CASE("OpenCL traces the ao and bounce rays as the reference, ray for ray", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  for (const std::string& name : {std::string("cornell"), checkout_scene("teapot", "teapot.obj")}) {
+    LS_SKIP_UNLESS(!name.empty(), "teapot.obj under ../shared/scenes");
+    const GridScene gs = snapped(name, name == "cornell" ? 0 : 8, name == "cornell" ? 0 : 3, 64);
+    Scene scene = load_scene(name);
+    scene.width = scene.height = 64;
+    const std::vector<ls_ray> primary = primary_rays(scene.camera, gs);
+    const Built built = check_builds(*ctx, name, gs);
+    const Frame frame = render_frame(gs, primary, GridTracer(gs, built.grid));
+    const CompactLineSpace compact = compact_line_space(built.line_space, built.line_space.lsCandList, built.grid);
+    for (RayKind kind : {RayKind::ao, RayKind::bounce}) {
+      const std::vector<ls_ray> rays = secondary_rays(gs, primary, frame, kind, 7);
+      REQUIRE(!rays.empty());
+      const bool any = is_any_hit(kind);
+      const std::string what = name + " " + ray_kind_name(kind);
+      auto same = [&](const std::string& structure, const Tracer& ref, const Tracer& ocl) {
+        const RayBatch a = ref.trace_batch(rays, any), b = ocl.trace_batch(rays, any);
+        require_same(what + " " + structure + " blocked", a.blocked, b.blocked);
+        REQUIRE(a.hits.size() == b.hits.size());
+        for (size_t i = 0; i < a.hits.size(); ++i) {
+          INFO(what << " " << structure << " ray " << i);
+          REQUIRE(a.hits[i].primitive == b.hits[i].primitive);
+          REQUIRE(std::memcmp(&a.hits[i].t, &b.hits[i].t, sizeof(float)) == 0);
+        }
+        CHECK(a.counters.rays == rays.size());
+        CHECK(a.counters.triangle_tests == b.counters.triangle_tests);
+        CHECK(a.counters.shaft_lookups == b.counters.shaft_lookups);
+      };
+      same("grid", GridTracer(gs, built.grid), OpenClTracer(ctx, gs, built.grid, nullptr));
+      same("line space", LineSpaceTracer(gs, built.grid, built.line_space),
+           OpenClTracer(ctx, gs, built.grid, &built.line_space));
+      const ls_trace_method closest{LS_TRACE_CLOSEST, 2, 1, 0};
+      same("compact line space", LineSpaceTracer(gs, built.grid, compact, false, nullptr, closest),
+           OpenClTracer(ctx, gs, built.grid, compact, false, nullptr, closest));
+    }
   }
 }
 
