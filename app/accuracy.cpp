@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "ray_sets.h"
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
@@ -161,6 +162,11 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   // The truth, then every row against it.
   double truth_ms = 0;
   const Frame truth = timed_frames(gs, rays, embree, opt.frames, truth_ms);
+  // Secondary rays (--rays): traced by Embree first, then by every row.
+  std::vector<RayKind> kinds;
+  for (const std::string& name : opt.rays) kinds.push_back(parse_ray_kind(name));
+  std::vector<RaySet> ray_sets = make_ray_sets(kinds, gs, rays);
+  for (RaySet& set : ray_sets) trace_ray_set(set, embree, 1, true);
   std::vector<RowSpec> specs = {{"embree", "none", "closest", false}, {"grid", "none", "closest", false},
                                 {"linespace", "none", "closest", false}};
   for (const char* sort : {"intersection", "projection", "mean-projection"})
@@ -184,10 +190,13 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
     std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), name.c_str());
     double render_ms = truth_ms;
     Frame frame;
+    const Tracer* row_tracer = &embree;
+    std::unique_ptr<Tracer> line_space_row;
     if (spec.structure == "embree") {
       frame = truth;
     } else if (spec.structure == "grid") {
       frame = timed_frames(gs, rays, *grid_tracer, opt.frames, render_ms);
+      row_tracer = grid_tracer.get();
     } else {
       ls_trace_method method{LS_TRACE_CLOSEST, opt.k, opt.min_candidates, spec.plane ? 1 : 0};
       if (spec.trace == "first-candidate") method.method = LS_TRACE_FIRST_CANDIDATE;
@@ -195,8 +204,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
       if (spec.trace == "exact-early-out") method.method = LS_TRACE_EXACT_EARLY_OUT;
       const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
-      const std::unique_ptr<Tracer> tracer = line_space_tracer(spec.sort, s, method, on_device);
-      frame = timed_frames(gs, rays, *tracer, opt.frames, render_ms);
+      line_space_row = line_space_tracer(spec.sort, s, method, on_device);
+      frame = timed_frames(gs, rays, *line_space_row, opt.frames, render_ms);
+      row_tracer = line_space_row.get();
     }
     const FrameError e = frame_error(frame, truth);
     // Judge every pixel whose id differs from the truth exactly, so that ties
@@ -234,6 +244,11 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                           {"psnr", e.psnr},
                           {"flip", flip}};
     if (spec.structure == "embree") row["triangle_tests_per_ray"] = nullptr;  // Embree does not report them
+    for (RaySet& set : ray_sets) {
+      nlohmann::json secondary = trace_ray_set(set, *row_tracer, opt.frames, false);
+      if (spec.structure == "embree") secondary["triangle_tests_per_ray"] = nullptr;
+      row["secondary"][ray_kind_name(set.kind)] = secondary;
+    }
     result["rows"].push_back(row);
     if (!opt.images.empty()) {
       write_image(opt.images + "/" + name + ".png", frame.width, frame.height, frame.rgb);

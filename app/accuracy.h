@@ -11,6 +11,7 @@
 #define LINESPACE_APP_ACCURACY_H
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +28,7 @@ struct AccuracyOptions {
   std::string line_space = "auto";  // which voxels get a line space (line_space_rule.h)
   std::string layout = "compact";   // the line space's buffers (layout_option.h)
   std::string images;  // folder for each method's image and difference image ("" = none)
+  std::vector<std::string> rays;  // secondary ray kinds (ao, bounce) traced by every row too
 };
 
 // {"scene":..., "rows":[...], "builds":[...]} as documented in README.md.

@@ -171,6 +171,9 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "Write the rows and builds as JSON");
   cmd->add_option("--csv", args->csv, "Write the rows as CSV");
   cmd->add_option("--images", args->options.images, "Folder for each method's image and difference image");
+  cmd->add_option("--rays", args->options.rays,
+                  "Secondary ray kinds every row traces too, comma-separated: ao, bounce (common/secondary_rays.h)")
+      ->delimiter(',');
   add_line_space_option(cmd, args->options.line_space);
   add_layout_option(cmd, args->options.layout);
   cmd->add_option("--plot", args->plot, "Write the error-against-time plot (PNG)");

@@ -209,3 +209,28 @@ TEST_CASE("accuracy runs without FLIP and leaves its column empty", "[accuracy]"
   REQUIRE(result["rows"].size() == 22);
   for (const auto& r : result["rows"]) CHECK(r["flip"].is_null());
 }
+
+TEST_CASE("accuracy --rays: every row answers the ao and bounce rays, the approximate ones with errors",
+          "[accuracy][rays]") {
+  Scene scene = load_scene("cornell");
+  scene.width = scene.height = 32;
+  AccuracyOptions options;
+  options.frames = 1;
+  options.line_space = "all";
+  options.rays = {"ao", "bounce"};
+  const nlohmann::json result = run_accuracy(scene, options);
+  REQUIRE(result["rows"].size() == 22);
+  bool approximate_errors = false;
+  for (const auto& r : result["rows"]) {
+    INFO(r["name"]);
+    for (const char* kind : {"ao", "bounce"}) {
+      REQUIRE(r["secondary"].contains(kind));
+      const auto& s = r["secondary"][kind];
+      CHECK(s["ray_kind"] == kind);
+      CHECK(s["rays"].get<uint64_t>() > 0);
+      if (is_exact_row(r)) CHECK(s["differ_pct"].get<double>() < 0.1);  // ties at most
+      else approximate_errors |= s["differ_pct"].get<double>() > 0.0;
+    }
+  }
+  CHECK(approximate_errors);
+}
