@@ -196,7 +196,40 @@ LS_HOT_FN int ls_hit_candidate(const ls_structure* S, ls_ray ray, ls_ray_shear s
   return ls_intersect_triangle(ray, shear, ls_load_vec3f(p), ls_load_vec3f(p + 3), ls_load_vec3f(p + 6), t);
 }
 
-// The closest hit, or the trace method's hit.
+// Does the walk stop at the first hit of an approximate selection (first-hit)?
+LS_FN int ls_stops_at_first_hit(const ls_structure* S) {
+  return S->structure == LS_STRUCTURE_LINE_SPACE && S->method.method == LS_TRACE_FIRST_HIT;
+}
+
+// What testing one candidate did (ls_test_candidate).
+#define LS_CANDIDATE_MISSED 0
+#define LS_CANDIDATE_HIT 1        // a hit, kept in best when closer
+#define LS_CANDIDATE_ENDS_RAY 2   // first-hit: this hit is the ray's answer
+
+// Test candidate `tri` of the selection and keep the better hit in *best;
+// *t is where it was hit (when it was).
+LS_HOT_FN int ls_test_candidate(const ls_structure* S, ls_ray ray, ls_ray_shear shear, const ls_dda* walk,
+                                const ls_selection* sel, ls_u32 tri, int stop_at_first_hit, ls_hit* best, float* t,
+                                ls_counts* c) {
+  ++c->triangle_tests;
+  if (!ls_hit_candidate(S, ray, shear, walk, sel, tri, t)) return LS_CANDIDATE_MISSED;
+  if (stop_at_first_hit && !sel->exact) {
+    best->t = *t;
+    best->primitive = tri;
+    return LS_CANDIDATE_ENDS_RAY;
+  }
+  if (ls_closer(*t, tri, *best)) {
+    best->t = *t;
+    best->primitive = tri;
+  }
+  return LS_CANDIDATE_HIT;
+}
+
+// After a voxel: a hit inside its interval cannot be beaten by a later voxel.
+LS_FN int ls_walk_done(ls_hit best, const ls_dda* walk) { return best.t <= walk->t_exit; }
+
+// The closest hit, or the trace method's hit. (app/explain/ray_walk_record.cpp
+// walks with the same steps and records each.)
 LS_FN ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
   ++c->rays;
   ls_hit best;
@@ -205,28 +238,18 @@ LS_FN ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
   ls_dda walk;
   if (!ls_dda_begin(S->g, ray, &walk)) return best;
   const ls_ray_shear shear = ls_make_shear(ray.d);
-  const int stop_at_first_hit = S->structure == LS_STRUCTURE_LINE_SPACE && S->method.method == LS_TRACE_FIRST_HIT;
+  const int stop_at_first_hit = ls_stops_at_first_hit(S);
   do {
     // Test the selected candidates of the current voxel.
     ls_selection sel;
     if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
     for (ls_u32 i = 0; i < sel.count; ++i) {
-      const ls_u32 tri = ls_selection_triangle(&sel, i);
       float t;
-      ++c->triangle_tests;
-      if (!ls_hit_candidate(S, ray, shear, &walk, &sel, tri, &t)) continue;
-      if (stop_at_first_hit && !sel.exact) {
-        best.t = t;
-        best.primitive = tri;
+      if (ls_test_candidate(S, ray, shear, &walk, &sel, ls_selection_triangle(&sel, i), stop_at_first_hit, &best, &t,
+                            c) == LS_CANDIDATE_ENDS_RAY)
         return best;
-      }
-      if (ls_closer(t, tri, best)) {
-        best.t = t;
-        best.primitive = tri;
-      }
     }
-    // A hit inside this voxel's interval cannot be beaten by a later voxel.
-    if (best.t <= walk.t_exit) break;
+    if (ls_walk_done(best, &walk)) break;
   } while (ls_dda_next(S->g, ray, &walk));
   return best;
 }

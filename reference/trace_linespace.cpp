@@ -31,20 +31,11 @@ namespace ls {
 LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers& grid,
                                  const LineSpaceBuffers& line_space, const SortedLineSpace* sorted,
                                  ls_trace_method method)
-    : scene_(scene), grid_(grid), ls_(&line_space), sorted_(sorted), walk_(grid_walk_structure(scene, grid)) {
-  // The thesis layout's buffers, with a sort's lists in place of the unsorted ones.
-  walk_.structure = any_line_space(line_space.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
-  walk_.layout = LS_LAYOUT_THESIS;
-  walk_.shafts = line_space.shafts_per_voxel;
-  walk_.offset_LS = line_space.offset_LS.data();
-  walk_.lineSpaces = line_space.lineSpaces.data();
-  walk_.offset_LSCandList = line_space.offset_LSCandList.data();
-  walk_.lsCandList = sorted ? sorted->lsCandList.data() : line_space.lsCandList.data();
-  walk_.sorted = sorted != nullptr;
-  walk_.has_back = sorted && !sorted->lsCandListBack.empty();
-  walk_.lsCandListBack = walk_.has_back ? sorted->lsCandListBack.data() : nullptr;
-  walk_.method = method;
-}
+    : scene_(scene),
+      grid_(grid),
+      ls_(&line_space),
+      sorted_(sorted),
+      walk_(thesis_walk_structure(scene, grid, line_space, sorted, method)) {}
 
 LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers& grid, const CompactLineSpace& lists,
                                  bool sorted_lists, const CompactLineSpace* back, ls_trace_method method)

@@ -7,9 +7,11 @@
 #include <type_traits>
 
 #include "common/grid_scene.h"
+#include "common/linespace_buffers.h"
 #include "common/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
+#include "sort_candidates.h"
 
 namespace ls {
 
@@ -25,6 +27,26 @@ inline ls_structure grid_walk_structure(const GridScene& scene, const VoxelGridB
   S.voxelCandList = grid.voxelCandList.data();
   S.triangles = reinterpret_cast<const float*>(scene.triangle_vertices.data());
   S.method = {LS_TRACE_CLOSEST, 2, 1, 0};
+  return S;
+}
+
+// The thesis layout's line space on top of the grid, with a sort's lists in
+// place of the unsorted ones when `sorted` is given.
+inline ls_structure thesis_walk_structure(const GridScene& scene, const VoxelGridBuffers& grid,
+                                          const LineSpaceBuffers& line_space, const SortedLineSpace* sorted,
+                                          ls_trace_method method) {
+  ls_structure S = grid_walk_structure(scene, grid);
+  S.structure = any_line_space(line_space.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
+  S.layout = LS_LAYOUT_THESIS;
+  S.shafts = line_space.shafts_per_voxel;
+  S.offset_LS = line_space.offset_LS.data();
+  S.lineSpaces = line_space.lineSpaces.data();
+  S.offset_LSCandList = line_space.offset_LSCandList.data();
+  S.lsCandList = sorted ? sorted->lsCandList.data() : line_space.lsCandList.data();
+  S.sorted = sorted != nullptr;
+  S.has_back = sorted && !sorted->lsCandListBack.empty();
+  S.lsCandListBack = S.has_back ? sorted->lsCandListBack.data() : nullptr;
+  S.method = method;
   return S;
 }
 
