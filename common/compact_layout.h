@@ -51,6 +51,27 @@ LS_FN ls_u32 ls_load_narrow(LS_GLOBAL const ls_u8* bytes, ls_u32 at, ls_u32 widt
 // Bytes of the fixed part of a record (L and E).
 #define LS_COMPACT_HEADER_BYTES 8u
 
+// Where the parts of one voxel's record lie (byte offsets in lsCompact) and
+// how wide their numbers are.
+typedef struct {
+  ls_u32 lists, total;           // L and E
+  ls_u32 id_width, start_width;  // bytes per list id, per list start
+  ls_u32 ids, starts, entries;   // first byte of the list ids, the list starts, the entries
+} ls_compact_record;
+
+// The record starting at byte `record` of a voxel with S = shaft_count shafts.
+LS_FN ls_compact_record ls_compact_read_record(LS_GLOBAL const ls_u8* lsCompact, ls_u32 record, ls_i32 shaft_count) {
+  ls_compact_record r;
+  r.lists = ls_load_narrow(lsCompact, record, 4u);
+  r.total = ls_load_narrow(lsCompact, record + 4u, 4u);
+  r.id_width = ls_narrow_width(r.lists - 1u);
+  r.start_width = ls_narrow_width(r.total);
+  r.ids = record + LS_COMPACT_HEADER_BYTES;
+  r.starts = r.ids + (ls_u32)shaft_count * r.id_width;
+  r.entries = r.starts + r.lists * r.start_width;
+  return r;
+}
+
 // Where a shaft's list lies in lsCompact: `count` local indices of `width`
 // bytes each, the first at byte `entries`.
 typedef struct {
@@ -63,22 +84,15 @@ typedef struct {
 // has `voxel_candidates` voxel candidates (> 0).
 LS_FN ls_compact_list ls_compact_shaft_list(LS_GLOBAL const ls_u8* lsCompact, ls_u32 record, ls_i32 shaft,
                                             ls_i32 shaft_count, ls_u32 voxel_candidates) {
-  // Read the record's header and the widths it implies.
-  const ls_u32 lists = ls_load_narrow(lsCompact, record, 4u);
-  const ls_u32 total = ls_load_narrow(lsCompact, record + 4u, 4u);
-  const ls_u32 id_width = ls_narrow_width(lists - 1u);
-  const ls_u32 start_width = ls_narrow_width(total);
-  const ls_u32 ids = record + LS_COMPACT_HEADER_BYTES;
-  const ls_u32 starts = ids + (ls_u32)shaft_count * id_width;
-  const ls_u32 entries = starts + lists * start_width;
-
+  const ls_compact_record r = ls_compact_read_record(lsCompact, record, shaft_count);
   // The shaft's list number, then that list's range.
-  const ls_u32 id = ls_load_narrow(lsCompact, ids + (ls_u32)shaft * id_width, id_width);
-  const ls_u32 begin = ls_load_narrow(lsCompact, starts + id * start_width, start_width);
-  const ls_u32 end = id + 1u < lists ? ls_load_narrow(lsCompact, starts + (id + 1u) * start_width, start_width) : total;
+  const ls_u32 id = ls_load_narrow(lsCompact, r.ids + (ls_u32)shaft * r.id_width, r.id_width);
+  const ls_u32 begin = ls_load_narrow(lsCompact, r.starts + id * r.start_width, r.start_width);
+  const ls_u32 end =
+      id + 1u < r.lists ? ls_load_narrow(lsCompact, r.starts + (id + 1u) * r.start_width, r.start_width) : r.total;
   ls_compact_list out;
   out.width = ls_narrow_width(voxel_candidates - 1u);
-  out.entries = entries + begin * out.width;
+  out.entries = r.entries + begin * out.width;
   out.count = end - begin;
   return out;
 }
