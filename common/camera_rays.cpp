@@ -21,28 +21,44 @@ double length(Vec3d a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
 Vec3d normalized(Vec3d a) { return a * (1.0 / length(a)); }
 Vec3d from(ls_vec3f v) { return {v.x, v.y, v.z}; }
 
-}  // namespace
+// The camera's frame: eye, forward, right and up, with the image plane at
+// distance 1 spanning [-half_width, half_width] x [-half_height, half_height].
+struct CameraFrame {
+  Vec3d eye, forward, right, up;
+  double half_width, half_height;
+};
 
-std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
+CameraFrame camera_frame(const Camera& camera, const GridScene& gs) {
   // Non-finite input would make NaN rays: refuse it before anything is traced.
   for (const auto& [what, v] : {std::pair<const char*, ls_vec3f>{"eye", camera.eye}, {"target", camera.target}, {"up", camera.up}})
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
       throw Error(std::string("camera ") + what + " has a non-finite coordinate (" + std::to_string(v.x) + ", " +
                   std::to_string(v.y) + ", " + std::to_string(v.z) + ")");
   if (gs.width < 1 || gs.height < 1) throw Error("image size must be positive");
-  // Camera frame: forward, right and up, with the image plane at distance 1.
-  const Vec3d eye = from(camera.eye);
-  const Vec3d view = from(camera.target) - eye;
+  CameraFrame f;
+  f.eye = from(camera.eye);
+  const Vec3d view = from(camera.target) - f.eye;
   if (!(length(view) > 0.0)) throw Error("camera eye and target coincide");
-  const Vec3d forward = normalized(view);
-  const Vec3d right_raw = cross(forward, from(camera.up));
+  f.forward = normalized(view);
+  const Vec3d right_raw = cross(f.forward, from(camera.up));
   if (!(length(right_raw) > 0.0)) throw Error("camera up is parallel to the view direction");
-  const Vec3d right = normalized(right_raw);
-  const Vec3d up = cross(right, forward);
+  f.right = normalized(right_raw);
+  f.up = cross(f.right, f.forward);
   if (!(camera.fov_y_degrees > 0.0f && camera.fov_y_degrees < 180.0f))
     throw Error("camera fov_y must be in (0, 180) degrees");
-  const double half_height = std::tan(camera.fov_y_degrees * M_PI / 360.0);
-  const double half_width = half_height * gs.width / gs.height;
+  f.half_height = std::tan(camera.fov_y_degrees * M_PI / 360.0);
+  f.half_width = f.half_height * gs.width / gs.height;
+  return f;
+}
+
+double dot(Vec3d a, Vec3d b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+}  // namespace
+
+std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
+  const CameraFrame frame = camera_frame(camera, gs);
+  const Vec3d eye = frame.eye, forward = frame.forward, right = frame.right, up = frame.up;
+  const double half_width = frame.half_width, half_height = frame.half_height;
 
   // Eye in grid space, once.
   const double eye_grid[3] = {(eye.x - gs.world_lo[0]) * gs.units_per_world[0],
@@ -68,6 +84,23 @@ std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
                     ") is not finite in grid space: the camera is too far from the scene");
     }
   return rays;
+}
+
+bool project_to_image(const Camera& camera, const GridScene& gs, const std::array<double, 3>& grid_point, double& x,
+                      double& y) {
+  const CameraFrame f = camera_frame(camera, gs);
+  // Grid space to world space (grid_scene.h), then into the camera's frame.
+  const Vec3d world{grid_point[0] / gs.units_per_world[0] + gs.world_lo[0],
+                    grid_point[1] / gs.units_per_world[1] + gs.world_lo[1],
+                    grid_point[2] / gs.units_per_world[2] + gs.world_lo[2]};
+  const Vec3d d = world - f.eye;
+  const double depth = dot(d, f.forward);
+  if (!(depth > 0.0)) return false;
+  // The inverse of the pixel-centre mapping of primary_rays.
+  const double sx = dot(d, f.right) / depth, sy = dot(d, f.up) / depth;
+  x = (sx / f.half_width + 1.0) * 0.5 * gs.width;
+  y = (1.0 - sy / f.half_height) * 0.5 * gs.height;
+  return true;
 }
 
 }  // namespace ls
