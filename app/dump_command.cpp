@@ -29,15 +29,13 @@
 #include "line_space_rule.h"
 #include "scene_options.h"
 #include "scene_summary.h"
+#include "structure_builder.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/output_files.h"
-#include "gpu/opencl_build.h"
-#include "gpu/opencl_sort.h"
-#include "reference/linespace_build.h"
 #include "reference/sort_candidates.h"
-#include "reference/voxelize.h"
+#include "reference/sort_candidates.h"
 
 namespace ls {
 namespace {
@@ -63,8 +61,7 @@ void write_floats(const std::string& path, const std::vector<float>& values) {
 }
 
 void run_dump(const DumpArgs& args) {
-  if (args.backend != "reference" && args.backend != "opencl")
-    throw Error("unknown backend '" + args.backend + "' for dump (choose reference or opencl)");
+  StructureBuilder builder(args.backend, args.device);  // refuses an unknown backend
   if (args.structure != "grid" && args.structure != "linespace")
     throw Error("unknown structure '" + args.structure + "' (choose grid or linespace)");
   if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
@@ -89,27 +86,14 @@ void run_dump(const DumpArgs& args) {
   LineSpaceBuffers line_space;
   SortedLineSpace sorted;
   const bool with_line_space = args.structure == "linespace";
-  if (args.backend == "reference") {
-    grid = voxelize(gs);
-    grid_ms = lap();
-    if (with_line_space) line_space = build_line_space(gs, grid, nullptr, min_candidates);
-    ls_ms = lap();
-    if (sort != SortMethod::none) sorted = sort_line_space(gs, line_space, sort);
-    sort_ms = lap();
-  } else {
-    OpenClContext ctx(args.device);
-    opencl_prepare_build(ctx);
-    if (sort != SortMethod::none) opencl_prepare_sort(ctx);
-    setup_ms = lap();
-    grid = opencl_voxelize(ctx, gs);
-    grid_ms = lap();
-    OpenClBuildOptions build_options;
-    build_options.min_candidates = min_candidates;
-    if (with_line_space) line_space = opencl_build_line_space(ctx, gs, grid, build_options);
-    ls_ms = lap();
-    if (sort != SortMethod::none) sorted = opencl_sort_line_space(ctx, gs, line_space, sort);
-    sort_ms = lap();
-  }
+  builder.prepare(sort != SortMethod::none);
+  setup_ms = lap();
+  grid = builder.voxelize(gs);
+  grid_ms = lap();
+  if (with_line_space) line_space = builder.line_space(gs, grid, min_candidates);
+  ls_ms = lap();
+  if (sort != SortMethod::none) sorted = builder.sort(gs, line_space, sort);
+  sort_ms = lap();
   // The compact layout: the same encoding for both backends (common/compact_line_space.h).
   CompactLineSpace compact_unsorted, compact_sorted, compact_back;
   if (compact && with_line_space) {
