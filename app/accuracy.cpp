@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "python_script.h"
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
@@ -257,14 +258,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
 }
 
 bool plot_accuracy(const nlohmann::json& result, const std::string& png_path) {
-  const std::string script = std::string(LINESPACE_SOURCE_DIR) + "/validation/plot_accuracy.py";
   const std::string json_path = png_path + ".json";
   write_text(json_path, result.dump());
-  // Debian's python3-matplotlib belongs to /usr/bin/python3, which another
-  // python3 earlier on PATH may not see.
-  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = python + " '" + script + "' '" + json_path + "' '" + png_path + "'";
-  const int status = std::system(command.c_str());
+  const int status = run_python_script("validation/plot_accuracy.py", {json_path, png_path});
   std::filesystem::remove(json_path);
   if (status != 0) {
     std::fprintf(stderr, "linespace: note: no plot written (python3 with matplotlib is needed: apt-get install python3-matplotlib)\n");

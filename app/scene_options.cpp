@@ -41,9 +41,9 @@ int parse_patches(const std::string& text) {
   return std::stoi(text);
 }
 
-void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_size) {
+void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_size, const std::string& patches_flag) {
   cmd->add_option("--grid", o.grid, "Voxels along the longest axis (R), per axis (RXxRYxRZ) or auto");
-  cmd->add_option("--patches", o.patches, "Patches per voxel face edge (N, 1..24) or auto");
+  cmd->add_option(patches_flag, o.patches, "Patches per voxel face edge (N, 1..24) or auto");
   if (with_size) cmd->add_option("--size", o.size, "Image size WxH (default from the scene, 850x850)");
 }
 

@@ -17,8 +17,10 @@ struct SceneOverrides {
   std::string patches;  // "N" or "auto"; empty: keep the scene's
 };
 
-// Register --grid, --size (if with_size) and --patches on `cmd`.
-void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_size = true);
+// Register --grid, --size (if with_size) and --patches (under the name
+// patches_flag: explain's --patches names two patches) on `cmd`.
+void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_size = true,
+                       const std::string& patches_flag = "--patches");
 
 // load_scene(argument) with the overrides applied and what is left "auto"
 // (grid, patches) chosen by app/auto_settings.h for the --line-space rule
