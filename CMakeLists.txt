@@ -59,7 +59,7 @@ target_link_libraries(linespace_common PUBLIC OpenMeshCore nlohmann_json::nlohma
 set(LINESPACE_PATH_DEFINITIONS
   LINESPACE_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"
   LINESPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set_source_files_properties(common/scene_loader.cpp app/accuracy.cpp
+set_source_files_properties(common/scene_loader.cpp app/python_script.cpp
   PROPERTIES COMPILE_DEFINITIONS "${LINESPACE_PATH_DEFINITIONS}")
 # NVIDIA FLIP, installed by build.sh into the build's venv ($LINESPACE_FLIP overrides it).
 set_source_files_properties(validation/flip_metric.cpp
@@ -95,7 +95,7 @@ add_library(linespace_gpu STATIC ${GPU_SOURCES} ${GPU_EMBEDDED_CPP})
 target_link_libraries(linespace_gpu PUBLIC linespace_common OpenCL::OpenCL)
 
 # app/: the commands of the command line tool (a library, so tests can call them).
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp app/explain/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
 add_library(linespace_app STATIC ${APP_SOURCES})
 target_link_libraries(linespace_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)

@@ -1,0 +1,383 @@
+#!/usr/bin/env python3
+"""explain_figures.py FIGURES.json DIR: draw the pictures of `linespace explain`.
+
+The C++ side (app/explain/step_*.cpp) reads every number from the buffers and
+writes them to FIGURES.json, one entry per picture; this script only draws
+them (matplotlib), one function per picture, and computes nothing of the line
+space itself.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+from PIL import Image  # noqa: E402
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
+
+KIND_COLOURS = {0: "#bbbbbb", 1: "#9a9a9a", 2: "#3b7dd8", 3: "#e0241b"}  # empty, voxel list, line space, subject
+SELECTION_COLOURS = {"empty": "#cccccc", "voxel list": "#9a9a9a", "shaft": "#3b7dd8", "fallback": "#f28e2b"}
+
+
+def save(fig, folder, name):
+    """The figure as a PNG of at most 256 colours (a third of the bytes, the same look for these drawings)."""
+    fig.canvas.draw()
+    image = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[:, :, :3])
+    image.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(
+        os.path.join(folder, name), optimize=True)
+    plt.close(fig)
+
+
+def scene(f, folder):
+    """Step 1: the frame with the non-empty voxels' edges and the subject pixel."""
+    image = mpimg.imread(os.path.join(folder, f["render"]))
+    w, h = f["width"], f["height"]
+    fig, ax = plt.subplots(figsize=(6.4, 6.4 * h / w + 0.3))
+    ax.imshow(image, extent=(0, w, h, 0))
+    for kind, width, alpha in ((1, 0.5, 0.45), (2, 0.6, 0.6), (3, 1.8, 1.0)):
+        segments = [((e[0], e[1]), (e[2], e[3])) for e in f["edges"] if e[4] == kind]
+        if segments:
+            ax.add_collection(LineCollection(segments, colors=KIND_COLOURS[kind], linewidths=width, alpha=alpha))
+    px, py = f["pixel"]
+    ax.plot([px + 0.5], [py + 0.5], marker="o", markerfacecolor="none", markeredgecolor="yellow", markersize=14,
+            markeredgewidth=1.5)
+    ax.set_xlim(0, w)
+    ax.set_ylim(h, 0)
+    ax.set_axis_off()
+    ax.set_title("non-empty voxels: blue with a line space, grey voxel list, red the subject", fontsize=9)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
+
+
+def slice_heat_map(f, folder):
+    """Step 1: candidates per voxel in the subject's z slice."""
+    counts = np.array(f["counts"], dtype=float)
+    kind = np.array(f["kind"])
+    ny, nx = counts.shape
+    fig, ax = plt.subplots(figsize=(6.4, 5.6))
+    shown = np.ma.masked_where(kind == 0, counts)
+    im = ax.imshow(shown, origin="lower", cmap="viridis", interpolation="nearest")
+    fig.colorbar(im, ax=ax, label="candidates (voxelCandList entries)")
+    if nx <= 16 and ny <= 16:
+        for y in range(ny):
+            for x in range(nx):
+                if kind[y, x]:
+                    ax.text(x, y, "%d" % counts[y, x], ha="center", va="center", fontsize=8,
+                            color="white" if counts[y, x] < counts.max() * 0.6 else "black")
+    for y in range(ny):  # voxels keeping their list: hatched
+        for x in range(nx):
+            if kind[y, x] == 1:
+                ax.add_patch(Rectangle((x - 0.5, y - 0.5), 1, 1, fill=False, hatch="//", edgecolor="white", lw=0))
+    sx, sy = f["subject"]
+    ax.add_patch(Rectangle((sx - 0.5, sy - 0.5), 1, 1, fill=False, edgecolor="red", lw=2.5))
+    ax.set_xlabel("voxel " + f["u"])
+    ax.set_ylabel("voxel " + f["v"])
+    ax.set_title("slice %s = %d (white: empty; hatched: fewer than %d candidates, voxel list; red: subject)"
+                 % (f["axis"], f["at"], f["min_candidates"]), fontsize=8)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
+
+
+def finish_diagram(fig, ax, folder, name, title, xlim, ylim):
+    """A flat diagram without axes: its extent and title, saved."""
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_axis_off()
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    save(fig, folder, name)
+
+
+def boxes(ax, y, cells, height=0.8, colours=None, fontsize=8):
+    """A row of labelled boxes at height y: cells = [(x, width, text, colour)]."""
+    for x, width, text, colour in cells:
+        ax.add_patch(Rectangle((x, y), width, height, facecolor=colour, edgecolor="black", lw=0.8))
+        ax.text(x + width / 2, y + height / 2, text, ha="center", va="center", fontsize=fontsize)
+
+
+def grid_buffers(f, folder):
+    """Step 2: offset_VoxelCandList of the neighbours, arrows into voxelCandList (thesis Fig. 8)."""
+    voxels, entries = f["voxels"], f["list"]
+    first = entries[0][0] if entries else 0
+    n = max(len(entries), 1)
+    cell = min(1.0, 40.0 / n)
+    fig, ax = plt.subplots(figsize=(10, 3.4))
+    palette = ["#cfe2f3", "#fde9c9", "#d9ead3", "#ead1dc", "#fff2cc"]
+    colour_of = {}
+    for k, v in enumerate(voxels):
+        colour_of[v["id"]] = "#f4b6b6" if v["subject"] else palette[k % len(palette)]
+        boxes(ax, 2.2, [(k * 2.0, 1.8, "v %d\ncount %d\noffset %d" % (v["id"], v["count"], v["offset"]), colour_of[v["id"]])])
+        if v["count"] and v["offset"] - first < n:
+            x_to = (v["offset"] - first) * cell * 40.0 / (n * cell) * (len(voxels) * 2.0 / 40.0)
+            ax.annotate("", xy=(x_to + 0.05, 1.05), xytext=(k * 2.0 + 0.9, 2.2),
+                        arrowprops=dict(arrowstyle="->", color="black", lw=0.8))
+    scale = len(voxels) * 2.0 / n
+    cells = []
+    for at, tri in entries:
+        owner = next((v["id"] for v in voxels if v["offset"] <= at < v["offset"] + v["count"]), None)
+        cells.append(((at - first) * scale, scale, str(tri) if scale > 0.25 else "", colour_of.get(owner, "white")))
+    boxes(ax, 0.25, cells, fontsize=7 if scale > 0.4 else 5)
+    ax.text(-0.2, 2.6, "offset_VoxelCandList", ha="right", va="center", fontsize=9)
+    ax.text(-0.2, 0.65, "voxelCandList", ha="right", va="center", fontsize=9)
+    finish_diagram(fig, ax, folder, f["file"],
+                   "each voxel's offset is the sum of the counts before it; its candidates follow from there",
+                   (-3.2, len(voxels) * 2.0 + 0.2), (0, 3.4))
+
+
+def patches(f, folder):
+    """Step 3: the 6 faces unfolded (a cross), each N x N patches with their ids."""
+    n = f["n"]
+    # Where each face sits in the cross, in face-size units; each drawn in its own (u, v) axes.
+    place = {0: (0, 1), 1: (2, 1), 2: (1, 0), 3: (1, 2), 4: (1, 1), 5: (3, 1)}
+    fig, ax = plt.subplots(figsize=(8.8, 6.8))
+    size = float(n)
+    step = size + 0.25 + 0.12 * n  # a face and the gap that holds its label
+    for face in f["faces"]:
+        fx, fy = place[face["face"]]
+        fx, fy = fx * step / size, fy * step / size
+        for j, row in enumerate(face["ids"]):
+            for i, pid in enumerate(row):
+                colour = "#9fd89f" if pid == f["pa"] else ("#f7b36b" if pid == f["pb"] else "#f4f4f4")
+                x, y = fx * size + i, fy * size + j
+                ax.add_patch(Rectangle((x, y), 1, 1, facecolor=colour, edgecolor="#888888", lw=0.5))
+                ax.text(x + 0.5, y + 0.5, str(pid), ha="center", va="center", fontsize=max(4, 10 - n))
+        ax.add_patch(Rectangle((fx * size, fy * size), size, size, fill=False, edgecolor="black", lw=1.5))
+        ax.text(fx * size + size / 2, fy * size + size + 0.15, "face %d: %s %s  (i along %s, j along %s)"
+                % (face["face"], face["axis"], "high" if face["side"] else "low", face["u"], face["v"]),
+                ha="center", va="bottom", fontsize=7)
+    ax.set_aspect("equal")
+    finish_diagram(fig, ax, folder, f["file"],
+                   "patch ids f N^2 + j N + i (i to the right, j up); green: patch a, orange: patch b",
+                   (-0.2, 4 * step), (-0.2, 3 * step + 0.2))
+
+
+def matrix(f, folder):
+    """Step 4: the 6N^2 x 6N^2 shaft occupancy matrix."""
+    n = f["n"]
+    m = np.array(f["matrix"], dtype=float)
+    size = m.shape[0]
+    nn = n * n
+    fig, ax = plt.subplots(figsize=(7.4, 6.4))
+    shown = np.ma.masked_where(m < 0, m)
+    cmap = matplotlib.colormaps["magma_r"].copy()
+    cmap.set_bad("#dddddd")
+    im = ax.imshow(shown, cmap=cmap, interpolation="nearest", extent=(0, size, size, 0))
+    fig.colorbar(im, ax=ax, label="candidates of the shaft (p, q)")
+    for face in range(6):  # same-face blocks: no shafts
+        ax.add_patch(Rectangle((face * nn, face * nn), nn, nn, fill=False, hatch="xx", edgecolor="#777777", lw=0))
+    for k in range(7):
+        ax.axhline(k * nn, color="#444444", lw=0.6)
+        ax.axvline(k * nn, color="#444444", lw=0.6)
+    # The stored half: the blocks right of the diagonal (face a < face b).
+    stair = [(nn, 0)]
+    for face in range(1, 6):
+        stair += [(face * nn, face * nn), ((face + 1) * nn, face * nn)]
+    stair += [(size, 0), (nn, 0)]
+    xs, ys = zip(*[(x, y) for x, y in stair])
+    ax.plot(xs, ys, color="#1f77b4", lw=2.2)
+    pa, pb = f["subject"]
+    ax.add_patch(Rectangle((pb, pa), 1, 1, fill=False, edgecolor="#00c000", lw=2))
+    ax.add_patch(Rectangle((pa, pb), 1, 1, fill=False, edgecolor="#00c000", lw=1, ls=":"))
+    ticks = [k * nn + nn / 2 for k in range(6)]
+    ax.set_xticks(ticks, ["face %d" % k for k in range(6)], fontsize=8)
+    ax.set_yticks(ticks, ["face %d" % k for k in range(6)], fontsize=8)
+    ax.set_xlabel("patch q")
+    ax.set_ylabel("patch p")
+    ax.set_title("blue outline: the stored half (15 N^4 shafts); hatched: same face; green: the subject shaft",
+                 fontsize=8)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
+
+
+def voxel_edges(units, origin=(0, 0, 0)):
+    o = np.array(origin, dtype=float)
+    corners = [o + units * np.array([x, y, z]) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+    edges = []
+    for a in range(8):
+        for b in range(a + 1, 8):
+            if np.sum(np.abs(corners[a] - corners[b]) > 0) == 1:
+                edges.append((corners[a], corners[b]))
+    return edges
+
+
+def clamped_edges(edges, low, high):
+    """The parts of axis-aligned edges inside the box [low, high]."""
+    out = []
+    for a, b in edges:
+        axis = int(np.argmax(np.abs(b - a)))
+        others = [k for k in range(3) if k != axis]
+        if all(low[k] - 1e-9 <= a[k] <= high[k] + 1e-9 for k in others):
+            p, q = a.copy(), b.copy()
+            p[axis] = max(min(a[axis], b[axis]), low[axis])
+            q[axis] = min(max(a[axis], b[axis]), high[axis])
+            if p[axis] < q[axis]:
+                out.append((p, q))
+    return out
+
+
+def draw_shaft(ax, shaft, with_rays=False):
+    """The shaft's patches and corner lines, zoomed to the shaft's bounding box (the voxel's edges within it)."""
+    units = shaft["units"]
+    c = np.array(shaft["corners"], dtype=float)
+    pad = 0.04 * units
+    low, high = np.maximum(c.min(axis=0) - pad, 0), np.minimum(c.max(axis=0) + pad, units)
+    ax.add_collection3d(Line3DCollection(clamped_edges(voxel_edges(units), low, high), colors="black", linewidths=1.0))
+    ax.add_collection3d(Poly3DCollection([c[:4]], facecolors="#7fd17f", edgecolors="#1a7f1a", alpha=0.35))
+    ax.add_collection3d(Poly3DCollection([c[4:]], facecolors="#f7b36b", edgecolors="#b05f00", alpha=0.35))
+    ax.add_collection3d(Line3DCollection([(c[k], c[4 + k]) for k in range(4)], colors="#555555", linewidths=0.8,
+                                         linestyles="dashed"))
+    if with_rays:
+        for r, (front, back) in enumerate(shaft["rays"]):
+            ax.plot(*zip(front, back), color="#d62728" if r == 0 else "#9467bd", lw=2 if r == 0 else 1.2)
+    ax.set_xlim(low[0], high[0])
+    ax.set_ylim(low[1], high[1])
+    ax.set_zlim(low[2], high[2])
+    ax.set_box_aspect(tuple(high - low))
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    ax.tick_params(labelsize=6)
+
+
+def draw_candidates(ax, candidates):
+    """Each candidate's part inside the shaft, in its own colour; the legend names its triangle."""
+    colours = matplotlib.colormaps["tab10"]
+    handles = []
+    for k, c in enumerate(candidates):
+        colour = colours(k % 10)
+        poly = np.array(c["shaft"], dtype=float)
+        if len(poly) >= 3:
+            ax.add_collection3d(Poly3DCollection([poly], facecolors=colour, edgecolors="black", linewidths=0.6,
+                                                 alpha=0.55))
+        else:
+            ax.plot(*poly.T, color=colour, lw=3, marker="o")
+        handles.append(Rectangle((0, 0), 1, 1, facecolor=colour, alpha=0.7, label="triangle %d" % c["triangle"]))
+    if handles:
+        ax.legend(handles=handles, fontsize=7, loc="upper left", ncol=2 if len(handles) > 8 else 1)
+
+
+def shaft_figure(f, folder):
+    """Step 5: the shaft in its voxel with each candidate's clipped polygon."""
+    fig = plt.figure(figsize=(6.8, 6.4))
+    ax = fig.add_subplot(projection="3d")
+    draw_shaft(ax, f["shaft"])
+    draw_candidates(ax, f["candidates"])
+    ax.set_title("the shaft (green: patch a, orange: patch b, dashed: corresponding corners) and the part of\n"
+                 "each candidate inside it (coloured); black: the voxel's edges", fontsize=9)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
+
+
+def sort_keys(f, folder):
+    """Step 6: the five rays, and each sort's order along the shaft."""
+    fig = plt.figure(figsize=(11, 6))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    draw_shaft(ax, f["shaft"], with_rays=True)
+    draw_candidates(ax, f["candidates"])
+    ax.set_title("centre ray (red) and corner rays (purple)", fontsize=9)
+    bx = fig.add_subplot(1, 2, 2)
+    rows = f["methods"]
+    colours = matplotlib.colormaps["tab10"]
+    index_of = {c["triangle"]: k for k, c in enumerate(f["candidates"])}
+    for r, method in enumerate(rows):
+        y = len(rows) - 1 - r
+        for rank, (tri, key) in enumerate(method["entries"]):
+            bx.plot([key], [y], marker="o", color=colours(index_of.get(tri, 0) % 10), markersize=8)
+            # Labels alternate above and below, farther out with the rank, so equal keys stay readable.
+            offset = (6 + 8 * (rank // 2)) * (1 if rank % 2 == 0 else -1)
+            bx.annotate("%d" % tri, (key, y), textcoords="offset points", xytext=(0, offset), ha="center",
+                        va="bottom" if offset > 0 else "top", fontsize=7,
+                        arrowprops=dict(arrowstyle="-", color="#999999", lw=0.5))
+    bx.set_yticks(range(len(rows)), ["%s%s" % (m["sort"], " (back list)" if m["back"] else "")
+                                     for m in reversed(rows)], fontsize=8)
+    bx.set_ylim(-0.6, len(rows) - 0.2)
+    bx.set_xlabel("key (lattice units): distance from patch a; back list: from patch b", fontsize=8)
+    bx.grid(axis="x", alpha=0.3)
+    bx.set_title("each list in order, nearest first (triangle ids; colours as on the left)", fontsize=9)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
+
+
+def ray(f, folder):
+    """Step 7: the voxels the ray visits, coloured by what they select."""
+    units = f["units"]
+    fig = plt.figure(figsize=(7.2, 6.4))
+    ax = fig.add_subplot(projection="3d")
+    lo = np.array([v["cell"] for v in f["visits"]], dtype=float) * units if f["visits"] else np.zeros((1, 3))
+    for v in f["visits"]:
+        origin = np.array(v["cell"], dtype=float) * units
+        colour = "#e0241b" if v["subject"] else SELECTION_COLOURS[v["selection"]]
+        ax.add_collection3d(Line3DCollection(voxel_edges(units, origin), colors=colour,
+                                             linewidths=2.0 if v["subject"] else 0.8))
+    a, b = np.array(f["from"]), np.array(f["to"])
+    ax.plot(*zip(a, b), color="black", lw=2)
+    if f["hit"]:
+        ax.scatter(*b, color="gold", edgecolors="black", s=80, depthshade=False)
+    low, high = lo.min(axis=0), lo.max(axis=0) + units
+    centre, half = (low + high) / 2, (high - low).max() / 2
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.tick_params(labelsize=6)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    handles = [plt.Line2D([], [], color=c, label=s) for s, c in SELECTION_COLOURS.items()]
+    handles.append(plt.Line2D([], [], color="#e0241b", lw=2, label="subject voxel"))
+    ax.legend(handles=handles, fontsize=7, loc="upper left")
+    ax.set_title("the ray (black), the voxels it visits by what they select, the hit (gold)", fontsize=9)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
+
+
+def buffers(f, folder):
+    """Step 8: the voxel's line space in the thesis layout and in the compact layout."""
+    fig, ax = plt.subplots(figsize=(11, 4.6))
+    t = f["thesis"]
+    ax.text(0, 5.6, "thesis layout (Fig. 9)", fontsize=10, weight="bold")
+    boxes(ax, 4.6, [(0, 1.6, "offset_LS\n%d" % t["offset_LS"], "#cfe2f3")])
+    boxes(ax, 4.6, [(2.0 + 1.1 * k, 1.0, "[%d]\n%d" % (s, v), "#f4b6b6" if s == f["shaft"] else "#fde9c9")
+                    for k, (s, v) in enumerate(t["lineSpaces"])])
+    ax.text(2.0, 5.5, "lineSpaces (shaft: prefix sum)", fontsize=8)
+    x0 = 2.2 + 1.1 * len(t["lineSpaces"])
+    boxes(ax, 4.6, [(x0, 1.6, "offset_LSCandList\n%d .. %d" % tuple(t["offset_LSCandList"]), "#d9ead3")])
+    entries = t["lsCandList"]
+    boxes(ax, 3.4, [(2.0 + 0.7 * k, 0.7, str(v), "#f4b6b6") for k, v in enumerate(entries)], fontsize=7)
+    ax.text(0, 3.8, "lsCandList\nfrom %d" % t["begin"], fontsize=8, va="center")
+    c = f["compact"]
+    ax.text(0, 2.4, "compact layout (record at byte %d)" % c["record"], fontsize=10, weight="bold")
+    part_colour = {"header": "#cfe2f3", "list ids": "#fde9c9", "list starts": "#d9ead3", "entries": "#f4b6b6"}
+    x, cells = 0.0, []
+    for field in c["fields"]:
+        width = 0.35 + 0.35 * field["width"]
+        cells.append((x, width, "%s\n@%d: %d" % (field["label"], field["at"], field["value"]), part_colour[field["part"]]))
+        x += width + 0.08
+    boxes(ax, 0.9, cells, height=1.1, fontsize=6)
+    handles = [Rectangle((0, 0), 1, 1, facecolor=col, edgecolor="black", label=p) for p, col in part_colour.items()]
+    ax.legend(handles=handles, fontsize=7, loc="lower right", ncol=4)
+    ax.text(0, 0.3, "bytes of this voxel's line space: thesis %d, compact %d" % tuple(f["bytes"]), fontsize=8)
+    finish_diagram(fig, ax, folder, f["file"], "", (-0.2, max(x, x0 + 2.0, 2.0 + 0.7 * len(entries)) + 0.2), (0, 6.0))
+
+
+DRAW = {"scene": scene, "slice": slice_heat_map, "grid_buffers": grid_buffers, "patches": patches,
+        "matrix": matrix, "shaft": shaft_figure, "sort_keys": sort_keys, "ray": ray, "buffers": buffers}
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit("usage: explain_figures.py FIGURES.json DIR")
+    with open(sys.argv[1]) as f:
+        figures = json.load(f)
+    for name, data in figures.items():
+        DRAW[name](data, sys.argv[2])
+
+
+if __name__ == "__main__":
+    main()
