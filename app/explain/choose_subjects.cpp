@@ -32,6 +32,7 @@ struct ShaftSighting {
   int shaft;
   int x, y;
   uint32_t candidates;
+  uint32_t visited;  // voxels the ray's walk visits
 };
 
 std::vector<ShaftSighting> sample_shaft_sightings(const ExplainInput& in) {
@@ -40,10 +41,12 @@ std::vector<ShaftSighting> sample_shaft_sightings(const ExplainInput& in) {
   const int stride = std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(w) * h / 10000.0))));
   std::vector<ShaftSighting> seen;
   for (int y = stride / 2; y < h; y += stride)
-    for (int x = stride / 2; x < w; x += stride)
-      for (const VoxelVisit& visit : record_ray_walk(S, in.rays[static_cast<size_t>(y) * w + x]).visits)
+    for (int x = stride / 2; x < w; x += stride) {
+      const RayWalkRecord walk = record_ray_walk(S, in.rays[static_cast<size_t>(y) * w + x]);
+      for (const VoxelVisit& visit : walk.visits)
         if (visit.selection == VoxelSelection::shaft)
-          seen.push_back({visit.voxel, visit.shaft, x, y, visit.listed});
+          seen.push_back({visit.voxel, visit.shaft, x, y, visit.listed, static_cast<uint32_t>(walk.visits.size())});
+    }
   return seen;
 }
 
@@ -150,7 +153,8 @@ void choose_subjects(ExplainInput& in, const ParsedRequest& request) {
     auto consider = [&](bool given_shaft_only) {
       for (const ShaftSighting& q : seen)
         if (q.voxel == s.voxel && (!given_shaft_only || q.shaft == *request.shaft) &&
-            (!best || q.candidates > best->candidates))
+            (!best || q.candidates > best->candidates ||
+             (q.candidates == best->candidates && q.visited > best->visited)))
           best = &q;
     };
     if (request.shaft) consider(true);  // the given shaft first, then any
@@ -158,7 +162,7 @@ void choose_subjects(ExplainInput& in, const ParsedRequest& request) {
     if (best) {
       s.pixel = {best->x, best->y};
       s.pixel_reason = "of the sampled primary rays that take a shaft in the voxel, the one whose shaft holds the "
-                       "most candidates";
+                       "most candidates (ties: the one that visits the most voxels)";
     } else {
       s.pixel = {in.gs.width / 2, in.gs.height / 2};
       s.pixel_reason = "no sampled primary ray takes a shaft in the voxel: the image's centre";

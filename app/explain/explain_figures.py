@@ -238,19 +238,25 @@ def draw_shaft(ax, shaft, with_rays=False):
     ax.set_xlim(low[0], high[0])
     ax.set_ylim(low[1], high[1])
     ax.set_zlim(low[2], high[2])
-    ax.set_box_aspect(tuple(high - low))
+    extent = high - low
+    # The shaft's proportions, a thin one widened; zoomed out so that the axis labels fit.
+    ax.set_box_aspect(tuple(np.maximum(extent, 0.4 * extent.max())), zoom=0.85)
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")
     ax.tick_params(labelsize=6)
 
 
+def candidate_colour(k):
+    """The colour of a shaft's candidate k in the pictures of steps 5 and 6."""
+    return matplotlib.colormaps["tab20"](k % 20)
+
+
 def draw_candidates(ax, candidates):
     """Each candidate's part inside the shaft, in its own colour; the legend names its triangle."""
-    colours = matplotlib.colormaps["tab10"]
     handles = []
     for k, c in enumerate(candidates):
-        colour = colours(k % 10)
+        colour = candidate_colour(k)
         poly = np.array(c["shaft"], dtype=float)
         if len(poly) >= 3:
             ax.add_collection3d(Poly3DCollection([poly], facecolors=colour, edgecolors="black", linewidths=0.6,
@@ -283,12 +289,11 @@ def sort_keys(f, folder):
     ax.set_title("centre ray (red) and corner rays (purple)", fontsize=9)
     bx = fig.add_subplot(1, 2, 2)
     rows = f["methods"]
-    colours = matplotlib.colormaps["tab10"]
     index_of = {c["triangle"]: k for k, c in enumerate(f["candidates"])}
     for r, method in enumerate(rows):
         y = len(rows) - 1 - r
         for rank, (tri, key) in enumerate(method["entries"]):
-            bx.plot([key], [y], marker="o", color=colours(index_of.get(tri, 0) % 10), markersize=8)
+            bx.plot([key], [y], marker="o", color=candidate_colour(index_of.get(tri, 0)), markersize=8)
             # Labels alternate above and below, farther out with the rank, so equal keys stay readable.
             offset = (6 + 8 * (rank // 2)) * (1 if rank % 2 == 0 else -1)
             bx.annotate("%d" % tri, (key, y), textcoords="offset points", xytext=(0, offset), ha="center",
@@ -312,9 +317,12 @@ def ray(f, folder):
     lo = np.array([v["cell"] for v in f["visits"]], dtype=float) * units if f["visits"] else np.zeros((1, 3))
     for v in f["visits"]:
         origin = np.array(v["cell"], dtype=float) * units
+        if v["selection"] == "empty" and not v["subject"]:  # skipped: only a dot at its centre
+            ax.scatter(*(origin + units / 2), color=SELECTION_COLOURS["empty"], s=6, depthshade=False)
+            continue
         colour = "#e0241b" if v["subject"] else SELECTION_COLOURS[v["selection"]]
         ax.add_collection3d(Line3DCollection(voxel_edges(units, origin), colors=colour,
-                                             linewidths=2.0 if v["subject"] else 0.8))
+                                             linewidths=2.0 if v["subject"] else 1.0))
     a, b = np.array(f["from"]), np.array(f["to"])
     ax.plot(*zip(a, b), color="black", lw=2)
     if f["hit"]:
@@ -324,46 +332,70 @@ def ray(f, folder):
     ax.set_xlim(centre[0] - half, centre[0] + half)
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_zlim(centre[2] - half, centre[2] + half)
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_box_aspect((1, 1, 1), zoom=0.85)
     ax.tick_params(labelsize=6)
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")
-    handles = [plt.Line2D([], [], color=c, label=s) for s, c in SELECTION_COLOURS.items()]
+    handles = [plt.Line2D([], [], color=c, label=s, marker="o" if s == "empty" else None, lw=0 if s == "empty" else 1.5)
+               for s, c in SELECTION_COLOURS.items()]
     handles.append(plt.Line2D([], [], color="#e0241b", lw=2, label="subject voxel"))
     ax.legend(handles=handles, fontsize=7, loc="upper left")
-    ax.set_title("the ray (black), the voxels it visits by what they select, the hit (gold)", fontsize=9)
+    ax.set_title("the ray (black), the voxels it visits by what they select (empty ones: dots), the hit (gold)",
+                 fontsize=9)
     fig.tight_layout()
     save(fig, folder, f["file"])
 
 
+def column(ax, title, rows):
+    """A column of labelled boxes, top down: rows = [(text, colour)]; long lists end in a row of dots."""
+    ax.text(0, len(rows) + 0.4, title, fontsize=10, weight="bold")
+    for k, (text, colour) in enumerate(rows):
+        y = len(rows) - 1 - k
+        if colour is None:
+            ax.text(0.2, y + 0.4, text, fontsize=8, va="center")
+            continue
+        ax.add_patch(Rectangle((0, y), 10, 0.8, facecolor=colour, edgecolor="black", lw=0.6))
+        ax.text(0.2, y + 0.4, text, fontsize=8, va="center", family="monospace")
+    ax.set_xlim(-0.2, 10.2)
+    ax.set_ylim(-1.6, len(rows) + 1)  # room below for a legend
+    ax.set_axis_off()
+
+
+def shown(entries, limit=10):
+    """At most `limit` of a list's rows, and a note of how many more the table lists."""
+    if len(entries) <= limit:
+        return entries
+    return entries[:limit] + [("... %d more in the table" % (len(entries) - limit), None)]
+
+
 def buffers(f, folder):
-    """Step 8: the voxel's line space in the thesis layout and in the compact layout."""
-    fig, ax = plt.subplots(figsize=(11, 4.6))
-    t = f["thesis"]
-    ax.text(0, 5.6, "thesis layout (Fig. 9)", fontsize=10, weight="bold")
-    boxes(ax, 4.6, [(0, 1.6, "offset_LS\n%d" % t["offset_LS"], "#cfe2f3")])
-    boxes(ax, 4.6, [(2.0 + 1.1 * k, 1.0, "[%d]\n%d" % (s, v), "#f4b6b6" if s == f["shaft"] else "#fde9c9")
-                    for k, (s, v) in enumerate(t["lineSpaces"])])
-    ax.text(2.0, 5.5, "lineSpaces (shaft: prefix sum)", fontsize=8)
-    x0 = 2.2 + 1.1 * len(t["lineSpaces"])
-    boxes(ax, 4.6, [(x0, 1.6, "offset_LSCandList\n%d .. %d" % tuple(t["offset_LSCandList"]), "#d9ead3")])
-    entries = t["lsCandList"]
-    boxes(ax, 3.4, [(2.0 + 0.7 * k, 0.7, str(v), "#f4b6b6") for k, v in enumerate(entries)], fontsize=7)
-    ax.text(0, 3.8, "lsCandList\nfrom %d" % t["begin"], fontsize=8, va="center")
-    c = f["compact"]
-    ax.text(0, 2.4, "compact layout (record at byte %d)" % c["record"], fontsize=10, weight="bold")
+    """Step 8: the voxel's line space in the thesis layout beside the compact layout."""
+    t, c = f["thesis"], f["compact"]
+    thesis_rows = [("offset_LS[v]        = %d" % t["offset_LS"], "#cfe2f3")]
+    for shaft, value in t["lineSpaces"]:
+        thesis_rows.append(("lineSpaces[%d]  = %d   shaft %d" % (t["offset_LS"] + shaft, value, shaft),
+                            "#f4b6b6" if shaft == f["shaft"] else "#fde9c9"))
+    thesis_rows.append(("offset_LSCandList[v], [v+1] = %d, %d" % tuple(t["offset_LSCandList"]), "#d9ead3"))
+    thesis_rows += shown([("lsCandList[%d] = %d" % (t["begin"] + k, tri), "#f4b6b6")
+                          for k, tri in enumerate(t["lsCandList"])])
     part_colour = {"header": "#cfe2f3", "list ids": "#fde9c9", "list starts": "#d9ead3", "entries": "#f4b6b6"}
-    x, cells = 0.0, []
-    for field in c["fields"]:
-        width = 0.35 + 0.35 * field["width"]
-        cells.append((x, width, "%s\n@%d: %d" % (field["label"], field["at"], field["value"]), part_colour[field["part"]]))
-        x += width + 0.08
-    boxes(ax, 0.9, cells, height=1.1, fontsize=6)
+    fields = [field for field in c["fields"] if field["part"] != "entries"]
+    entries = [field for field in c["fields"] if field["part"] == "entries"]
+    compact_rows = [("lsCompact[%d] (%d B) = %d  %s" % (e["at"], e["width"], e["value"], e["label"]),
+                     part_colour[e["part"]]) for e in fields]
+    compact_rows += shown([("lsCompact[%d] (%d B) = %d  -> %s" % (e["at"], e["width"], e["value"], e["label"]),
+                            part_colour["entries"]) for e in entries])
+    height = max(len(thesis_rows), len(compact_rows)) + 2
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 0.3 * height + 1.0))
+    pad = [("", None)] * (height - 2 - len(thesis_rows))
+    column(left, "thesis layout (Fig. 9): %d bytes for this voxel" % f["bytes"][0], thesis_rows + pad)
+    pad = [("", None)] * (height - 2 - len(compact_rows))
+    column(right, "compact layout, record at byte %d: %d bytes" % (c["record"], f["bytes"][1]), compact_rows + pad)
     handles = [Rectangle((0, 0), 1, 1, facecolor=col, edgecolor="black", label=p) for p, col in part_colour.items()]
-    ax.legend(handles=handles, fontsize=7, loc="lower right", ncol=4)
-    ax.text(0, 0.3, "bytes of this voxel's line space: thesis %d, compact %d" % tuple(f["bytes"]), fontsize=8)
-    finish_diagram(fig, ax, folder, f["file"], "", (-0.2, max(x, x0 + 2.0, 2.0 + 0.7 * len(entries)) + 0.2), (0, 6.0))
+    right.legend(handles=handles, fontsize=7, loc="lower right", ncol=4)
+    fig.tight_layout()
+    save(fig, folder, f["file"])
 
 
 DRAW = {"scene": scene, "slice": slice_heat_map, "grid_buffers": grid_buffers, "patches": patches,
