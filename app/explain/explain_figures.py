@@ -106,7 +106,7 @@ def grid_buffers(f, folder):
     voxels, entries = f["voxels"], f["list"]
     first = entries[0][0] if entries else 0
     n = max(len(entries), 1)
-    cell = min(1.0, 40.0 / n)
+    scale = len(voxels) * 2.0 / n  # the width of one voxelCandList entry: the list spans the voxels' boxes
     fig, ax = plt.subplots(figsize=(10, 3.4))
     palette = ["#cfe2f3", "#fde9c9", "#d9ead3", "#ead1dc", "#fff2cc"]
     colour_of = {}
@@ -114,15 +114,17 @@ def grid_buffers(f, folder):
         colour_of[v["id"]] = "#f4b6b6" if v["subject"] else palette[k % len(palette)]
         boxes(ax, 2.2, [(k * 2.0, 1.8, "v %d\ncount %d\noffset %d" % (v["id"], v["count"], v["offset"]), colour_of[v["id"]])])
         if v["count"] and v["offset"] - first < n:
-            x_to = (v["offset"] - first) * cell * 40.0 / (n * cell) * (len(voxels) * 2.0 / 40.0)
-            ax.annotate("", xy=(x_to + 0.05, 1.05), xytext=(k * 2.0 + 0.9, 2.2),
+            ax.annotate("", xy=((v["offset"] - first) * scale + 0.05, 1.05), xytext=(k * 2.0 + 0.9, 2.2),
                         arrowprops=dict(arrowstyle="->", color="black", lw=0.8))
-    scale = len(voxels) * 2.0 / n
     cells = []
     for at, tri in entries:
         owner = next((v["id"] for v in voxels if v["offset"] <= at < v["offset"] + v["count"]), None)
         cells.append(((at - first) * scale, scale, str(tri) if scale > 0.25 else "", colour_of.get(owner, "white")))
     boxes(ax, 0.25, cells, fontsize=7 if scale > 0.4 else 5)
+    # The index of each slice's first entry (too narrow boxes carry no triangle ids: the table lists them).
+    for at in sorted({v["offset"] for v in voxels} | {f["end"]}):
+        if first <= at <= first + n:
+            ax.text((at - first) * scale, 0.12, str(at), ha="center", va="top", fontsize=7)
     ax.text(-0.2, 2.6, "offset_VoxelCandList", ha="right", va="center", fontsize=9)
     ax.text(-0.2, 0.65, "voxelCandList", ha="right", va="center", fontsize=9)
     finish_diagram(fig, ax, folder, f["file"],
@@ -290,35 +292,44 @@ def sort_keys(f, folder):
     bx = fig.add_subplot(1, 2, 2)
     rows = f["methods"]
     index_of = {c["triangle"]: k for k, c in enumerate(f["candidates"])}
+    longest = max([len(m["entries"]) for m in rows] + [1])
     for r, method in enumerate(rows):
         y = len(rows) - 1 - r
+        # The list in order, nearest first: a box per entry with its triangle id, its key below.
         for rank, (tri, key) in enumerate(method["entries"]):
-            bx.plot([key], [y], marker="o", color=candidate_colour(index_of.get(tri, 0)), markersize=8)
-            # Labels alternate above and below, farther out with the rank, so equal keys stay readable.
-            offset = (6 + 8 * (rank // 2)) * (1 if rank % 2 == 0 else -1)
-            bx.annotate("%d" % tri, (key, y), textcoords="offset points", xytext=(0, offset), ha="center",
-                        va="bottom" if offset > 0 else "top", fontsize=7,
-                        arrowprops=dict(arrowstyle="-", color="#999999", lw=0.5))
-    bx.set_yticks(range(len(rows)), ["%s%s" % (m["sort"], " (back list)" if m["back"] else "")
-                                     for m in reversed(rows)], fontsize=8)
-    bx.set_ylim(-0.6, len(rows) - 0.2)
-    bx.set_xlabel("key (lattice units): distance from patch a; back list: from patch b", fontsize=8)
-    bx.grid(axis="x", alpha=0.3)
-    bx.set_title("each list in order, nearest first (triangle ids; colours as on the left)", fontsize=9)
+            bx.add_patch(Rectangle((rank, y), 0.92, 0.55, facecolor=candidate_colour(index_of.get(tri, 0)),
+                                   edgecolor="black", lw=0.5))
+            vertical = longest > 8
+            bx.text(rank + 0.46, y + 0.275, str(tri), ha="center", va="center", fontsize=6,
+                    rotation=90 if vertical else 0)
+            bx.text(rank + 0.46, y - 0.05, "%.0f" % key, ha="center", va="top", fontsize=6,
+                    rotation=90 if vertical else 0)
+    bx.set_yticks([y + 0.275 for y in range(len(rows))],
+                  ["%s%s" % (m["sort"], "\n(back list)" if m["back"] else "") for m in reversed(rows)], fontsize=8)
+    bx.set_xlim(-0.2, longest + 0.2)
+    bx.set_ylim(-0.6, len(rows))
+    bx.set_xticks([])
+    bx.set_xlabel("position in the list (nearest first); under each entry its key in lattice units,\n"
+                  "the distance from patch a (back list: from patch b)", fontsize=8)
+    for side in ("top", "right", "bottom"):
+        bx.spines[side].set_visible(False)
+    bx.set_title("each sort's list of the shaft (triangle ids; colours as on the left)", fontsize=9)
     fig.tight_layout()
     save(fig, folder, f["file"])
 
 
 def ray(f, folder):
-    """Step 7: the voxels the ray visits, coloured by what they select."""
+    """Step 7: the voxels the ray visits from the first non-empty one on, coloured by what they select."""
     units = f["units"]
     fig = plt.figure(figsize=(7.2, 6.4))
     ax = fig.add_subplot(projection="3d")
-    lo = np.array([v["cell"] for v in f["visits"]], dtype=float) * units if f["visits"] else np.zeros((1, 3))
-    for v in f["visits"]:
+    visits = f["visits"][f["skipped"]:]
+    held = [v for v in visits if v["selection"] != "empty" or v["subject"]] or visits
+    lo = np.array([v["cell"] for v in held], dtype=float) * units if held else np.zeros((1, 3))
+    for v in visits:
         origin = np.array(v["cell"], dtype=float) * units
         if v["selection"] == "empty" and not v["subject"]:  # skipped: only a dot at its centre
-            ax.scatter(*(origin + units / 2), color=SELECTION_COLOURS["empty"], s=6, depthshade=False)
+            ax.scatter(*(origin + units / 2), color=SELECTION_COLOURS["empty"], s=8, depthshade=False)
             continue
         colour = "#e0241b" if v["subject"] else SELECTION_COLOURS[v["selection"]]
         ax.add_collection3d(Line3DCollection(voxel_edges(units, origin), colors=colour,
@@ -341,8 +352,8 @@ def ray(f, folder):
                for s, c in SELECTION_COLOURS.items()]
     handles.append(plt.Line2D([], [], color="#e0241b", lw=2, label="subject voxel"))
     ax.legend(handles=handles, fontsize=7, loc="upper left")
-    ax.set_title("the ray (black), the voxels it visits by what they select (empty ones: dots), the hit (gold)",
-                 fontsize=9)
+    ax.set_title("the ray (black) from the first voxel with candidates (after %d empty ones), the voxels it\n"
+                 "visits by what they select (empty ones: dots), the hit (gold)" % f["skipped"], fontsize=9)
     fig.tight_layout()
     save(fig, folder, f["file"])
 

@@ -48,7 +48,7 @@ ExplainSection explain_ray(const ExplainInput& in) {
   // The voxels visited and the candidates tested.
   MarkdownTable visits({"step", "voxel", "id", "t enter", "t exit", "selection", "why", "listed", "tested", "hits", "best after"});
   MarkdownTable tests({"step", "voxel id", "triangle", "hit", "t"});
-  nlohmann::json drawn = nlohmann::json::array();
+  nlohmann::json drawn = nlohmann::json::array();  // the visits from the first non-empty voxel on
   size_t step = 0, shown = 0;
   for (const VoxelVisit& visit : walk.visits) {
     size_t hits = 0;
@@ -112,10 +112,21 @@ ExplainSection explain_ray(const ExplainInput& in) {
       shown > kTestsShown ? fmt::format(" (the first {} of {})", kTestsShown, shown) : "",
       tests.rows() ? tests.str() : "(none)\n", sort_method_name(in.sort), methods.str());
   const float t_end = h.primitive != LS_NO_HIT ? h.t : (walk.visits.empty() ? 0.0f : walk.visits.back().t_exit);
-  const float t_begin = walk.visits.empty() ? 0.0f : walk.visits.front().t_enter;
+  // The picture starts at the first voxel that holds candidates (the empty ones before it are only counted).
+  float t_begin = walk.visits.empty() ? 0.0f : walk.visits.front().t_enter;
+  size_t skipped = 0;
+  for (const VoxelVisit& visit : walk.visits) {
+    if (visit.selection != VoxelSelection::empty) {
+      t_begin = visit.t_enter;
+      break;
+    }
+    ++skipped;
+  }
+  if (skipped == walk.visits.size()) skipped = 0;
   auto at = [&ray](float t) { return nlohmann::json{ray.o.x + ray.d.x * t, ray.o.y + ray.d.y * t, ray.o.z + ray.d.z * t}; };
   section.figures["ray"] = {{"file", "step7_ray.png"}, {"units", in.gs.grid.voxel_units}, {"visits", drawn},
-                            {"from", at(t_begin)}, {"to", at(t_end)}, {"hit", h.primitive != LS_NO_HIT}};
+                            {"from", at(t_begin)}, {"to", at(t_end)}, {"hit", h.primitive != LS_NO_HIT},
+                            {"skipped", skipped}};
   return section;
 }
 
