@@ -42,6 +42,7 @@ struct ExplainArgs {
   SceneOverrides overrides;        // --grid, --size, --patch-count
   ExplainRequest request;          // --voxel, --shaft, --patches, --pixel
   std::string folder;
+  bool no_pictures = false;        // index.md alone (no matplotlib needed)
 };
 
 // May `folder` be replaced? When it does not exist, or holds an earlier
@@ -118,12 +119,16 @@ void run_explain(const ExplainArgs& args) {
   fs::remove_all(staging.path);
   fs::create_directories(staging.path);
   write_text((staging.path / "index.md").string(), markdown);
-  write_image((staging.path / "frame.png").string(), in.frame.width, in.frame.height, in.frame.rgb);
-  write_text((staging.path / "figures.json").string(), figures.dump());
-  if (run_python_script("app/explain/explain_figures.py", {(staging.path / "figures.json").string(), staging.path.string()}) != 0)
-    throw Error("the pictures were not drawn: explain needs python3 with matplotlib (apt-get install python3-matplotlib)");
-  fs::remove(staging.path / "figures.json");
-  fs::remove(staging.path / "frame.png");
+  if (!args.no_pictures) {
+    write_image((staging.path / "frame.png").string(), in.frame.width, in.frame.height, in.frame.rgb);
+    write_text((staging.path / "figures.json").string(), figures.dump());
+    if (run_python_script("app/explain/explain_figures.py",
+                          {(staging.path / "figures.json").string(), staging.path.string()}) != 0)
+      throw Error("the pictures were not drawn: explain needs python3 with matplotlib (apt-get install "
+                  "python3-matplotlib; or --no-pictures)");
+    fs::remove(staging.path / "figures.json");
+    fs::remove(staging.path / "frame.png");
+  }
 
   // Into place: the earlier walkthrough (if any) out, the new one in.
   if (fs::exists(folder)) fs::remove_all(folder);
@@ -149,6 +154,7 @@ void add_explain_command(CLI::App& app) {
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
   add_line_space_option(cmd, args->line_space);
   add_scene_options(cmd, args->overrides, /*with_size=*/true, "--patch-count");
+  cmd->add_flag("--no-pictures", args->no_pictures, "Write index.md only (the numbers, without the PNGs)");
   cmd->add_option("-o,--output", args->folder, "Output folder (replaced if it holds an earlier walkthrough)")->required();
   cmd->callback([args] { run_explain(*args); });
 }

@@ -219,8 +219,9 @@ TEST_CASE("explain: both backends write the same walkthrough, on cornell and on 
   }
   for (const std::string& scene : {std::string("cornell"), mesh.string()}) {
     const fs::path ref = scratch_folder("explain_ref"), cl = scratch_folder("explain_cl");
-    const CliResult a = run_linespace("explain " + scene + kSize + " -o " + ref.string());
-    const CliResult b = run_linespace("explain " + scene + kSize + " --backend opencl -o " + cl.string());
+    // The numbers only: the pictures are drawn from the same data (the test above checks them).
+    const CliResult a = run_linespace("explain " + scene + kSize + " --no-pictures -o " + ref.string());
+    const CliResult b = run_linespace("explain " + scene + kSize + " --no-pictures --backend opencl -o " + cl.string());
     INFO(scene << ": " << a.err << b.err);
     REQUIRE(a.status == 0);
     REQUIRE(b.status == 0);
@@ -229,6 +230,7 @@ TEST_CASE("explain: both backends write the same walkthrough, on cornell and on 
     CHECK(explain_markdown(cl).find("Built by: the opencl backend") != std::string::npos);
     CHECK(without_backend_line(md) == without_backend_line(explain_markdown(cl)));
     CHECK(buffer_rows(md).size() > 20);
+    CHECK_FALSE(fs::exists(ref / "step1_scene.png"));
   }
 }
 
