@@ -304,6 +304,9 @@ def sort_keys(f, folder):
                     rotation=90 if vertical else 0)
             bx.text(rank + 0.46, y - 0.05, "%.0f" % key, ha="center", va="top", fontsize=6,
                     rotation=90 if vertical else 0)
+    if not any(m["entries"] for m in rows):
+        bx.text(0.5, len(rows) / 2, "the shaft holds no candidates", ha="left", va="center", fontsize=10)
+        longest = 4
     bx.set_yticks([y + 0.275 for y in range(len(rows))],
                   ["%s%s" % (m["sort"], "\n(back list)" if m["back"] else "") for m in reversed(rows)], fontsize=8)
     bx.set_xlim(-0.2, longest + 0.2)
