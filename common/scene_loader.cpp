@@ -20,8 +20,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "camera_file.h"
 #include "error.h"
 #include "grid_scene.h"  // kMaxPatches
+#include "json_keys.h"
 #include "scene.h"
 #include "scene_loader.h"
 
@@ -41,89 +43,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-// ---------------------------------------------------------------------------
-// Camera helpers shared by scene files and frame_mesh().
-
-double length(ls_vec3f v) { return std::sqrt(double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z); }
-
-// True when `up` is (nearly) parallel to the view direction, so that it
-// cannot orient the image.
-bool parallel(ls_vec3f direction, ls_vec3f up) {
-  ls_vec3f c = ls_cross(direction, up);
-  return length(c) <= 1e-6 * length(direction) * length(up);
-}
-
-// ---------------------------------------------------------------------------
-// Reading the keys of a scene file. Each reader names the key in its error:
-//   scene file teapot.json: key 'camera.fov_y' must be a number
-
-class KeyReader {
- public:
-  explicit KeyReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw Error(fmt::format("scene file {}: key '{}' {}", file_, key, problem));
-  }
-  [[noreturn]] void fail_file(const std::string& problem) const {
-    throw Error(fmt::format("scene file {}: {}", file_, problem));
-  }
-
-  // Every key of `object` must be in `allowed`; `prefix` is the path of the object ("camera.").
-  void only_keys(const json& object, std::initializer_list<const char*> allowed, const std::string& prefix) const {
-    for (auto it = object.begin(); it != object.end(); ++it) {
-      bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* k) { return it.key() == k; });
-      if (!known) {
-        std::string list;
-        for (const char* k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(prefix + it.key(), fmt::format("is not a known key (known here: {})", list));
-      }
-    }
-  }
-
-  double number(const json& v, const std::string& key) const {
-    if (!v.is_number()) fail(key, "must be a number");
-    double d = v.get<double>();
-    if (!std::isfinite(d)) fail(key, "must be a finite number");
-    return d;
-  }
-
-  int integer(const json& v, const std::string& key, int lo, int hi) const {
-    if (!v.is_number_integer()) fail(key, "must be an integer");
-    long long i = v.is_number_unsigned() ? static_cast<long long>(std::min<uint64_t>(v.get<uint64_t>(), INT64_MAX))
-                                         : v.get<long long>();
-    if (i < lo || i > hi) fail(key, fmt::format("must be between {} and {} (it is {})", lo, hi, i));
-    return static_cast<int>(i);
-  }
-
-  std::string string(const json& v, const std::string& key) const {
-    if (!v.is_string()) fail(key, "must be a string");
-    std::string s = v.get<std::string>();
-    if (s.empty()) fail(key, "must not be empty");
-    return s;
-  }
-
-  // [x, y, z] with each component in [lo, hi].
-  ls_vec3f vec3(const json& v, const std::string& key, double lo = -HUGE_VAL, double hi = HUGE_VAL) const {
-    if (!v.is_array() || v.size() != 3 || !std::all_of(v.begin(), v.end(), [](const json& c) { return c.is_number(); }))
-      fail(key, "must be an array of 3 numbers");
-    double c[3];
-    for (int k = 0; k < 3; ++k) {
-      c[k] = v[k].get<double>();
-      if (!std::isfinite(c[k]) || std::fabs(c[k]) > 1e30) fail(key, "must hold finite numbers");
-      if (c[k] < lo || c[k] > hi) {
-        if (hi == HUGE_VAL) fail(key, fmt::format("must hold numbers of at least {}", lo));
-        fail(key, fmt::format("must hold numbers between {} and {}", lo, hi));
-      }
-    }
-    return ls_v3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
 // Everything a scene file can say, checked, before any geometry is loaded.
 struct SceneFile {
   std::optional<std::string> mesh;     // as written, relative to the scene file's folder
@@ -138,26 +57,8 @@ struct SceneFile {
 };
 
 SceneFile read_scene_file(const std::string& path) {
-  KeyReader keys(path);
-
-  // The file and its JSON.
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(fmt::format("scene file {}: not found", path));
-  if (fs::is_directory(path, ec)) throw Error(fmt::format("scene file {}: is a directory", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("scene file {}: cannot be opened for reading", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  json root;
-  try {
-    root = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 3, ...".
-    std::string message = e.what();
-    size_t bracket = message.find("] ");
-    keys.fail_file("not valid JSON: " + (bracket == std::string::npos ? message : message.substr(bracket + 2)));
-  }
-  if (!root.is_object()) keys.fail_file("must hold one JSON object { ... }");
+  const KeyReader keys("scene file", path);
+  const json root = keys.read_object();
   keys.only_keys(root, {"mesh", "builtin", "camera", "lights", "background", "grid", "patches", "size", "albedo"}, "");
 
   SceneFile scene;
@@ -172,26 +73,7 @@ SceneFile read_scene_file(const std::string& path) {
   }
   if (!scene.mesh && !scene.builtin) keys.fail_file("needs the key 'mesh' (or 'builtin')");
 
-  // Camera: eye and target required, up and fov_y optional.
-  if (root.contains("camera")) {
-    const json& c = root["camera"];
-    if (!c.is_object()) keys.fail("camera", "must be an object {\"eye\": ..., \"target\": ...}");
-    keys.only_keys(c, {"eye", "target", "up", "fov_y"}, "camera.");
-    if (!c.contains("eye")) keys.fail("camera.eye", "is missing");
-    if (!c.contains("target")) keys.fail("camera.target", "is missing");
-    Camera camera;
-    camera.eye = keys.vec3(c["eye"], "camera.eye");
-    camera.target = keys.vec3(c["target"], "camera.target");
-    camera.up = c.contains("up") ? keys.vec3(c["up"], "camera.up") : ls_v3f(0, 1, 0);
-    camera.fov_y_degrees = c.contains("fov_y") ? static_cast<float>(keys.number(c["fov_y"], "camera.fov_y")) : 40.0f;
-    ls_vec3f direction = ls_sub(camera.target, camera.eye);
-    if (length(direction) == 0.0) keys.fail("camera.target", "must differ from 'camera.eye'");
-    if (length(camera.up) == 0.0) keys.fail("camera.up", "must not be the zero vector");
-    if (parallel(direction, camera.up)) keys.fail("camera.up", "must not be parallel to the view direction");
-    if (!(camera.fov_y_degrees > 0.0f && camera.fov_y_degrees < 180.0f))
-      keys.fail("camera.fov_y", "must be between 0 and 180 degrees (exclusive)");
-    scene.camera = camera;
-  }
+  if (root.contains("camera")) scene.camera = read_camera(root["camera"], "camera", keys);
 
   // Lights: an array of {position, color}.
   if (root.contains("lights")) {
@@ -346,7 +228,7 @@ void frame_mesh(Scene& scene) {
   scene.camera.fov_y_degrees = static_cast<float>(fov_y_degrees);
   // +y is up unless the view is vertical (not with this direction, but a
   // different choice of direction above must not break the camera).
-  scene.camera.up = parallel(ls_sub(target, eye), ls_v3f(0, 1, 0)) ? ls_v3f(0, 0, -1) : ls_v3f(0, 1, 0);
+  scene.camera.up = is_parallel(ls_sub(target, eye), ls_v3f(0, 1, 0)) ? ls_v3f(0, 0, -1) : ls_v3f(0, 1, 0);
 
   scene.lights = {PointLight{eye, ls_v3f(1, 1, 1)}};
   scene.background = ls_v3f(0.1f, 0.1f, 0.1f);
