@@ -199,7 +199,7 @@ void add_dump_command(CLI::App& app) {
   cmd->add_option("--structure", args->structure, "grid | linespace (the grid's buffers, or all)")
       ->capture_default_str();
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
-  add_scene_options(cmd, args->overrides, /*with_size=*/false);
+  add_scene_options(cmd, args->overrides, /*with_frame=*/false);
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
   cmd->add_option("--sort", args->sort,

@@ -3,12 +3,14 @@
 #include "scene_options.h"
 
 #include <cstdio>
+#include <optional>
 #include <regex>
 
 #include <fmt/format.h>
 
 #include "auto_settings.h"
 #include "line_space_rule.h"
+#include "common/camera_file.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/scene_loader.h"
@@ -41,10 +43,13 @@ int parse_patches(const std::string& text) {
   return std::stoi(text);
 }
 
-void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_size) {
+void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_frame) {
   cmd->add_option("--grid", o.grid, "Voxels along the longest axis (R), per axis (RXxRYxRZ) or auto");
   cmd->add_option("--patches", o.patches, "Patches per voxel face edge (N, 1..24) or auto");
-  if (with_size) cmd->add_option("--size", o.size, "Image size WxH (default from the scene, 850x850)");
+  if (!with_frame) return;
+  cmd->add_option("--size", o.size, "Image size WxH (default from the scene, 850x850)");
+  cmd->add_option("--camera", o.camera, "Camera file {\"camera\": {...}} replacing the scene's camera (lights stay)");
+  cmd->add_flag("--no-shadows", o.no_shadows, "Cast no shadow rays: every light facing a surface reaches it");
 }
 
 Scene load_scene_with(const std::string& argument, const SceneOverrides& o, const std::string& line_space) {
@@ -52,7 +57,10 @@ Scene load_scene_with(const std::string& argument, const SceneOverrides& o, cons
   const GridRequest grid = o.grid.empty() ? GridRequest{} : parse_grid(o.grid);
   const int patches = o.patches.empty() ? 0 : parse_patches(o.patches);
   const uint32_t min_candidates = line_space_min_candidates(line_space);
+  const std::optional<Camera> camera = o.camera.empty() ? std::nullopt : std::optional(load_camera_file(o.camera));
   Scene scene = load_scene(argument);
+  if (camera) scene.camera = *camera;
+  scene.shadows = !o.no_shadows;
   if (!o.grid.empty()) scene.grid = grid;
   if (!o.size.empty()) {
     std::smatch m;

@@ -1,5 +1,6 @@
 // scene_options.h: the options every command shares to override a scene
-// (--grid, --size, --patches), parsed and applied in one place.
+// (--grid, --size, --patches, --camera, --no-shadows), parsed and applied in
+// one place.
 #ifndef LINESPACE_APP_SCENE_OPTIONS_H
 #define LINESPACE_APP_SCENE_OPTIONS_H
 
@@ -15,12 +16,16 @@ struct SceneOverrides {
   std::string grid;     // "R", "RXxRYxRZ" or "auto"; empty: keep the scene's
   std::string size;     // "WxH"
   std::string patches;  // "N" or "auto"; empty: keep the scene's
+  std::string camera;   // a camera file {"camera": {...}} (common/camera_file.h); empty: the scene's
+  bool no_shadows = false;  // cast no shadow rays
 };
 
-// Register --grid, --size (if with_size) and --patches on `cmd`.
-void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_size = true);
+// Register --grid and --patches on `cmd`, and for a command that traces a
+// frame (with_frame) --size, --camera and --no-shadows.
+void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_frame = true);
 
-// load_scene(argument) with the overrides applied and what is left "auto"
+// load_scene(argument) with the overrides applied (a --camera replaces the
+// scene's camera and leaves its lights where they are) and what is left "auto"
 // (grid, patches) chosen by app/auto_settings.h for the --line-space rule
 // `line_space` the command builds with; ls::Error on bad values. Prints the
 // scene's load warnings on stderr, one line each ("warning: ..."), and the

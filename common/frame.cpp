@@ -33,7 +33,7 @@ Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, cons
         ls_ray shadow;
         const float factor = ls_light_factor(surface, scene.lights[i], &shading, &shadow);
         if (factor == 0.0f) continue;
-        if (tracer.occluded(shadow, frame.counters)) continue;
+        if (shading.cast_shadows && tracer.occluded(shadow, frame.counters)) continue;
         frame.lit_lights[p] |= 1u << i;
         light_sum = ls_add(light_sum, ls_scale(scene.lights[i].color, factor));
       }

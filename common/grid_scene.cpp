@@ -153,6 +153,7 @@ GridScene snap_to_lattice(const Scene& scene, const GridRequest& request, int pa
   gs.shading.background = scene.background;
   gs.shading.ambient = LS_AMBIENT;
   gs.shading.shadow_offset = static_cast<float>(r_max * per_voxel) * LS_SHADOW_OFFSET_FRACTION;
+  gs.shading.cast_shadows = scene.shadows ? 1 : 0;
   gs.width = scene.width;
   gs.height = scene.height;
   return gs;

@@ -68,6 +68,7 @@ struct Scene {
   GridRequest grid;
   int patches = 5;                                 // or kAutoPatches
   int width = 850, height = 850;
+  bool shadows = true;                             // one shadow ray per light (--no-shadows: none)
   AutoSettingsChoice auto_settings;                // filled when grid or patches were "auto"
   std::vector<LoadWarning> warnings;               // problems of the files the loader worked around
 };

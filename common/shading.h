@@ -9,6 +9,8 @@
 // lattice units and stops the same distance before the light; any hit on
 // t in [0, tmax] blocks. Stopping short keeps a light that sits on a surface
 // (a lamp on a wall) from being shadowed by that surface.
+// With `cast_shadows` 0 (`--no-shadows`) no shadow ray is cast: every light
+// facing the surface reaches it.
 //
 // The offset is scale-aware: the lattice spans the scene's bounds with about
 // 2^20 units whatever the world size or position, so an offset of
@@ -44,6 +46,7 @@ typedef struct {
   ls_vec3f background;
   float shadow_offset;  // lattice units
   float ambient;
+  int cast_shadows;     // 0: every light facing the surface reaches it (no shadow rays)
 } ls_shading;
 
 // The shading frame at a primary hit.

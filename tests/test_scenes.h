@@ -79,6 +79,7 @@ inline TestScene make_test_scene(const std::vector<LatticeTriangle>& triangles, 
   g.shading.units_per_world = g.shading.world_per_unit = ls_v3f(1, 1, 1);
   g.shading.shadow_offset = 0.01f;
   g.shading.ambient = LS_AMBIENT;
+  g.shading.cast_shadows = 1;
   s.grid = std::make_unique<VoxelGridBuffers>(voxelize(g));
   s.tracer = std::make_unique<GridTracer>(s.scene, *s.grid);
   return s;

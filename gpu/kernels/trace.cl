@@ -119,7 +119,7 @@ __kernel void render_pixels(LS_STRUCTURE_ARGS, uint pixel_count, __global const 
       ls_ray shadow;
       const float factor = ls_light_factor(surface, light, shading, &shadow);
       if (factor == 0.0f) continue;
-      if (ls_trace_occluded(&S, shadow, &c)) continue;
+      if (shading->cast_shadows && ls_trace_occluded(&S, shadow, &c)) continue;
       lit |= 1u << i;
       light_sum = ls_add(light_sum, ls_scale(light.color, factor));
     }
