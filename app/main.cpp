@@ -26,8 +26,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     return 0;
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // A bad command line (unknown option, missing or malformed value) is bad
+    // input like any other: one line, exit status 1.
+    std::fprintf(stderr, "linespace: %s (see --help)\n", e.what());
+    return 1;
   } catch (const ls::Error& e) {
     std::fprintf(stderr, "linespace: %s\n", e.what());
     return 1;
