@@ -69,8 +69,6 @@ void encode_compact(const VoxelGridBuffers& grid, KeptBuffers& kept, BuiltBacken
 BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
   const ls_trace_method method = parse_trace_method(options);
   const SortMethod sort = parse_sort_method(options.sort);
-  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
-    throw Error("--sort and --trace need --structure linespace");
   BuiltBackend built;
   auto start = std::chrono::steady_clock::now();
   auto ctx = std::make_shared<OpenClContext>(options.device);
@@ -141,7 +139,22 @@ ls_trace_method parse_trace_method(const RenderOptions& o) {
   return m;
 }
 
+void check_render_options(const RenderOptions& options) {
+  if (options.backend == "embree") return;  // Embree builds its BVH whatever the other options say
+  if (options.backend != "reference" && options.backend != "opencl")
+    throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
+  if (options.structure != "grid" && options.structure != "linespace")
+    throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
+  line_space_min_candidates(options.line_space);
+  parse_layout(options.layout);
+  const ls_trace_method method = parse_trace_method(options);
+  const SortMethod sort = parse_sort_method(options.sort);
+  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
+    throw Error("--sort and --trace need --structure linespace");
+}
+
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options) {
+  check_render_options(options);  // a bad option is refused before any build
   BuiltBackend built;
   if (options.backend == "embree") {
     const auto start = std::chrono::steady_clock::now();
@@ -149,12 +162,6 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     built.build_ms["embree_bvh"] = ms_since(start);
     return built;
   }
-  if (options.backend != "reference" && options.backend != "opencl")
-    throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
-  if (options.structure != "grid" && options.structure != "linespace")
-    throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
-  line_space_min_candidates(options.line_space);  // a bad --line-space or --layout is refused before any build
-  parse_layout(options.layout);
   if (options.backend == "opencl") return build_opencl_backend(scene, options);
 
   const auto start = std::chrono::steady_clock::now();
@@ -166,8 +173,6 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   built.counts["voxel_candidates"] = grid->voxelCandList.size();
   const ls_trace_method method = parse_trace_method(options);
   const SortMethod sort = parse_sort_method(options.sort);
-  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
-    throw Error("--sort and --trace need --structure linespace");
   if (options.structure == "grid") {
     built.tracer = std::make_unique<GridTracer>(scene, *grid);
     built.buffers = grid;

@@ -47,7 +47,11 @@ struct BuiltBackend {
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
 
-// Throws ls::Error for an unknown backend, structure or layout.
+// ls::Error for an unknown backend, structure, line-space rule, layout, sort or
+// trace method, or a combination no backend builds; nothing is built.
+void check_render_options(const RenderOptions& options);
+
+// check_render_options, then the build.
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options);
 
 }  // namespace ls

@@ -7,9 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "backend_factory.h"
+#include "backend_options.h"
 #include "commands.h"
-#include "layout_option.h"
-#include "line_space_rule.h"
 #include "scene_options.h"
 #include "scene_rays.h"
 #include "scene_summary.h"
@@ -45,17 +44,8 @@ void run_render(const RenderArgs& args) {
   if (!args.lit.empty()) write_ids(args.lit, frame.lit_lights);
   if (!args.json.empty()) {
     nlohmann::json j = scene_summary(scene, grid_scene);
-    j["backend"] = args.options.backend;
-    j["structure"] = args.options.backend == "embree" ? "bvh" : args.options.structure;
-    if (args.options.structure == "linespace" && args.options.backend != "embree") {
-      j["line_space"] = args.options.line_space;
-      j["layout"] = args.options.layout;
-    }
-    j["sort"] = args.options.sort;
-    j["trace"] = args.options.trace;
-    j["k"] = args.options.k;
-    j["min_candidates"] = args.options.min_candidates;
-    j["plane"] = args.options.plane;
+    j.update(backend_json(args.options));
+    j["shadows"] = scene.shadows;
     j["build_ms"] = built.total_build_ms();
     for (const auto& [step, ms] : built.build_ms) j["build_ms_by_step"][step] = ms;
     j["render_ms"] = frame.render_ms;
@@ -88,19 +78,7 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Trace one frame of SCENE and write its image");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
-  cmd->add_option("--backend", args->options.backend, "reference | embree | opencl")->capture_default_str();
-  cmd->add_option("--device", args->options.device, "OpenCL device: index or name (see 'linespace devices')");
-  cmd->add_option("--structure", args->options.structure, "grid | linespace (the exact line space)")->capture_default_str();
-  add_line_space_option(cmd, args->options.line_space);
-  add_layout_option(cmd, args->options.layout);
-  cmd->add_option("--sort", args->options.sort, "none | intersection | projection | mean-projection")
-      ->capture_default_str();
-  cmd->add_option("--trace", args->options.trace, "closest | first-candidate | first-nk | first-hit")
-      ->capture_default_str();
-  cmd->add_option("--k", args->options.k, "first-nk: test the first n/k candidates")->capture_default_str();
-  cmd->add_option("--min-candidates", args->options.min_candidates, "first-nk: test at least this many")
-      ->capture_default_str();
-  cmd->add_flag("--plane", args->options.plane, "Intersect candidate planes (first-candidate, first-nk)");
+  add_backend_options(cmd, args->options);
   add_scene_options(cmd, args->overrides);
   cmd->add_option("-o,--output", args->image, "Output image (default SCENE_NAME.png)");
   cmd->add_option("--ids", args->ids, "Write primary-hit primitive ids (uint32 LE per pixel)");

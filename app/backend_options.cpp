@@ -1,0 +1,38 @@
+// backend_options.cpp: see backend_options.h.
+#include "backend_options.h"
+
+#include "layout_option.h"
+#include "line_space_rule.h"
+
+namespace ls {
+
+void add_backend_options(CLI::App* cmd, RenderOptions& o) {
+  cmd->add_option("--backend", o.backend, "reference | embree | opencl")->capture_default_str();
+  cmd->add_option("--device", o.device, "OpenCL device: index or name (see 'linespace devices')");
+  cmd->add_option("--structure", o.structure, "grid | linespace (the exact line space)")->capture_default_str();
+  add_line_space_option(cmd, o.line_space);
+  add_layout_option(cmd, o.layout);
+  cmd->add_option("--sort", o.sort, "none | intersection | projection | mean-projection")->capture_default_str();
+  cmd->add_option("--trace", o.trace, "closest | first-candidate | first-nk | first-hit")->capture_default_str();
+  cmd->add_option("--k", o.k, "first-nk: test the first n/k candidates")->capture_default_str();
+  cmd->add_option("--min-candidates", o.min_candidates, "first-nk: test at least this many")->capture_default_str();
+  cmd->add_flag("--plane", o.plane, "Intersect candidate planes (first-candidate, first-nk)");
+}
+
+nlohmann::json backend_json(const RenderOptions& o) {
+  nlohmann::json j;
+  j["backend"] = o.backend;
+  j["structure"] = o.backend == "embree" ? "bvh" : o.structure;
+  if (o.structure == "linespace" && o.backend != "embree") {
+    j["line_space"] = o.line_space;
+    j["layout"] = o.layout;
+  }
+  j["sort"] = o.sort;
+  j["trace"] = o.trace;
+  j["k"] = o.k;
+  j["min_candidates"] = o.min_candidates;
+  j["plane"] = o.plane;
+  return j;
+}
+
+}  // namespace ls
