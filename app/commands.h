@@ -14,6 +14,7 @@ void add_bench_command(CLI::App& app);
 void add_dump_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_stress_command(CLI::App& app);
+void add_play_command(CLI::App& app);
 
 }  // namespace ls
 

@@ -39,13 +39,17 @@ inline std::filesystem::path cli_scratch() {
   return dir;
 }
 
-// Run `linespace ARGUMENTS`, capturing its exit status, stderr and stdout.
-inline CliResult run_linespace(const std::string& arguments) {
+// Run a shell command line, capturing its exit status, stderr and stdout.
+inline CliResult run_command(const std::string& command_line) {
   const std::filesystem::path err_file = cli_scratch() / "stderr.txt", out_file = cli_scratch() / "stdout.txt";
-  const std::string command =
-      std::string(LINESPACE_BINARY) + " " + arguments + " 2> " + err_file.string() + " > " + out_file.string();
+  const std::string command = command_line + " 2> " + err_file.string() + " > " + out_file.string();
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text_file(err_file), read_text_file(out_file)};
+}
+
+// Run `linespace ARGUMENTS`.
+inline CliResult run_linespace(const std::string& arguments) {
+  return run_command(std::string(LINESPACE_BINARY) + " " + arguments);
 }
 
 }  // namespace ls::test
