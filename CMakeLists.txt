@@ -36,6 +36,16 @@ linespace_require(nlohmann_json nlohmann-json3-dev)
 linespace_require(CLI11 libcli11-dev)
 linespace_require(fmt libfmt-dev)
 linespace_require(Threads libc6-dev)
+# The viewer (viewer/, `linespace view`): a GLFW window with OpenGL and Dear ImGui.
+linespace_require(glfw3 libglfw3-dev 3.3 CONFIG)
+set(OpenGL_GL_PREFERENCE GLVND)
+linespace_require(OpenGL libgl-dev)
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui)
+find_library(IMGUI_LIBRARY imgui)
+find_library(STB_LIBRARY stb)  # Debian builds Dear ImGui against its libstb-dev (a dependency of libimgui-dev)
+if(NOT IMGUI_INCLUDE_DIR OR NOT IMGUI_LIBRARY OR NOT STB_LIBRARY)
+  message(FATAL_ERROR "Dear ImGui not found: install the Debian package 'libimgui-dev' (apt-get install libimgui-dev)")
+endif()
 # Debian 12's OpenImageIO target names /usr/include/opencv4 even when OpenCV is
 # not installed; drop include folders that do not exist.
 get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
@@ -99,8 +109,13 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
 add_library(linespace_app STATIC ${APP_SOURCES})
 target_link_libraries(linespace_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
-add_executable(linespace app/main.cpp)
-target_link_libraries(linespace PRIVATE linespace_app)
+# viewer/: the window of `linespace view`, linked into the linespace binary alone
+# (Debian's libimgui.a holds the GLFW and OpenGL 3 backends; its OpenGL 3
+# backend loads libGL itself).
+file(GLOB VIEWER_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
+add_executable(linespace app/main.cpp ${VIEWER_SOURCES})
+target_include_directories(linespace PRIVATE ${IMGUI_INCLUDE_DIR})
+target_link_libraries(linespace PRIVATE linespace_app ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw OpenGL::GL ${CMAKE_DL_LIBS})
 
 # Tests: one Catch2 binary, each TEST_CASE registered with ctest.
 enable_testing()

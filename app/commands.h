@@ -15,6 +15,7 @@ void add_dump_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_stress_command(CLI::App& app);
 void add_play_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace ls
 

@@ -2,8 +2,8 @@
 //
 // Subcommands: render (trace one frame), compare (two id maps), accuracy and
 // report (error against run time), bench (timings as JSON), dump (buffers),
-// devices (OpenCL devices), play (a camera path without a window). Every user
-// error
+// devices (OpenCL devices), play (a camera path without a window), view (the
+// interactive window). Every user error
 // is an ls::Error, caught here: one line on stderr and exit status 1.
 #include <cstdio>
 #include <exception>
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   ls::add_devices_command(app);
   ls::add_stress_command(app);
   ls::add_play_command(app);
+  ls::add_view_command(app);
   try {
     app.parse(argc, argv);
     return 0;

@@ -1,0 +1,147 @@
+// view_session.cpp: see view_session.h.
+#include "view_session.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "common/camera_rays.h"
+#include "common/error.h"
+
+namespace ls {
+namespace {
+
+// How many built structures the session keeps.
+constexpr size_t kKeptBuilds = 4;
+
+// What decides a build: every setting but the overlay.
+std::string build_key(const ViewSettings& s) {
+  const RenderOptions& o = s.options;
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", o.backend, o.device, o.structure, o.line_space, o.layout,
+                     o.sort, o.trace, o.k, o.min_candidates, o.plane, s.shadows);
+}
+
+bool parse_switch(const std::string& name, const std::string& value) {
+  if (value == "on") return true;
+  if (value == "off") return false;
+  throw Error(fmt::format("setting {} expects on or off, got '{}'", name, value));
+}
+
+int parse_count(const std::string& name, const std::string& value) {
+  size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || n < 1) throw Error(fmt::format("setting {} expects a positive integer, got '{}'", name, value));
+  return n;
+}
+
+}  // namespace
+
+ViewSession::ViewSession(const std::string& scene_argument, const SceneOverrides& overrides,
+                         const RenderOptions& options) {
+  scene_ = load_scene_with(scene_argument, overrides, options.line_space);
+  grid_scene_ = snap_to_lattice(scene_, scene_.grid, scene_.patches);
+  camera_ = scene_.camera;
+  const Bounds b = scene_bounds(scene_);
+  double diagonal2 = 0;
+  for (int k = 0; k < 3; ++k) diagonal2 += (b.hi[k] - b.lo[k]) * (b.hi[k] - b.lo[k]);
+  fly_step_ = diagonal2 > 0 ? std::sqrt(diagonal2) / 50.0 : 1.0;
+  ViewSettings settings;
+  settings.options = options;
+  settings.shadows = scene_.shadows;
+  apply(settings);
+}
+
+void ViewSession::set_camera(const Camera& camera) {
+  camera_ = camera;
+  dirty_ = true;
+}
+
+const BuiltBackend& ViewSession::built_for(const ViewSettings& s) {
+  const std::string key = build_key(s);
+  for (auto it = built_.begin(); it != built_.end(); ++it)
+    if (it->first == key) {
+      built_.splice(built_.begin(), built_, it);  // newest first
+      return *built_.front().second;
+    }
+  // Not built yet: build (the OpenCL tracer keeps the shading of the scene it was built with).
+  check_render_options(s.options);
+  std::fprintf(stderr, "view: building %s %s (sort %s, trace %s) ...\n", s.options.backend.c_str(),
+               s.options.structure.c_str(), s.options.sort.c_str(), s.options.trace.c_str());
+  grid_scene_.shading.cast_shadows = s.shadows ? 1 : 0;
+  auto built = std::make_shared<BuiltBackend>(build_backend(grid_scene_, s.options));
+  std::fprintf(stderr, "view: built in %.1f ms\n", built->total_build_ms());
+  built_.emplace_front(key, built);
+  if (built_.size() > kKeptBuilds) built_.pop_back();
+  return *built;
+}
+
+void ViewSession::apply(const ViewSettings& settings) {
+  const bool old_shadows = grid_scene_.shading.cast_shadows != 0;
+  try {
+    build_ms_ = built_for(settings).total_build_ms();
+  } catch (...) {
+    grid_scene_.shading.cast_shadows = old_shadows ? 1 : 0;
+    throw;
+  }
+  grid_scene_.shading.cast_shadows = settings.shadows ? 1 : 0;
+  settings_ = settings;
+  dirty_ = true;
+}
+
+ViewSettings with_setting(const ViewSettings& settings, const std::string& name, const std::string& value) {
+  ViewSettings s = settings;
+  RenderOptions& o = s.options;
+  if (name == "backend") o.backend = value;
+  else if (name == "structure") o.structure = value;
+  else if (name == "line-space") o.line_space = value;
+  else if (name == "layout") o.layout = value;
+  else if (name == "sort") o.sort = value;
+  else if (name == "trace") o.trace = value;
+  else if (name == "k") o.k = parse_count(name, value);
+  else if (name == "min-candidates") o.min_candidates = parse_count(name, value);
+  else if (name == "plane") o.plane = parse_switch(name, value);
+  else if (name == "shadows") s.shadows = parse_switch(name, value);
+  else if (name == "overlay") s.overlay = parse_switch(name, value);
+  else throw Error("no setting named '" + name + "'");
+  return s;
+}
+
+void ViewSession::set(const std::string& name, const std::string& value) { apply(with_setting(settings_, name, value)); }
+
+bool ViewSession::approximate() const {
+  return settings_.options.backend != "embree" && settings_.options.trace != "closest";
+}
+
+bool ViewSession::update() {
+  if (!dirty_) return false;
+  // The rays of the current camera, in the grid space the structures were built in.
+  const std::vector<ls_ray> rays = primary_rays(camera_, grid_scene_);
+  frame_ = built_for(settings_).render(grid_scene_, rays);
+  error_.reset();
+  difference_.clear();
+  if (approximate()) {
+    // Embree's frame at the same camera: the truth for the live error.
+    if (!embree_) {
+      RenderOptions truth;
+      truth.backend = "embree";
+      embree_ = std::make_shared<BuiltBackend>(build_backend(grid_scene_, truth));
+    }
+    const Frame truth = embree_->render(grid_scene_, rays);
+    error_ = frame_error(frame_, truth);
+    difference_ = difference_image(frame_, truth);
+  }
+  dirty_ = false;
+  return true;
+}
+
+const std::vector<uint8_t>& ViewSession::displayed_rgb() const {
+  return settings_.overlay && !difference_.empty() ? difference_ : frame_.rgb;
+}
+
+}  // namespace ls

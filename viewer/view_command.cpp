@@ -1,0 +1,203 @@
+// view_command.cpp: `linespace view SCENE ...`: the scene in a window, traced
+// again whenever the camera or a setting changes.
+//
+// The loop: collect the input (the script's next step, or the mouse, keys and
+// panel), apply it to the session (camera moves from app/camera_moves.h,
+// settings through ViewSession::set), trace if anything changed, show the
+// frame and the panel, and take what was asked of the drawn frame
+// (screenshots read back from the window, the camera as a camera file).
+// Everything the user can get wrong (a bad script, no display, a bad
+// setting in the script) is an ls::Error: the window closes (ViewerWindow's
+// destructor) and main prints one line.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/backend_options.h"
+#include "app/camera_moves.h"
+#include "app/commands.h"
+#include "app/scene_options.h"
+#include "app/view_script.h"
+#include "app/view_session.h"
+#include "common/camera_file.h"
+#include "common/error.h"
+#include "common/output_files.h"
+#include "view_panel.h"
+#include "viewer_window.h"
+
+namespace ls {
+namespace {
+
+struct ViewArgs {
+  std::string scene = "cornell";
+  RenderOptions options;
+  SceneOverrides overrides;
+  std::string script;
+};
+
+constexpr double kDegree = M_PI / 180.0;
+constexpr double kDragRadiansPerPixel = 0.3 * kDegree;  // mouse orbit
+constexpr double kZoomPerClick = 0.9;                    // eye distance per wheel click
+
+// One step of input, from the script or the user, in the script's terms.
+void apply_step(const ScriptStep& step, ViewSession& session) {
+  switch (step.kind) {
+    case ScriptStep::orbit:
+      session.set_camera(orbit_camera(session.camera(), step.a * kDegree, step.b * kDegree));
+      break;
+    case ScriptStep::fly:
+      session.set_camera(fly_camera(session.camera(), step.a * session.fly_step(), step.b * session.fly_step(),
+                                    step.c * session.fly_step()));
+      break;
+    case ScriptStep::zoom:
+      session.set_camera(zoom_camera(session.camera(), std::pow(kZoomPerClick, step.a)));
+      break;
+    case ScriptStep::reset:
+      session.reset_camera();
+      break;
+    case ScriptStep::set:
+      session.set(step.name, step.value);
+      break;
+    default:
+      break;  // screenshot, save-camera and quit act on the drawn frame
+  }
+}
+
+// The steps the mouse and keys asked for.
+std::vector<ScriptStep> steps_of(const WindowInput& in) {
+  std::vector<ScriptStep> steps;
+  if (in.drag_x != 0 || in.drag_y != 0)
+    steps.push_back(ScriptStep::move(ScriptStep::orbit, -in.drag_x * kDragRadiansPerPixel / kDegree,
+                                     -in.drag_y * kDragRadiansPerPixel / kDegree));
+  if (in.scroll != 0) steps.push_back(ScriptStep::move(ScriptStep::zoom, in.scroll));
+  if (in.fly_forward != 0 || in.fly_right != 0 || in.fly_up != 0)
+    steps.push_back(ScriptStep::move(ScriptStep::fly, in.fly_forward, in.fly_right, in.fly_up));
+  if (in.reset) steps.push_back(ScriptStep::move(ScriptStep::reset, 0));
+  return steps;
+}
+
+// Every setting the script makes, in order, must give settings a backend
+// builds: checked before anything is loaded or opened.
+void check_script_settings(const std::vector<ScriptStep>& script, const std::string& path, const RenderOptions& options) {
+  ViewSettings settings;
+  settings.options = options;
+  for (const ScriptStep& step : script) {
+    if (step.kind != ScriptStep::set) continue;
+    try {
+      settings = with_setting(settings, step.name, step.value);
+      check_render_options(settings.options);
+    } catch (const Error& e) {
+      throw Error(fmt::format("script {}, line {}: {}", path, step.line, e.what()));
+    }
+  }
+}
+
+void run_view(const ViewArgs& args) {
+  // The script and the command line are checked whole before anything
+  // opens; then the display, the scene and its structure, the window.
+  const std::vector<ScriptStep> script = args.script.empty() ? std::vector<ScriptStep>{} : read_view_script(args.script);
+  const bool scripted = !args.script.empty();
+  check_render_options(args.options);
+  check_script_settings(script, args.script, args.options);
+  require_display();
+  ViewSession session(args.scene, args.overrides, args.options);
+  ViewerWindow window(session.width(), session.height(), "linespace view: " + session.scene().name);
+
+  size_t next = 0;         // the script's next step
+  int saved = 0;           // files saved from the keys and buttons
+  std::string status;      // shown at the bottom of the panel
+  while (!window.should_close()) {
+    // 1. Input: the script's next step, or what the user did.
+    const WindowInput input = window.poll(scripted ? 0.0 : 0.05);
+    std::vector<ScriptStep> steps;
+    bool screenshot = false, screenshot_window = false, save_camera = false, quit = false;
+    std::string screenshot_file, camera_file;
+    if (scripted) {
+      if (next == script.size()) break;
+      const ScriptStep& step = script[next++];
+      steps.push_back(step);
+      screenshot = step.kind == ScriptStep::screenshot;
+      screenshot_window = step.kind == ScriptStep::screenshot_window;
+      save_camera = step.kind == ScriptStep::save_camera;
+      quit = step.kind == ScriptStep::quit;
+      screenshot_file = camera_file = step.value;
+    } else {
+      steps = steps_of(input);
+      if (input.toggle_overlay) steps.push_back(ScriptStep::setting("overlay", session.settings().overlay ? "off" : "on"));
+      screenshot = input.screenshot;
+      save_camera = input.save_camera;
+    }
+    if (quit) break;
+    for (const ScriptStep& step : steps) {
+      try {
+        apply_step(step, session);
+      } catch (const Error& e) {
+        // A script's bad setting ends the run; the user's is shown and undone.
+        if (scripted) throw Error(fmt::format("script {}, line {}: {}", args.script, step.line, e.what()));
+        status = e.what();
+      }
+    }
+
+    // 2. Trace what changed, show the frame and the panel.
+    session.update();
+    window.set_frame(session.displayed_rgb());  // the overlay may change without a trace
+    window.begin_panel();
+    const PanelRequests panel = draw_view_panel(session, window, status);
+    window.draw();
+
+    // 3. What was asked of the drawn frame: a screenshot read back from the
+    // window, the camera as a camera file.
+    if (!scripted) {
+      screenshot = screenshot || panel.screenshot;
+      save_camera = save_camera || panel.save_camera;
+      if (screenshot || save_camera) ++saved;
+      screenshot_file = fmt::format("view_{:04d}.png", saved);
+      camera_file = fmt::format("camera_{:04d}.json", saved);
+    }
+    if (screenshot) {
+      write_image(screenshot_file, session.width(), session.height(), window.read_frame());
+      status = "saved " + screenshot_file;
+      std::fprintf(stderr, "view: screenshot %s\n", screenshot_file.c_str());
+    }
+    if (screenshot_window) {
+      int width, height;
+      const std::vector<uint8_t> rgb = window.read_window(width, height);
+      write_image(screenshot_file, width, height, rgb);
+      std::fprintf(stderr, "view: window %s\n", screenshot_file.c_str());
+    }
+    if (save_camera) {
+      write_text(camera_file, camera_file_text(session.camera()));
+      status = "saved " + camera_file;
+      std::fprintf(stderr, "view: camera %s\n", camera_file.c_str());
+    }
+    window.present();
+
+    // 4. The panel's requests, applied for the next frame.
+    if (!scripted) {
+      try {
+        if (panel.setting) session.set(panel.setting->first, panel.setting->second);
+        if (panel.reset) session.reset_camera();
+      } catch (const Error& e) {
+        status = e.what();
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* cmd = app.add_subcommand("view", "Show SCENE in a window: move the camera, switch methods, read the frame rate");
+  cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
+  add_backend_options(cmd, args->options);
+  add_scene_options(cmd, args->overrides);
+  cmd->add_option("--script", args->script, "Scripted input instead of the mouse and keys (format: README, view)");
+  cmd->callback([args] { run_view(*args); });
+}
+
+}  // namespace ls
