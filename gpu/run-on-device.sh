@@ -3,14 +3,16 @@
 # (a GPU when there is one; see `linespace devices`): say which device it is,
 # run the [opencl] equivalence tests on it and `bench` cornell, the teapot and
 # the bunny at 850 x 850 with primary and shadow rays, Embree and the
-# single-threaded reference in the same run for the ratios.
+# single-threaded reference in the same run for the ratios; then `play` of
+# the same scenes along an orbit on the device, the frame-rate figure to
+# report beside the thesis' fps (median and worst fps of the trace).
 #
 #   bash gpu/run-on-device.sh [--no-build] [--quick] [--device NAME|INDEX] [OUT]
 #
 #   --no-build  use build/ as it is (default: `bash build.sh` first)
-#   --quick     cornell only at 64 x 64, one frame (checks that the script works)
+#   --quick     cornell only at 64 x 64, one frame (two for play; checks that the script works)
 #   --device    the OpenCL device for bench (the tests take the default device)
-#   OUT         folder for the bench JSON and the log (default build/device-run)
+#   OUT         folder for the bench and play JSON and the logs (default build/device-run)
 #
 # LINESPACE_BUILD names the build folder (default build). Exit status: 0 when
 # the tests passed and every bench ran on the device; 77 (a skip for ctest)
@@ -26,7 +28,7 @@ while [ $# -gt 0 ]; do
     --no-build) build=0 ;;
     --quick) quick=1 ;;
     --device) device="$2"; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) echo "run-on-device.sh: unknown option $1" >&2; exit 2 ;;
     *) out="$1" ;;
   esac
@@ -92,6 +94,19 @@ for r in runs:
     print(f"  {r['backend']:9s} {r['structure']:9s} frame {r['frame_ms']:8.1f} ms = {1000 / r['frame_ms']:6.1f} fps"
           f"{kernel}, {r['triangle_tests_per_ray']:.2f} tests/ray, x{r.get('frame_time_vs_embree', 0):.2f} Embree")
 EOF
+done
+# 5. play: an orbit of the same scenes on the device, the structure built once, every frame traced
+# (the frame rate of the thesis' application, which traced one camera after another the same way).
+path=orbit:36
+[ "$quick" = 1 ] && path=orbit:2
+for scene in "${scenes[@]}"; do
+  name=$(basename "$scene" .json)
+  echo "== play $name ($size, $path, OpenCL)"
+  if ! "$bin/linespace" play "$scene" --backend opencl --path "$path" --size "$size" "${device_option[@]}" \
+       --json "$out/play_$name.json" 2> "$out/play_$name.log"; then
+    echo "play $name failed:"; tail -n 3 "$out/play_$name.log"; status=1; continue
+  fi
+  tail -n 1 "$out/play_$name.log"
 done
 echo "== results in $out (status $status)"
 exit $status
