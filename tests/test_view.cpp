@@ -35,6 +35,16 @@ ls::test::CliResult run_view(const std::string& arguments) {
   return run_command("xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(LINESPACE_BINARY) + " view " + arguments);
 }
 
+// How many lines of `text` start with `prefix`.
+long lines_from(const std::string& text, const std::string& prefix) {
+  long n = 0;
+  for (size_t at = 0; at < text.size(); at = text.find('\n', at) + 1) {
+    if (text.compare(at, prefix.size(), prefix) == 0) ++n;
+    if (text.find('\n', at) == std::string::npos) break;
+  }
+  return n;
+}
+
 std::vector<uint8_t> image(const fs::path& p) {
   int w = 0, h = 0;
   return ls::read_image(p.string(), w, h);
@@ -123,11 +133,20 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
       {bin + " view cornell --script " + (dir / "value.txt").string(), "line 2: unknown trace method 'nearest'"},
       {bin + " view cornell --script " + (dir / "combination.txt").string(), "line 2: --sort and --trace need"},
   };
+  // A screenshot that cannot be written ends the run in its window.
+  std::ofstream(dir / "nowhere.txt") << "screenshot " << (dir / "no_folder" / "x.png").string() << "\n";
+  if (have_xvfb())
+    cases.push_back({"xvfb-run -a -s '-screen 0 1280x1024x24' " + bin + " view cornell --size 32x32 --script " +
+                         (dir / "nowhere.txt").string(),
+                     "does not exist"});
   for (const auto& [command, mentions] : cases) {
     const auto r = run_command(command);
     INFO(command << " -> " << r.err);
     CHECK(r.status == 1);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    // One line of ours: the view's build lines come before a run-time error,
+    // and xvfb-run may add a line of its own.
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') - lines_from(r.err, "view: ") - lines_from(r.err, "xvfb-run: ") == 1);
+    CHECK(lines_from(r.err, "linespace: ") == 1);
     CHECK(r.err.find(mentions) != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "never.png"));
   }
