@@ -101,14 +101,21 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
   const bool compact = line_space && parse_layout(options.layout) == LS_LAYOUT_COMPACT;
   if (compact) encode_compact(*grid, *kept, built);
+  // The device tracer of a trace method on these buffers (uploaded), rendering whole frames.
+  const bool sorted_lists = sorted != nullptr;
+  auto install = [ctx, &scene, kept, compact, sorted_lists](BuiltBackend& b, ls_trace_method m) {
+    auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, *kept->compact, sorted_lists,
+                                                           kept->compact_back.get(), m)
+                          : std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, kept->line_space.get(),
+                                                           kept->sorted.get(), m);
+    const OpenClTracer* device_tracer = tracer.get();
+    b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
+    b.tracer = std::move(tracer);
+  };
   start = std::chrono::steady_clock::now();
-  auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *grid, *kept->compact, sorted != nullptr,
-                                                         kept->compact_back.get(), method)
-                        : std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get(), sorted.get(), method);
+  install(built, method);
   built.build_ms["opencl_upload"] = ms_since(start);
-  const OpenClTracer* device_tracer = tracer.get();
-  built.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
-  built.tracer = std::move(tracer);
+  if (line_space) built.switch_method = install;
   built.buffers = kept;
   return built;
 }
@@ -195,13 +202,19 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     built.build_ms["sort"] = ms_since(sort_start);
   }
   auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
-  if (parse_layout(options.layout) == LS_LAYOUT_COMPACT) {
-    encode_compact(*grid, *kept, built);
-    built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *kept->compact, sorted != nullptr,
-                                                     kept->compact_back.get(), method);
-  } else {
-    built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space, sorted.get(), method);
-  }
+  const bool compact = parse_layout(options.layout) == LS_LAYOUT_COMPACT;
+  if (compact) encode_compact(*grid, *kept, built);
+  // The tracer of a trace method on these buffers.
+  const bool sorted_lists = sorted != nullptr;
+  auto install = [&scene, kept, compact, sorted_lists](BuiltBackend& b, ls_trace_method m) {
+    if (compact)
+      b.tracer = std::make_unique<LineSpaceTracer>(scene, *kept->grid, *kept->compact, sorted_lists,
+                                                   kept->compact_back.get(), m);
+    else
+      b.tracer = std::make_unique<LineSpaceTracer>(scene, *kept->grid, *kept->line_space, kept->sorted.get(), m);
+  };
+  install(built, method);
+  built.switch_method = install;
   built.buffers = kept;
   return built;
 }

@@ -42,6 +42,12 @@ struct BuiltBackend {
   // Set by backends that render a whole frame at once (opencl); else null and
   // common/frame.h's render_frame drives the tracer.
   std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
+  // Where the structure serves every trace method (the line space: a method
+  // only chooses which candidates of its lists are tested), this replaces
+  // the tracer (and the frame renderer) by one for another method, without
+  // building anything again; null where there is one method only (the grid,
+  // Embree).
+  std::function<void(BuiltBackend&, ls_trace_method)> switch_method;
   double total_build_ms() const;
   // One frame: the backend's own frame renderer, or render_frame with the tracer.
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;

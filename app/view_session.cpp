@@ -15,11 +15,16 @@ namespace {
 // How many built structures the session keeps.
 constexpr size_t kKeptBuilds = 4;
 
-// What decides a build: every setting but the overlay.
+// What decides a build: the backend, the structure and its options, the
+// shadows (the OpenCL tracer keeps the shading it was made with).
 std::string build_key(const ViewSettings& s) {
   const RenderOptions& o = s.options;
-  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", o.backend, o.device, o.structure, o.line_space, o.layout,
-                     o.sort, o.trace, o.k, o.min_candidates, o.plane, s.shadows);
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}", o.backend, o.device, o.structure, o.line_space, o.layout, o.sort, s.shadows);
+}
+
+// What a build traces with: the trace method and its parameters.
+std::string method_key(const RenderOptions& o) {
+  return fmt::format("{}|{}|{}|{}", o.trace, o.k, o.min_candidates, o.plane);
 }
 
 bool parse_switch(const std::string& name, const std::string& value) {
@@ -63,20 +68,28 @@ void ViewSession::set_camera(const Camera& camera) {
 }
 
 const BuiltBackend& ViewSession::built_for(const ViewSettings& s) {
-  const std::string key = build_key(s);
+  check_render_options(s.options);
+  const std::string key = build_key(s), method = method_key(s.options);
   for (auto it = built_.begin(); it != built_.end(); ++it)
-    if (it->first == key) {
+    if (it->key == key) {
       built_.splice(built_.begin(), built_, it);  // newest first
-      return *built_.front().second;
+      Kept& kept = built_.front();
+      // Another trace method on the same line space: a new tracer, no build
+      // (the grid and Embree have only one method: nothing to switch).
+      if (kept.method != method && kept.built->switch_method) {
+        kept.built->switch_method(*kept.built, parse_trace_method(s.options));
+        std::fprintf(stderr, "view: trace %s on the structure built\n", s.options.trace.c_str());
+      }
+      kept.method = method;
+      return *kept.built;
     }
   // Not built yet: build (the OpenCL tracer keeps the shading of the scene it was built with).
-  check_render_options(s.options);
   std::fprintf(stderr, "view: building %s %s (sort %s, trace %s) ...\n", s.options.backend.c_str(),
                s.options.structure.c_str(), s.options.sort.c_str(), s.options.trace.c_str());
   grid_scene_.shading.cast_shadows = s.shadows ? 1 : 0;
   auto built = std::make_shared<BuiltBackend>(build_backend(grid_scene_, s.options));
   std::fprintf(stderr, "view: built in %.1f ms\n", built->total_build_ms());
-  built_.emplace_front(key, built);
+  built_.push_front(Kept{key, method, built});
   if (built_.size() > kKeptBuilds) built_.pop_back();
   return *built;
 }

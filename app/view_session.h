@@ -3,8 +3,10 @@
 // The session holds the scene on its lattice, the current camera and
 // settings, and the structures built for them; it traces the frame the window
 // displays. A change of camera only re-traces (the rays of the new camera in
-// the same grid space); a change of setting re-builds (the structures of the
-// last few settings are kept, so switching back is immediate). For an
+// the same grid space); a change of the trace method, k, min-candidates or
+// plane on a line space makes only a new tracer on the same structure
+// (BuiltBackend::switch_method); any other setting re-builds (the structures
+// of the last few settings are kept, so switching back is immediate). For an
 // approximate trace method (anything but closest on our backends) it also
 // traces Embree's frame at the same camera and measures the error against
 // it (validation/frame_metrics.h); the overlay shows its difference image,
@@ -82,8 +84,13 @@ class ViewSession {
   Camera camera_;
   double fly_step_ = 1.0;
   ViewSettings settings_;
-  // The structures of the last settings built, newest first, by their key.
-  std::list<std::pair<std::string, std::shared_ptr<BuiltBackend>>> built_;
+  // The structures of the last settings built, newest first, by their key,
+  // each with the trace method it traces with now.
+  struct Kept {
+    std::string key, method;
+    std::shared_ptr<BuiltBackend> built;
+  };
+  std::list<Kept> built_;
   std::shared_ptr<BuiltBackend> embree_;
   double build_ms_ = 0.0;
   bool dirty_ = true;
