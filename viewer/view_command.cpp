@@ -113,12 +113,21 @@ void run_view(const ViewArgs& args) {
   while (!window.should_close()) {
     // 1. Input: the script's next step, or what the user did.
     const WindowInput input = window.poll(scripted ? 0.0 : 0.05);
+    const Camera shown = session.camera();  // the camera of the frame on screen
+    int line = 0;                           // the script line being run
+    // A script's error ends the run, naming its line; the user's is shown in
+    // the panel and what caused it is undone.
+    auto fail_or_show = [&](const Error& e) {
+      if (scripted) throw Error(fmt::format("script {}, line {}: {}", args.script, line, e.what()));
+      status = e.what();
+    };
     std::vector<ScriptStep> steps;
     bool screenshot = false, screenshot_window = false, save_camera = false, quit = false;
     std::string screenshot_file, camera_file;
     if (scripted) {
       if (next == script.size()) break;
       const ScriptStep& step = script[next++];
+      line = step.line;
       steps.push_back(step);
       screenshot = step.kind == ScriptStep::screenshot;
       screenshot_window = step.kind == ScriptStep::screenshot_window;
@@ -134,16 +143,21 @@ void run_view(const ViewArgs& args) {
     if (quit) break;
     for (const ScriptStep& step : steps) {
       try {
-        apply_step(step, session);
+        apply_step(step, session);  // a refused setting leaves the old settings
       } catch (const Error& e) {
-        // A script's bad setting ends the run; the user's is shown and undone.
-        if (scripted) throw Error(fmt::format("script {}, line {}: {}", args.script, step.line, e.what()));
-        status = e.what();
+        fail_or_show(e);
       }
     }
 
-    // 2. Trace what changed, show the frame and the panel.
-    session.update();
+    // 2. Trace what changed (a camera too far for float rays goes back to the
+    // last one), show the frame and the panel.
+    try {
+      session.update();
+    } catch (const Error& e) {
+      fail_or_show(e);
+      session.set_camera(shown);
+      session.update();
+    }
     window.set_frame(session.displayed_rgb());  // the overlay may change without a trace
     window.begin_panel();
     const PanelRequests panel = draw_view_panel(session, window, status);
@@ -158,21 +172,25 @@ void run_view(const ViewArgs& args) {
       screenshot_file = fmt::format("view_{:04d}.png", saved);
       camera_file = fmt::format("camera_{:04d}.json", saved);
     }
-    if (screenshot) {
-      write_image(screenshot_file, session.width(), session.height(), window.read_frame());
-      status = "saved " + screenshot_file;
-      std::fprintf(stderr, "view: screenshot %s\n", screenshot_file.c_str());
-    }
-    if (screenshot_window) {
-      int width, height;
-      const std::vector<uint8_t> rgb = window.read_window(width, height);
-      write_image(screenshot_file, width, height, rgb);
-      std::fprintf(stderr, "view: window %s\n", screenshot_file.c_str());
-    }
-    if (save_camera) {
-      write_text(camera_file, camera_file_text(session.camera()));
-      status = "saved " + camera_file;
-      std::fprintf(stderr, "view: camera %s\n", camera_file.c_str());
+    try {
+      if (screenshot) {
+        write_image(screenshot_file, session.width(), session.height(), window.read_frame());
+        status = "saved " + screenshot_file;
+        std::fprintf(stderr, "view: screenshot %s\n", screenshot_file.c_str());
+      }
+      if (screenshot_window) {
+        int width, height;
+        const std::vector<uint8_t> rgb = window.read_window(width, height);
+        write_image(screenshot_file, width, height, rgb);
+        std::fprintf(stderr, "view: window %s\n", screenshot_file.c_str());
+      }
+      if (save_camera) {
+        write_text(camera_file, camera_file_text(session.camera()));
+        status = "saved " + camera_file;
+        std::fprintf(stderr, "view: camera %s\n", camera_file.c_str());
+      }
+    } catch (const Error& e) {
+      fail_or_show(e);
     }
     window.present();
 
@@ -182,7 +200,7 @@ void run_view(const ViewArgs& args) {
         if (panel.setting) session.set(panel.setting->first, panel.setting->second);
         if (panel.reset) session.reset_camera();
       } catch (const Error& e) {
-        status = e.what();
+        fail_or_show(e);
       }
     }
   }
@@ -196,7 +214,7 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
   add_backend_options(cmd, args->options);
   add_scene_options(cmd, args->overrides);
-  cmd->add_option("--script", args->script, "Scripted input instead of the mouse and keys (format: README, view)");
+  cmd->add_option("--script", args->script, "Scripted input instead of the mouse and keys (format: docs/realtime.md)");
   cmd->callback([args] { run_view(*args); });
 }
 
