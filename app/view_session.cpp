@@ -127,6 +127,13 @@ ViewSettings with_setting(const ViewSettings& settings, const std::string& name,
 
 void ViewSession::set(const std::string& name, const std::string& value) { apply(with_setting(settings_, name, value)); }
 
+bool ViewSession::needs_build(const ViewSettings& settings) const {
+  const std::string key = build_key(settings);
+  for (const Kept& kept : built_)
+    if (kept.key == key) return false;
+  return true;
+}
+
 bool ViewSession::approximate() const {
   return settings_.options.backend != "embree" && settings_.options.trace != "closest";
 }

@@ -63,6 +63,8 @@ class ViewSession {
   void apply(const ViewSettings& settings);
   // One setting by its script name (view_script.h) and value.
   void set(const std::string& name, const std::string& value);
+  // Whether switching to `settings` builds a structure (none kept serves them).
+  bool needs_build(const ViewSettings& settings) const;
 
   // Trace the frame if the camera or the settings changed since the last
   // one; true when it did.

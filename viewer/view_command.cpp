@@ -44,7 +44,9 @@ constexpr double kDragRadiansPerPixel = 0.3 * kDegree;  // mouse orbit
 constexpr double kZoomPerClick = 0.9;                    // eye distance per wheel click
 
 // One step of input, from the script or the user, in the script's terms.
-void apply_step(const ScriptStep& step, ViewSession& session) {
+// Before a setting that builds a structure, the window says so (the build
+// blocks it; a long reference build also prints its progress on the terminal).
+void apply_step(const ScriptStep& step, ViewSession& session, ViewerWindow& window) {
   switch (step.kind) {
     case ScriptStep::orbit:
       session.set_camera(orbit_camera(session.camera(), step.a * kDegree, step.b * kDegree));
@@ -59,9 +61,19 @@ void apply_step(const ScriptStep& step, ViewSession& session) {
     case ScriptStep::reset:
       session.reset_camera();
       break;
-    case ScriptStep::set:
-      session.set(step.name, step.value);
+    case ScriptStep::set: {
+      const ViewSettings next = with_setting(session.settings(), step.name, step.value);
+      if (session.needs_build(next)) {
+        const RenderOptions& o = next.options;
+        window.begin_panel();
+        draw_view_panel(session, window,
+                        fmt::format("building {} {} (sort {}, trace {}) ...", o.backend, o.structure, o.sort, o.trace));
+        window.draw();
+        window.present();
+      }
+      session.apply(next);
       break;
+    }
     default:
       break;  // screenshot, save-camera and quit act on the drawn frame
   }
@@ -143,7 +155,7 @@ void run_view(const ViewArgs& args) {
     if (quit) break;
     for (const ScriptStep& step : steps) {
       try {
-        apply_step(step, session);  // a refused setting leaves the old settings
+        apply_step(step, session, window);  // a refused setting leaves the old settings
       } catch (const Error& e) {
         fail_or_show(e);
       }
@@ -197,7 +209,7 @@ void run_view(const ViewArgs& args) {
     // 4. The panel's requests, applied for the next frame.
     if (!scripted) {
       try {
-        if (panel.setting) session.set(panel.setting->first, panel.setting->second);
+        if (panel.setting) apply_step(ScriptStep::setting(panel.setting->first, panel.setting->second), session, window);
         if (panel.reset) session.reset_camera();
       } catch (const Error& e) {
         fail_or_show(e);
