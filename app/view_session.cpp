@@ -56,10 +56,10 @@ ViewSession::ViewSession(const std::string& scene_argument, const SceneOverrides
   double diagonal2 = 0;
   for (int k = 0; k < 3; ++k) diagonal2 += (b.hi[k] - b.lo[k]) * (b.hi[k] - b.lo[k]);
   fly_step_ = diagonal2 > 0 ? std::sqrt(diagonal2) / 50.0 : 1.0;
-  ViewSettings settings;
-  settings.options = options;
-  settings.shadows = scene_.shadows;
-  apply(settings);
+  check_render_options(options);
+  settings_.options = options;
+  settings_.shadows = scene_.shadows;
+  grid_scene_.shading.cast_shadows = settings_.shadows ? 1 : 0;
 }
 
 void ViewSession::set_camera(const Camera& camera) {
@@ -142,7 +142,9 @@ bool ViewSession::update() {
   if (!dirty_) return false;
   // The rays of the current camera, in the grid space the structures were built in.
   const std::vector<ls_ray> rays = primary_rays(camera_, grid_scene_);
-  frame_ = built_for(settings_).render(grid_scene_, rays);
+  const BuiltBackend& built = built_for(settings_);
+  build_ms_ = built.total_build_ms();
+  frame_ = built.render(grid_scene_, rays);
   error_.reset();
   difference_.clear();
   if (approximate()) {

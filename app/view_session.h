@@ -43,7 +43,8 @@ ViewSettings with_setting(const ViewSettings& settings, const std::string& name,
 
 class ViewSession {
  public:
-  // Loads and snaps the scene and builds the structure of `options`.
+  // Loads and snaps the scene; the structure of `options` is built by the
+  // first update() (so a window can open first and say so).
   ViewSession(const std::string& scene_argument, const SceneOverrides& overrides, const RenderOptions& options);
 
   const Scene& scene() const { return scene_; }

@@ -30,9 +30,17 @@ fs::path scratch() { return ls::test::cli_scratch() / "view"; }
 
 bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
 
-// `linespace view ARGUMENTS` in a virtual X server of 24-bit colour.
+// A virtual X server of 24-bit colour for the command after it. The
+// authority file is named (in this process' scratch folder): without one
+// xvfb-run makes a temporary folder, and its removal at exit sometimes fails
+// (a race with the server), which replaces the command's exit status by 5.
+std::string xvfb_run() {
+  return "xvfb-run -a -f " + (ls::test::cli_scratch() / "Xauthority").string() + " -s '-screen 0 1280x1024x24' ";
+}
+
+// `linespace view ARGUMENTS` under Xvfb.
 ls::test::CliResult run_view(const std::string& arguments) {
-  return run_command("xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(LINESPACE_BINARY) + " view " + arguments);
+  return run_command(xvfb_run() + std::string(LINESPACE_BINARY) + " view " + arguments);
 }
 
 // How many lines of `text` start with `prefix`.
@@ -136,16 +144,15 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
   // A screenshot that cannot be written ends the run in its window.
   std::ofstream(dir / "nowhere.txt") << "screenshot " << (dir / "no_folder" / "x.png").string() << "\n";
   if (have_xvfb())
-    cases.push_back({"xvfb-run -a -s '-screen 0 1280x1024x24' " + bin + " view cornell --size 32x32 --script " +
+    cases.push_back({xvfb_run() + bin + " view cornell --size 32x32 --script " +
                          (dir / "nowhere.txt").string(),
                      "does not exist"});
   for (const auto& [command, mentions] : cases) {
     const auto r = run_command(command);
     INFO(command << " -> " << r.err);
     CHECK(r.status == 1);
-    // One line of ours: the view's build lines come before a run-time error,
-    // and xvfb-run may add a line of its own.
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') - lines_from(r.err, "view: ") - lines_from(r.err, "xvfb-run: ") == 1);
+    // One line of ours: the view's build lines come before a run-time error.
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') - lines_from(r.err, "view: ") == 1);
     CHECK(lines_from(r.err, "linespace: ") == 1);
     CHECK(r.err.find(mentions) != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "never.png"));

@@ -43,9 +43,16 @@ constexpr double kDegree = M_PI / 180.0;
 constexpr double kDragRadiansPerPixel = 0.3 * kDegree;  // mouse orbit
 constexpr double kZoomPerClick = 0.9;                    // eye distance per wheel click
 
+// Before a build the panel says so (the build blocks the window; a long
+// reference build also prints its progress on the terminal).
+void show_building(const ViewSession& session, ViewerWindow& window, const RenderOptions& o) {
+  window.begin_panel();
+  draw_view_panel(session, window, fmt::format("building {} {} (sort {}, trace {}) ...", o.backend, o.structure, o.sort, o.trace));
+  window.draw();
+  window.present();
+}
+
 // One step of input, from the script or the user, in the script's terms.
-// Before a setting that builds a structure, the window says so (the build
-// blocks it; a long reference build also prints its progress on the terminal).
 void apply_step(const ScriptStep& step, ViewSession& session, ViewerWindow& window) {
   switch (step.kind) {
     case ScriptStep::orbit:
@@ -63,14 +70,7 @@ void apply_step(const ScriptStep& step, ViewSession& session, ViewerWindow& wind
       break;
     case ScriptStep::set: {
       const ViewSettings next = with_setting(session.settings(), step.name, step.value);
-      if (session.needs_build(next)) {
-        const RenderOptions& o = next.options;
-        window.begin_panel();
-        draw_view_panel(session, window,
-                        fmt::format("building {} {} (sort {}, trace {}) ...", o.backend, o.structure, o.sort, o.trace));
-        window.draw();
-        window.present();
-      }
+      if (session.needs_build(next)) show_building(session, window, next.options);
       session.apply(next);
       break;
     }
@@ -110,7 +110,7 @@ void check_script_settings(const std::vector<ScriptStep>& script, const std::str
 
 void run_view(const ViewArgs& args) {
   // The script and the command line are checked whole before anything
-  // opens; then the display, the scene and its structure, the window.
+  // opens; then the display, the scene, the window, and the structure.
   const std::vector<ScriptStep> script = args.script.empty() ? std::vector<ScriptStep>{} : read_view_script(args.script);
   const bool scripted = !args.script.empty();
   check_render_options(args.options);
@@ -118,6 +118,7 @@ void run_view(const ViewArgs& args) {
   require_display();
   ViewSession session(args.scene, args.overrides, args.options);
   ViewerWindow window(session.width(), session.height(), "linespace view: " + session.scene().name);
+  show_building(session, window, args.options);  // the first update() builds
 
   size_t next = 0;         // the script's next step
   int saved = 0;           // files saved from the keys and buttons
