@@ -92,7 +92,7 @@ TEST_CASE("play: frame k equals render at frame k's camera (orbit and keyframes)
   }
 }
 
-TEST_CASE("play: frame 0 of the orbit is the scene's camera; the JSON and the summary", "[play][cli]") {
+TEST_CASE("play: frame 0 of the orbit is the scene's camera, and the JSON and the summary hold every frame", "[play][cli]") {
   const fs::path dir = scratch();
   fs::remove_all(dir);
   fs::create_directories(dir);
