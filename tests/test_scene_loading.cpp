@@ -394,7 +394,7 @@ void load_other_materials() {
   CHECK(s.albedo[1].z == 1.0f);
 }
 
-TEST_CASE("scene: a missing material library is a warning; its faces get the default albedo", "[scene]") {
+TEST_CASE("scene: a missing material library is a warning, and its faces get the default albedo", "[scene]") {
   TempDir dir;
   load_other_materials();
   const std::string obj = dir.write("nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
@@ -420,7 +420,7 @@ TEST_CASE("scene: a missing material library is a warning; its faces get the def
              Contains("2 material libraries not found (first: 'a.mtl' on line 1"));
 }
 
-TEST_CASE("scene: an undefined material is a warning; its faces get the default albedo", "[scene]") {
+TEST_CASE("scene: an undefined material is a warning, and its faces get the default albedo", "[scene]") {
   TempDir dir;
   load_other_materials();
   dir.write("one.mtl", "newmtl red\nKd 1 0 0\n");
