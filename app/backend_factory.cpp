@@ -70,8 +70,6 @@ void encode_compact(const VoxelGridBuffers& grid, KeptBuffers& kept, BuiltBacken
 BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
   const ls_trace_method method = parse_trace_method(options);
   const SortMethod sort = sort_for_trace(options);
-  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
-    throw Error("--sort and --trace need --structure linespace");
   BuiltBackend built;
   auto start = std::chrono::steady_clock::now();
   auto ctx = std::make_shared<OpenClContext>(options.device);
@@ -104,14 +102,21 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
   const bool compact = line_space && parse_layout(options.layout) == LS_LAYOUT_COMPACT;
   if (compact) encode_compact(*grid, *kept, built);
+  // The device tracer of a trace method on these buffers (uploaded), rendering whole frames.
+  const bool sorted_lists = sorted != nullptr;
+  auto install = [ctx, &scene, kept, compact, sorted_lists](BuiltBackend& b, ls_trace_method m) {
+    auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, *kept->compact, sorted_lists,
+                                                           kept->compact_back.get(), m)
+                          : std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, kept->line_space.get(),
+                                                           kept->sorted.get(), m);
+    const OpenClTracer* device_tracer = tracer.get();
+    b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
+    b.tracer = std::move(tracer);
+  };
   start = std::chrono::steady_clock::now();
-  auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *grid, *kept->compact, sorted != nullptr,
-                                                         kept->compact_back.get(), method)
-                        : std::make_unique<OpenClTracer>(ctx, scene, *grid, line_space.get(), sorted.get(), method);
+  install(built, method);
   built.build_ms["opencl_upload"] = ms_since(start);
-  const OpenClTracer* device_tracer = tracer.get();
-  built.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
-  built.tracer = std::move(tracer);
+  if (line_space) built.switch_method = install;
   built.buffers = kept;
   return built;
 }
@@ -146,16 +151,30 @@ ls_trace_method parse_trace_method(const RenderOptions& o) {
 }
 
 SortMethod sort_for_trace(const RenderOptions& options) {
-  const SortMethod named = parse_sort_method(options.sort);
-  if (options.trace != "exact-early-out") return named;
   // The exact early-out needs the depth-bound order (common/early_out.h).
-  if (named != SortMethod::none && named != SortMethod::depth_bound)
-    std::fprintf(stderr, "linespace: note: --trace exact-early-out sorts by its depth bound; --sort %s is not used\n",
-                 options.sort.c_str());
-  return SortMethod::depth_bound;
+  return options.trace == "exact-early-out" ? SortMethod::depth_bound : parse_sort_method(options.sort);
+}
+
+void check_render_options(const RenderOptions& options) {
+  if (options.backend == "embree") return;  // Embree builds its BVH whatever the other options say
+  if (options.backend != "reference" && options.backend != "opencl")
+    throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
+  if (options.structure != "grid" && options.structure != "linespace")
+    throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
+  line_space_min_candidates(options.line_space);
+  parse_layout(options.layout);
+  const ls_trace_method method = parse_trace_method(options);
+  const SortMethod sort = parse_sort_method(options.sort);
+  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
+    throw Error("--sort and --trace need --structure linespace");
 }
 
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options) {
+  check_render_options(options);  // a bad option is refused before any build
+  if (options.backend != "embree" && sort_for_trace(options) != parse_sort_method(options.sort) &&
+      parse_sort_method(options.sort) != SortMethod::none)
+    std::fprintf(stderr, "linespace: note: --trace exact-early-out sorts by its depth bound; --sort %s is not used\n",
+                 options.sort.c_str());
   BuiltBackend built;
   if (options.backend == "embree") {
     const auto start = std::chrono::steady_clock::now();
@@ -163,12 +182,6 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     built.build_ms["embree_bvh"] = ms_since(start);
     return built;
   }
-  if (options.backend != "reference" && options.backend != "opencl")
-    throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
-  if (options.structure != "grid" && options.structure != "linespace")
-    throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
-  line_space_min_candidates(options.line_space);  // a bad --line-space or --layout is refused before any build
-  parse_layout(options.layout);
   if (options.backend == "opencl") return build_opencl_backend(scene, options);
 
   const auto start = std::chrono::steady_clock::now();
@@ -180,8 +193,6 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   built.counts["voxel_candidates"] = grid->voxelCandList.size();
   const ls_trace_method method = parse_trace_method(options);
   const SortMethod sort = sort_for_trace(options);
-  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
-    throw Error("--sort and --trace need --structure linespace");
   if (options.structure == "grid") {
     built.tracer = std::make_unique<GridTracer>(scene, *grid);
     built.buffers = grid;
@@ -204,13 +215,19 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     built.build_ms["sort"] = ms_since(sort_start);
   }
   auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
-  if (parse_layout(options.layout) == LS_LAYOUT_COMPACT) {
-    encode_compact(*grid, *kept, built);
-    built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *kept->compact, sorted != nullptr,
-                                                     kept->compact_back.get(), method);
-  } else {
-    built.tracer = std::make_unique<LineSpaceTracer>(scene, *grid, *line_space, sorted.get(), method);
-  }
+  const bool compact = parse_layout(options.layout) == LS_LAYOUT_COMPACT;
+  if (compact) encode_compact(*grid, *kept, built);
+  // The tracer of a trace method on these buffers.
+  const bool sorted_lists = sorted != nullptr;
+  auto install = [&scene, kept, compact, sorted_lists](BuiltBackend& b, ls_trace_method m) {
+    if (compact)
+      b.tracer = std::make_unique<LineSpaceTracer>(scene, *kept->grid, *kept->compact, sorted_lists,
+                                                   kept->compact_back.get(), m);
+    else
+      b.tracer = std::make_unique<LineSpaceTracer>(scene, *kept->grid, *kept->line_space, kept->sorted.get(), m);
+  };
+  install(built, method);
+  built.switch_method = install;
   built.buffers = kept;
   return built;
 }

@@ -35,7 +35,7 @@ struct RenderOptions {
 // The trace method named by the options; throws ls::Error for unknown names.
 ls_trace_method parse_trace_method(const RenderOptions& options);
 // The sort the build makes: --sort's, except that exact-early-out always takes
-// its depth-bound sort (with a note on stderr when --sort named another).
+// its depth-bound sort (build_backend notes on stderr when --sort named another).
 SortMethod sort_for_trace(const RenderOptions& options);
 
 struct BuiltBackend {
@@ -46,12 +46,22 @@ struct BuiltBackend {
   // Set by backends that render a whole frame at once (opencl); else null and
   // common/frame.h's render_frame drives the tracer.
   std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
+  // Where the structure serves every trace method (the line space: a method
+  // only chooses which candidates of its lists are tested), this replaces
+  // the tracer (and the frame renderer) by one for another method, without
+  // building anything again; null where there is one method only (the grid,
+  // Embree).
+  std::function<void(BuiltBackend&, ls_trace_method)> switch_method;
   double total_build_ms() const;
   // One frame: the backend's own frame renderer, or render_frame with the tracer.
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
 
-// Throws ls::Error for an unknown backend, structure or layout.
+// ls::Error for an unknown backend, structure, line-space rule, layout, sort or
+// trace method, or a combination no backend builds; nothing is built.
+void check_render_options(const RenderOptions& options);
+
+// check_render_options, then the build.
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options);
 
 }  // namespace ls

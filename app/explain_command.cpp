@@ -154,7 +154,7 @@ void add_explain_command(CLI::App& app) {
   cmd->add_option("--backend", args->backend, "reference | opencl: who builds the buffers")->capture_default_str();
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
   add_line_space_option(cmd, args->line_space);
-  add_scene_options(cmd, args->overrides, /*with_size=*/true, "--patch-count");
+  add_scene_options(cmd, args->overrides, /*with_frame=*/true, "--patch-count");
   cmd->add_flag("--no-pictures", args->no_pictures, "Write index.md only (the numbers, without the PNGs)");
   cmd->add_option("-o,--output", args->folder, "Output folder (replaced if it holds an earlier walkthrough)")->required();
   cmd->callback([args] { run_explain(*args); });

@@ -2,7 +2,8 @@
 //
 // Subcommands: render (trace one frame), compare (two id maps), accuracy and
 // report (error against run time), bench (timings as JSON), dump (buffers),
-// devices (OpenCL devices), stress (hard cases), explain (a walkthrough). Every user error
+// devices (OpenCL devices), stress (hard cases), explain (a walkthrough), play
+// (a camera path without a window), view (the interactive window). Every user error
 // is an ls::Error, caught here: one line on stderr and exit status 1.
 #include <cstdio>
 #include <exception>
@@ -24,11 +25,18 @@ int main(int argc, char** argv) {
   ls::add_devices_command(app);
   ls::add_stress_command(app);
   ls::add_explain_command(app);
+  ls::add_play_command(app);
+  ls::add_view_command(app);
   try {
     app.parse(argc, argv);
     return 0;
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // A bad command line (unknown option, missing or malformed value) is bad
+    // input like any other: one line, exit status 1.
+    std::fprintf(stderr, "linespace: %s (see --help)\n", e.what());
+    return 1;
   } catch (const ls::Error& e) {
     std::fprintf(stderr, "linespace: %s\n", e.what());
     return 1;
