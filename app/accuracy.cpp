@@ -78,6 +78,8 @@ std::string row_name(const RowSpec& r) {
 }  // namespace
 
 nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
+  std::vector<RayKind> kinds;  // a bad --rays is refused before any work
+  for (const std::string& name : opt.rays) kinds.push_back(parse_ray_kind(name));
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
   if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
@@ -164,8 +166,6 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   double truth_ms = 0;
   const Frame truth = timed_frames(gs, rays, embree, opt.frames, truth_ms);
   // Secondary rays (--rays): traced by Embree first, then by every row.
-  std::vector<RayKind> kinds;
-  for (const std::string& name : opt.rays) kinds.push_back(parse_ray_kind(name));
   std::vector<RaySet> ray_sets = make_ray_sets(kinds, gs, rays);
   for (RaySet& set : ray_sets) trace_ray_set(set, embree, 1, true);
   std::vector<RowSpec> specs = {{"embree", "none", "closest", false}, {"grid", "none", "closest", false},

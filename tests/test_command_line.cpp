@@ -298,3 +298,18 @@ TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays
   CHECK(rows >= 6);  // Embree, reference grid and line space, each with both kinds
   CHECK(rays_of_kind.at("ao") == 4 * rays_of_kind.at("bounce"));  // 4 ao samples per hit, 1 bounce
 }
+
+TEST_CASE("accuracy refuses a bad ray kind or backend with one line, before any work", "[cli]") {
+  const fs::path dir = scratch();
+  const fs::path json_path = dir / "accuracy_bad.json";
+  for (const auto& [option, named] : std::vector<std::pair<std::string, std::string>>{
+           {"--rays glossy", "ray kind"}, {"--rays ao,fog", "ray kind"}, {"--backend vulkan", "backend"}}) {
+    INFO(option);
+    fs::remove(json_path);
+    const Result bad = run_linespace("accuracy cornell --size 16x16 --frames 1 " + option + " --json " + json_path.string());
+    CHECK(bad.status == 1);
+    CHECK(line_count(bad.err) == 1);
+    CHECK_THAT(bad.err, Contains(named));
+    CHECK_FALSE(fs::exists(json_path));
+  }
+}
