@@ -148,8 +148,6 @@ typedef struct {
   ls_vec3f lo;      // the voxel's lower corner
 } ls_early_out_shaft;
 
-LS_FN float ls_early_out_dotf(ls_vec3f w, ls_vec3f p) { return (w.x * p.x + w.y * p.y) + w.z * p.z; }
-
 // R of a ray (see the top of the file).
 LS_FN float ls_early_out_reach(ls_grid g, ls_ray ray) {
   float r = ls_fabsf(ray.o.x);
@@ -167,8 +165,8 @@ LS_FN ls_early_out_shaft ls_early_out_begin(ls_ray ray, ls_i32 shaft, ls_i32 fro
   ls_vec3l w = ls_early_out_direction(shaft, g.patches);
   if (!front_to_back) w = ls_v3l(-w.x, -w.y, -w.z);
   e.w = ls_v3f((float)w.x, (float)w.y, (float)w.z);
-  e.g_origin = ls_early_out_dotf(e.w, ray.o);
-  e.g_slope = ls_early_out_dotf(e.w, ray.d);
+  e.g_origin = ls_dot(e.w, ray.o);
+  e.g_slope = ls_dot(e.w, ray.d);
   const ls_i64 w1 = (w.x < 0 ? -w.x : w.x) + (w.y < 0 ? -w.y : w.y) + (w.z < 0 ? -w.z : w.z);
   e.margin = LS_EARLY_OUT_MARGIN * (float)w1 * ls_early_out_reach(g, ray);
   e.shaft = shaft;
@@ -181,7 +179,7 @@ LS_FN ls_early_out_shaft ls_early_out_begin(ls_ray ray, ls_i32 shaft, ls_i32 fro
 // The stop rule: may the ray stop testing this shaft at the candidate with
 // vertices (a, b, c), its best hit so far at t_best?
 LS_FN int ls_early_out_stop(const ls_early_out_shaft* e, float t_best, ls_vec3f a, ls_vec3f b, ls_vec3f c) {
-  float key = ls_early_out_dotf(e->w, a), kb = ls_early_out_dotf(e->w, b), kc = ls_early_out_dotf(e->w, c);
+  float key = ls_dot(e->w, a), kb = ls_dot(e->w, b), kc = ls_dot(e->w, c);
   key = kb < key ? kb : key;
   key = kc < key ? kc : key;
   const float g_best = e->g_origin + t_best * e->g_slope;

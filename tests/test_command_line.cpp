@@ -193,6 +193,23 @@ TEST_CASE("render goes on with one warning line per kind of recoverable problem"
   CHECK_FALSE(fs::exists(dir / "broken.json"));
 }
 
+namespace {
+// `command OPTION --json PATH` is refused for each (OPTION, word the message names):
+// one line on stderr, exit status 1, and no JSON written.
+void check_refused(const std::string& command, const fs::path& json_path,
+                   const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& [option, named] : cases) {
+    INFO(option);
+    fs::remove(json_path);
+    const Result bad = run_linespace(command + " " + option + " --json " + json_path.string());
+    CHECK(bad.status == 1);
+    CHECK(line_count(bad.err) == 1);
+    CHECK_THAT(bad.err, Contains(named));
+    CHECK_FALSE(fs::exists(json_path));
+  }
+}
+}  // namespace
+
 TEST_CASE("bench measures every backend and structure and says what the line space kept", "[cli]") {
   const fs::path dir = scratch();
   const fs::path json_path = dir / "bench.json";
@@ -259,16 +276,8 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
     CHECK(run["bytes_total"].get<uint64_t>() > ls["bytes_total"].get<uint64_t>());
   }
   // A bad rule, layout or ray kind is refused with one line, and no JSON is written.
-  for (const auto& [option, named] : std::vector<std::pair<std::string, std::string>>{
-           {"--layout small", "layout"}, {"--line-space some", "--line-space"}, {"--rays glossy", "ray kind"}}) {
-    INFO(option);
-    fs::remove(json_path);
-    const Result bad = run_linespace("bench cornell " + option + " --json " + json_path.string());
-    CHECK(bad.status == 1);
-    CHECK(line_count(bad.err) == 1);
-    CHECK_THAT(bad.err, Contains(named));
-    CHECK_FALSE(fs::exists(json_path));
-  }
+  check_refused("bench cornell", json_path,
+                {{"--layout small", "layout"}, {"--line-space some", "--line-space"}, {"--rays glossy", "ray kind"}});
 }
 
 TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays for all", "[cli]") {
@@ -302,14 +311,6 @@ TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays
 TEST_CASE("accuracy refuses a bad ray kind or backend with one line, before any work", "[cli]") {
   const fs::path dir = scratch();
   const fs::path json_path = dir / "accuracy_bad.json";
-  for (const auto& [option, named] : std::vector<std::pair<std::string, std::string>>{
-           {"--rays glossy", "ray kind"}, {"--rays ao,fog", "ray kind"}, {"--backend vulkan", "backend"}}) {
-    INFO(option);
-    fs::remove(json_path);
-    const Result bad = run_linespace("accuracy cornell --size 16x16 --frames 1 " + option + " --json " + json_path.string());
-    CHECK(bad.status == 1);
-    CHECK(line_count(bad.err) == 1);
-    CHECK_THAT(bad.err, Contains(named));
-    CHECK_FALSE(fs::exists(json_path));
-  }
+  check_refused("accuracy cornell --size 16x16 --frames 1", json_path,
+                {{"--rays glossy", "ray kind"}, {"--rays ao,fog", "ray kind"}, {"--backend vulkan", "backend"}});
 }
