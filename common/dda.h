@@ -17,19 +17,43 @@
 typedef struct {
   ls_i32 cell[3];     // current voxel
   ls_i32 step[3];     // +1, -1 or 0 per axis
-  float t_next[3];    // ray parameter of the next boundary along each axis
+  float t_next[3];    // ray parameter of the current voxel's exit boundary along each axis
+  float t_prev[3];    // ... and of its entry boundary (the voxel's other slab face)
+  float t_after[3];   // ... and of the boundary after t_next (computed one step ahead)
   float t_enter;      // the current voxel's interval
   float t_exit;
   float t_end;        // where the ray leaves the grid (or its tmax)
+  // The ray per axis, as arrays: the step's axis indexes them directly
+  // (ls_comp would branch on it, and the axis changes unpredictably).
+  float o[3], d[3];
+  ls_i32 after_face[3];  // lattice coordinate of the boundary of t_after
 } ls_dda;
 
-// Ray parameter where the ray leaves the current voxel's slab along `axis`.
-// Computed afresh from the (exact) integer boundary at each step rather than
-// accumulated, so its error stays within two roundings.
-LS_FN float ls_dda_boundary(ls_grid g, ls_ray ray, const ls_dda* w, int axis) {
-  if (w->step[axis] == 0) return LS_FLOAT_INF;
-  ls_i32 face = w->cell[axis] + (w->step[axis] > 0 ? 1 : 0);
-  return ((float)(face * g.voxel_units) - ls_comp(ray.o, axis)) / ls_comp(ray.d, axis);
+// Ray parameter where the ray's line crosses the slab face at lattice
+// coordinate `face_units` along `axis`. Computed afresh from the (exact)
+// integer boundary rather than accumulated, so its error stays within two
+// roundings; the same value the shaft lookup computes for that face
+// (linespace_layout.h).
+LS_FN float ls_dda_face_t(const ls_dda* w, int axis, ls_i32 face_units) {
+  return ((float)face_units - w->o[axis]) / w->d[axis];
+}
+
+// The boundaries along `axis` of the voxel `cell` (on that axis): where the
+// ray enters its slab, leaves it, and leaves the next one. An axis the ray
+// does not move along never steps (infinite parameters).
+LS_FN void ls_dda_slab(ls_grid g, ls_dda* w, int axis) {
+  const ls_i32 s = w->step[axis];
+  if (s == 0) {
+    w->t_prev[axis] = -LS_FLOAT_INF;
+    w->t_next[axis] = w->t_after[axis] = LS_FLOAT_INF;
+    w->after_face[axis] = 0;
+    return;
+  }
+  const ls_i32 exit_face = (w->cell[axis] + (s > 0 ? 1 : 0)) * g.voxel_units;
+  w->after_face[axis] = exit_face + s * g.voxel_units;
+  w->t_prev[axis] = ls_dda_face_t(w, axis, exit_face - s * g.voxel_units);
+  w->t_next[axis] = ls_dda_face_t(w, axis, exit_face);
+  w->t_after[axis] = ls_dda_face_t(w, axis, w->after_face[axis]);
 }
 
 // Clip the ray to the grid box; 0 when it misses the grid.
@@ -64,7 +88,9 @@ LS_FN int ls_dda_begin(ls_grid g, ls_ray ray, ls_dda* w) {
     if (c > g.res[k] - 1) c = g.res[k] - 1;
     w->cell[k] = c;
     w->step[k] = d > 0.0f ? 1 : (d < 0.0f ? -1 : 0);
-    w->t_next[k] = ls_dda_boundary(g, ray, w, k);
+    w->o[k] = o;
+    w->d[k] = d;
+    ls_dda_slab(g, w, k);
   }
   w->t_enter = t0;
   w->t_end = t1;
@@ -74,16 +100,23 @@ LS_FN int ls_dda_begin(ls_grid g, ls_ray ray, ls_dda* w) {
   return 1;
 }
 
-// Advance to the next voxel; 0 when the ray leaves the grid.
-LS_FN int ls_dda_next(ls_grid g, ls_ray ray, ls_dda* w) {
+// Advance to the next voxel; 0 when the ray leaves the grid. The boundary
+// after the new one is computed here, one step before the walk compares it:
+// the division then runs beside the walk's next steps instead of holding them
+// up (the values, and so the walk, are the same as computing it when needed).
+LS_FN int ls_dda_next(ls_grid g, ls_dda* w) {
   if (w->t_exit >= w->t_end) return 0;
   int axis = 0;
   if (w->t_next[1] < w->t_next[axis]) axis = 1;
   if (w->t_next[2] < w->t_next[axis]) axis = 2;
-  w->cell[axis] += w->step[axis];
+  const ls_i32 s = w->step[axis];
+  w->cell[axis] += s;
   if (w->cell[axis] < 0 || w->cell[axis] >= g.res[axis]) return 0;
   w->t_enter = w->t_exit;
-  w->t_next[axis] = ls_dda_boundary(g, ray, w, axis);
+  w->t_prev[axis] = w->t_next[axis];
+  w->t_next[axis] = w->t_after[axis];
+  w->after_face[axis] += s * g.voxel_units;
+  w->t_after[axis] = ls_dda_face_t(w, axis, w->after_face[axis]);
   float tn = w->t_next[0] < w->t_next[1] ? w->t_next[0] : w->t_next[1];
   tn = tn < w->t_next[2] ? tn : w->t_next[2];
   w->t_exit = tn < w->t_end ? tn : w->t_end;

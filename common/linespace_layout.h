@@ -127,7 +127,12 @@ LS_FN ls_i32 ls_patch_of_point(ls_vec3f p, ls_i32 face, ls_vec3f lo, ls_i32 n, f
 // The entry and exit faces always differ: on the same axis the entry is the
 // face the ray comes through and the exit the opposite one, so no check for a
 // line entering and leaving through one face is needed.
-LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y, ls_i32 z) {
+//
+// t_near[k] and t_far[k] are where the line crosses the voxel's two slab faces
+// along axis k, nearer first (the 3D-DDA has them: dda.h); axes with a zero
+// direction component are skipped.
+LS_FN ls_shaft_choice ls_choose_shaft_between(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y, ls_i32 z,
+                                              const float* t_near, const float* t_far) {
   ls_shaft_choice choice;
   choice.shaft = -1;
   choice.front_to_back = 1;
@@ -138,17 +143,13 @@ LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y,
   float t_in = -LS_FLOAT_INF, t_out = LS_FLOAT_INF;
   int axis_in = -1, axis_out = -1;
   for (int k = 0; k < 3; ++k) {
-    float d = ls_comp(ray.d, k);
-    if (d == 0.0f) continue;
-    float o = ls_comp(ray.o, k), l = ls_comp(lo, k);
-    float ta = (l - o) / d, tb = (l + unit - o) / d;
-    float near_t = ta < tb ? ta : tb, far_t = ta < tb ? tb : ta;
-    if (near_t > t_in) {
-      t_in = near_t;
+    if (ls_comp(ray.d, k) == 0.0f) continue;
+    if (t_near[k] > t_in) {
+      t_in = t_near[k];
       axis_in = k;
     }
-    if (far_t < t_out) {
-      t_out = far_t;
+    if (t_far[k] < t_out) {
+      t_out = t_far[k];
       axis_out = k;
     }
   }
@@ -173,6 +174,22 @@ LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y,
   if (ambiguous) return choice;
   choice.shaft = ls_shaft_id(patch_in, patch_out, g.patches, &choice.front_to_back);
   return choice;
+}
+
+// The same choice for a ray not being walked: the slab crossings from the box.
+LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y, ls_i32 z) {
+  const float unit = (float)g.voxel_units;
+  const ls_i32 cell[3] = {x, y, z};
+  float t_near[3] = {0.0f, 0.0f, 0.0f}, t_far[3] = {0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < 3; ++k) {
+    const float d = ls_comp(ray.d, k);
+    if (d == 0.0f) continue;
+    const float o = ls_comp(ray.o, k), l = (float)cell[k] * unit;
+    const float ta = (l - o) / d, tb = (l + unit - o) / d;
+    t_near[k] = ta < tb ? ta : tb;
+    t_far[k] = ta < tb ? tb : ta;
+  }
+  return ls_choose_shaft_between(g, ray, x, y, z, t_near, t_far);
 }
 
 #endif

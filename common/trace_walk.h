@@ -153,6 +153,12 @@ LS_FN void ls_select_thesis_shaft(const ls_structure* S, ls_u32 v, ls_i32 shaft,
   sel->step = -1;
 }
 
+// The shaft of the walk's current voxel, from the slab crossings the DDA has
+// already computed (the same values ls_choose_shaft computes from the box).
+LS_FN ls_shaft_choice ls_choose_shaft_in_walk(ls_grid g, ls_ray ray, const ls_dda* walk) {
+  return ls_choose_shaft_between(g, ray, walk->cell[0], walk->cell[1], walk->cell[2], walk->t_prev, walk->t_next);
+}
+
 // The selection of the walk's current voxel; 0 when the voxel is skipped (the
 // line space's empty voxels).
 LS_HOT_FN int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dda* walk, ls_selection* sel,
@@ -173,7 +179,7 @@ LS_HOT_FN int ls_voxel_candidates(const ls_structure* S, ls_ray ray, const ls_dd
   }
   // Compute the shaft of the ray's entry and exit patches.
   ++c->shaft_lookups;
-  const ls_shaft_choice choice = ls_choose_shaft(S->g, ray, walk->cell[0], walk->cell[1], walk->cell[2]);
+  const ls_shaft_choice choice = ls_choose_shaft_in_walk(S->g, ray, walk);
   if (choice.shaft < 0) {
     // Near a patch border: the voxel's whole list, exactly.
     ++c->shaft_fallbacks;
@@ -268,7 +274,7 @@ LS_FN ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
         return best;
     }
     if (ls_walk_done(best, &walk)) break;
-  } while (ls_dda_next(S->g, ray, &walk));
+  } while (ls_dda_next(S->g, &walk));
   return best;
 }
 
@@ -286,7 +292,7 @@ LS_FN int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
       ++c->triangle_tests;
       if (ls_hit_candidate(S, ray, shear, &walk, &sel, ls_selection_triangle(&sel, i), &t)) return 1;
     }
-  } while (ls_dda_next(S->g, ray, &walk));
+  } while (ls_dda_next(S->g, &walk));
   return 0;
 }
 

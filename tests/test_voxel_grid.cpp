@@ -80,7 +80,7 @@ std::vector<Visit> walk(ls_grid g, ls_ray r) {
   ls_dda w;
   if (!ls_dda_begin(g, r, &w)) return out;
   do out.push_back({w.cell[0], w.cell[1], w.cell[2], w.t_enter, w.t_exit});
-  while (ls_dda_next(g, r, &w) && out.size() < 100);
+  while (ls_dda_next(g, &w) && out.size() < 100);
   return out;
 }
 ls_ray ray(ls_vec3f o, ls_vec3f d) { return ls_ray{o, d, 0.0f, LS_FLOAT_INF}; }

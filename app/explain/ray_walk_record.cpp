@@ -27,7 +27,7 @@ void classify(const ls_structure& S, const ls_ray& ray, const ls_dda& walk, int 
   else if (fell_back) visit.selection = VoxelSelection::fallback;
   else {
     visit.selection = VoxelSelection::shaft;
-    const ls_shaft_choice choice = ls_choose_shaft(S.g, ray, walk.cell[0], walk.cell[1], walk.cell[2]);
+    const ls_shaft_choice choice = ls_choose_shaft_in_walk(S.g, ray, &walk);
     visit.shaft = choice.shaft;
     visit.front_to_back = choice.front_to_back != 0;
   }
@@ -80,7 +80,7 @@ RayWalkRecord record_ray_walk(const ls_structure& S, const ls_ray& ray) {
       visit.best_after = best;
       record.visits.push_back(visit);
       if (ended || (selected && ls_walk_done(best, &walk))) break;
-    } while (ls_dda_next(S.g, ray, &walk));
+    } while (ls_dda_next(S.g, &walk));
   }
 
   // The record must be the walk every tracer makes.
