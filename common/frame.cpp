@@ -2,48 +2,44 @@
 #include "frame.h"
 
 #include <chrono>
+#include <type_traits>
 
-#include "shading.h"
+#include "pixel.h"
 
 namespace ls {
+
+static_assert(sizeof(ls_vec3f) == 3 * sizeof(float) && std::is_standard_layout_v<ls_vec3f>,
+              "pixel.h reads a triangle's vertices as 9 consecutive floats");
 
 Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, const Tracer& tracer) {
   Frame frame;
   frame.width = scene.width;
   frame.height = scene.height;
   const size_t pixels = static_cast<size_t>(scene.width) * scene.height;
-  frame.rgb.assign(3 * pixels, 0);
-  frame.ids.assign(pixels, LS_NO_HIT);
-  frame.depth.assign(pixels, LS_FLOAT_INF);
-  frame.lit_lights.assign(pixels, 0);
+  // Every pixel writes all four (step 3).
+  frame.rgb.resize(3 * pixels);
+  frame.ids.resize(pixels);
+  frame.depth.resize(pixels);
+  frame.lit_lights.resize(pixels);
   const ls_shading& shading = scene.shading;
+  const float* triangles = reinterpret_cast<const float*>(scene.triangle_vertices.data());
+  const ls_u32 light_count = static_cast<ls_u32>(scene.lights.size());
 
   const auto start = std::chrono::steady_clock::now();
   for (size_t p = 0; p < pixels; ++p) {
-    // Trace the primary ray.
+    // The pixel's steps (common/pixel.h; trace.cl's render_pixels runs the same).
+    // 1. The primary ray's closest hit.
     const ls_ray& ray = rays[p];
     const Hit hit = tracer.closest_hit(ray, frame.counters);
-    ls_vec3f color = shading.background;
-    if (hit.found()) {
-      // Shade: one shadow ray per light that faces the surface.
-      const ls_vec3f* v = &scene.triangle_vertices[3 * static_cast<size_t>(hit.primitive)];
-      const ls_surface surface = ls_surface_at(v[0], v[1], v[2], ray.o, ray.d, hit.t, &shading);
-      ls_vec3f light_sum = ls_v3f(0, 0, 0);
-      for (size_t i = 0; i < scene.lights.size(); ++i) {
-        ls_ray shadow;
-        const float factor = ls_light_factor(surface, scene.lights[i], &shading, &shadow);
-        if (factor == 0.0f) continue;
-        if (shading.cast_shadows && tracer.occluded(shadow, frame.counters)) continue;
-        frame.lit_lights[p] |= 1u << i;
-        light_sum = ls_add(light_sum, ls_scale(scene.lights[i].color, factor));
-      }
-      color = ls_shade_color(scene.albedo[hit.primitive], light_sum, &shading);
-      frame.ids[p] = hit.primitive;
-      frame.depth[p] = hit.t;
-    }
-    frame.rgb[3 * p + 0] = static_cast<uint8_t>(ls_to_8bit(color.x));
-    frame.rgb[3 * p + 1] = static_cast<uint8_t>(ls_to_8bit(color.y));
-    frame.rgb[3 * p + 2] = static_cast<uint8_t>(ls_to_8bit(color.z));
+    ls_pixel px;
+    ls_pixel_begin(&px, ray, hit.t, hit.primitive, triangles, &shading);
+    // 2. One shadow ray per light that faces the surface.
+    ls_ray shadow;
+    while (ls_pixel_next_shadow_ray(&px, scene.lights.data(), light_count, &shading, &shadow))
+      ls_pixel_shadow_answer(&px, tracer.occluded(shadow, frame.counters));
+    // 3. Colour, id, depth and lit mask.
+    ls_pixel_write(&px, static_cast<ls_i64>(p), scene.albedo.data(), &shading, frame.rgb.data(), frame.ids.data(),
+                   frame.depth.data(), frame.lit_lights.data());
   }
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return frame;

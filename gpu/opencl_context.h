@@ -85,10 +85,16 @@ class OpenClKernel {
   cl_kernel get() const { return kernel_; }
   const std::string& name() const { return name_; }
 
-  // Buffers, scalars (by value, their exact host type) and LocalBytes.
+  // Buffers, scalars (by value, their exact host type) and LocalBytes, as
+  // the arguments from index 0 (args) or from index `first` (args_from) on.
+  // A buffer that holds no cl_mem is passed as NULL.
   template <class... Args>
   OpenClKernel& args(const Args&... a) {
-    cl_uint i = 0;
+    return args_from(0, a...);
+  }
+  template <class... Args>
+  OpenClKernel& args_from(cl_uint first, const Args&... a) {
+    cl_uint i = first;
     (set(i++, a), ...);
     return *this;
   }

@@ -29,18 +29,10 @@ TraceCounters summed_counters(const std::vector<uint32_t>& c) {
 
 static_assert(sizeof(ls_ray) == 8 * sizeof(float) && std::is_trivially_copyable_v<ls_ray>,
               "trace.cl reads a ray as 8 floats: o, d, tmin, tmax");
-static_assert(sizeof(ls_vec3f) == 3 * sizeof(float), "trace.cl reads vectors as 3 floats");
-static_assert(std::is_trivially_copyable_v<ls_shading>, "ls_shading is uploaded as bytes");
-
-std::vector<float> floats_of(const std::vector<ls_vec3f>& v) {
-  std::vector<float> out(3 * v.size());
-  for (size_t i = 0; i < v.size(); ++i) {
-    out[3 * i + 0] = v[i].x;
-    out[3 * i + 1] = v[i].y;
-    out[3 * i + 2] = v[i].z;
-  }
-  return out;
-}
+static_assert(sizeof(ls_vec3f) == 3 * sizeof(float) && std::is_trivially_copyable_v<ls_vec3f>,
+              "trace.cl reads vectors as 3 floats (triangles: 9 floats each)");
+static_assert(std::is_trivially_copyable_v<ls_shading> && std::is_trivially_copyable_v<ls_light>,
+              "ls_shading and ls_light are uploaded as bytes");
 
 std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
   std::vector<float> out(8 * rays.size());
@@ -71,42 +63,36 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       ls_(line_space),
       sorted_(line_space ? sorted : nullptr),
       sorted_lists_(sorted_ != nullptr),
-      method_(line_space ? method : ls_trace_method{LS_TRACE_CLOSEST, 2, 1, 0}),
-      // A line space without any voxel that has one walks as the grid (linespace_buffers.h).
-      walks_line_space_(line_space && any_line_space(line_space->offset_LS)) {
+      method_(line_space ? method : ls_trace_method{LS_TRACE_CLOSEST, 2, 1, 0}) {
   if (sorted_ && (sorted_->lsCandList.size() != ls_->lsCandList.size() ||
                   (has_back_lists(sorted_->method) &&
                    sorted_->lsCandListBack.size() != ls_->lsCandList.size())))
     throw Error("OpenCL tracer: the sorted lists do not belong to the line space");
   require_lists_of_method(method_.method, sorted_);
+  const bool has_back = sorted_ && !sorted_->lsCandListBack.empty();
+  walk_.g = scene_.grid;
+  // A line space without any voxel that has one walks as the grid (linespace_buffers.h).
+  walk_.structure = ls_ && any_line_space(ls_->offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
+  walk_.layout = LS_LAYOUT_THESIS;
+  walk_.shafts = ls_ ? ls_shaft_count(scene_.grid.patches) : 0;
+  walk_.sorted = sorted_lists_;
+  walk_.has_back = has_back;
+  walk_.method = method_;
   uint64_t bytes = 0, largest = 0;
   if (ls_) {
     bytes += (ls_->offset_LS.size() + ls_->lineSpaces.size() + ls_->offset_LSCandList.size() + ls_->lsCandList.size()) * 4;
     largest = std::max<uint64_t>({uint64_t{ls_->lineSpaces.size() * 4}, uint64_t{ls_->lsCandList.size() * 4}});
-    if (sorted_ && !sorted_->lsCandListBack.empty()) bytes += sorted_->lsCandListBack.size() * 4;
+    if (has_back) bytes += sorted_->lsCandListBack.size() * 4;
   }
   upload_scene_and_grid(bytes, largest);
-  if (ls_) {
-    offLS_ = ctx_->buffer_from(ls_->offset_LS, "offset_LS");
-    lineSpaces_ = ctx_->buffer_from(ls_->lineSpaces, "lineSpaces");
-    offLSCand_ = ctx_->buffer_from(ls_->offset_LSCandList, "offset_LSCandList");
-    // A sorted list replaces the unsorted one (the reference reads only the sorted lists then).
-    lsCand_ = ctx_->buffer_from(sorted_ ? sorted_->lsCandList : ls_->lsCandList,
-                                sorted_ ? "lsCandList (sorted)" : "lsCandList");
-    if (sorted_ && !sorted_->lsCandListBack.empty())
-      lsCandBack_ = ctx_->buffer_from(sorted_->lsCandListBack, "lsCandListBack");
-    else
-      lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
-  } else {  // unused by the grid kernels, but every argument needs a buffer
-    offLS_ = ctx_->buffer(8, "offset_LS (unused)");
-    lineSpaces_ = ctx_->buffer(8, "lineSpaces (unused)");
-    offLSCand_ = ctx_->buffer(8, "offset_LSCandList (unused)");
-    lsCand_ = ctx_->buffer(8, "lsCandList (unused)");
-    lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
-  }
-  lsCompact_ = ctx_->buffer(8, "lsCompact (unused)");
-  offLSBack_ = ctx_->buffer(8, "offset_LSBack (unused)");
-  lsCompactBack_ = ctx_->buffer(8, "lsCompactBack (unused)");
+  if (!ls_) return;  // the grid reads no line space buffer
+  buffers_.offset_LS = ctx_->buffer_from(ls_->offset_LS, "offset_LS");
+  buffers_.lineSpaces = ctx_->buffer_from(ls_->lineSpaces, "lineSpaces");
+  buffers_.offset_LSCandList = ctx_->buffer_from(ls_->offset_LSCandList, "offset_LSCandList");
+  // A sorted list replaces the unsorted one (the reference reads only the sorted lists then).
+  buffers_.lsCandList = ctx_->buffer_from(sorted_ ? sorted_->lsCandList : ls_->lsCandList,
+                                          sorted_ ? "lsCandList (sorted)" : "lsCandList");
+  if (has_back) buffers_.lsCandListBack = ctx_->buffer_from(sorted_->lsCandListBack, "lsCandListBack");
 }
 
 OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& scene, const VoxelGridBuffers& grid,
@@ -118,24 +104,27 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       compact_(&lists),
       compact_back_(back),
       sorted_lists_(sorted_lists),
-      method_(method),
-      walks_line_space_(any_line_space(lists.offset_LS)) {
+      method_(method) {
+  walk_.g = scene_.grid;
+  walk_.structure = any_line_space(lists.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
+  walk_.layout = LS_LAYOUT_COMPACT;
+  walk_.shafts = ls_shaft_count(scene_.grid.patches);
+  walk_.sorted = sorted_lists_;
+  walk_.has_back = back != nullptr;
+  walk_.method = method_;
   uint64_t bytes = lists.bytes() + (back ? back->bytes() : 0);
   uint64_t largest = std::max<uint64_t>(lists.lsCompact.size(), back ? back->lsCompact.size() : 0);
   upload_scene_and_grid(bytes, largest);
-  // Device buffers take no zero sizes: an all-voxel-list line space has no records.
-  auto bytes_or_unused = [this](const CompactLineSpace* c, const char* name) {
-    if (!c || c->lsCompact.empty()) return ctx_->buffer(8, name);
-    return ctx_->buffer(c->lsCompact.size(), name, c->lsCompact.data());
+  // Device buffers take no zero sizes: an all-voxel-list line space has no
+  // records (and reads none), so its record buffers stay unset.
+  auto records = [this](const CompactLineSpace& c, const char* name) {
+    return c.lsCompact.empty() ? OpenClBuffer() : ctx_->buffer(c.lsCompact.size(), name, c.lsCompact.data());
   };
-  offLS_ = ctx_->buffer_from(lists.offset_LS, "offset_LS (compact)");
-  lsCompact_ = bytes_or_unused(&lists, "lsCompact");
-  offLSBack_ = back ? ctx_->buffer_from(back->offset_LS, "offset_LSBack") : ctx_->buffer(8, "offset_LSBack (unused)");
-  lsCompactBack_ = bytes_or_unused(back, "lsCompactBack");
-  lineSpaces_ = ctx_->buffer(8, "lineSpaces (unused)");
-  offLSCand_ = ctx_->buffer(8, "offset_LSCandList (unused)");
-  lsCand_ = ctx_->buffer(8, "lsCandList (unused)");
-  lsCandBack_ = ctx_->buffer(8, "lsCandListBack (unused)");
+  buffers_.offset_LS = ctx_->buffer_from(lists.offset_LS, "offset_LS (compact)");
+  buffers_.lsCompact = records(lists, "lsCompact");
+  if (!back) return;
+  buffers_.offset_LSBack = ctx_->buffer_from(back->offset_LS, "offset_LSBack");
+  buffers_.lsCompactBack = records(*back, "lsCompactBack");
 }
 
 void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer) {
@@ -145,52 +134,60 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
   // The device's layout of what the host uploads as bytes.
   {
     OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
-    const OpenClBuffer out = ctx_->buffer(8, "layout sizes");
+    const OpenClBuffer out = ctx_->buffer(16, "layout sizes");
     sizes.args(out);
     ctx_->run(sizes, 1);
-    uint32_t got[2] = {0, 0};
+    uint32_t got[4] = {0, 0, 0, 0};
     ctx_->read(out, got, sizeof(got));
-    if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray))
+    if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray) || got[2] != sizeof(ls_light) ||
+        got[3] != sizeof(ls_vec3f))
       throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
-                              "ls_ray {} vs {} bytes)",
-                              d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray)));
+                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {})",
+                              d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray), got[2], sizeof(ls_light),
+                              got[3], sizeof(ls_vec3f)));
   }
-  const std::vector<float> triangles = floats_of(scene_.triangle_vertices);
-  const std::vector<float> albedo = floats_of(scene_.albedo);
-  std::vector<float> lights;
-  for (const ls_light& l : scene_.lights)
-    for (float f : {l.position.x, l.position.y, l.position.z, l.color.x, l.color.y, l.color.z}) lights.push_back(f);
-  const uint64_t bytes = (triangles.size() + albedo.size() + lights.size()) * 4 +
+  const uint64_t triangle_bytes = scene_.triangle_vertices.size() * sizeof(ls_vec3f);
+  const uint64_t bytes = triangle_bytes + scene_.albedo.size() * sizeof(ls_vec3f) +
+                         scene_.lights.size() * sizeof(ls_light) +
                          (grid_.offset_VoxelCandList.size() + grid_.voxelCandList.size()) * 4 + structure_bytes;
   const uint64_t largest =
-      std::max<uint64_t>({triangles.size() * 4, grid_.voxelCandList.size() * 4, largest_structure_buffer});
+      std::max<uint64_t>({triangle_bytes, grid_.voxelCandList.size() * 4, largest_structure_buffer});
   ctx_->require_memory(bytes, largest, "tracing this structure");
-  offV_ = ctx_->buffer_from(grid_.offset_VoxelCandList, "offset_VoxelCandList");
-  cand_ = ctx_->buffer_from(grid_.voxelCandList, "voxelCandList");
-  triangles_ = ctx_->buffer_from(triangles, "triangles");
-  albedo_ = ctx_->buffer_from(albedo, "albedo");
-  lights_ = ctx_->buffer_from(lights, "lights");
+  buffers_.offset_VoxelCandList = ctx_->buffer_from(grid_.offset_VoxelCandList, "offset_VoxelCandList");
+  buffers_.voxelCandList = ctx_->buffer_from(grid_.voxelCandList, "voxelCandList");
+  buffers_.triangles = ctx_->buffer_from(scene_.triangle_vertices, "triangles");
+  albedo_ = ctx_->buffer_from(scene_.albedo, "albedo");
+  lights_ = ctx_->buffer_from(scene_.lights, "lights");
   shading_ = ctx_->buffer(sizeof(ls_shading), "shading", &scene_.shading);
 }
 
-OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
-  OpenClKernel k = ctx_->kernel("trace.cl", name);
-  const ls_grid& g = scene_.grid;
-  const bool line_space = ls_ || compact_;
-  const cl_int structure = walks_line_space_ ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
-  const cl_int shafts = line_space ? ls_shaft_count(g.patches) : 0;
-  const cl_int sorted = sorted_lists_ ? 1 : 0;
-  const cl_int has_back = (sorted_ && !sorted_->lsCandListBack.empty()) || compact_back_ ? 1 : 0;
-  const cl_int layout = compact_ ? LS_LAYOUT_COMPACT : LS_LAYOUT_THESIS;
-  k.args(cl_int{g.res[0]}, cl_int{g.res[1]}, cl_int{g.res[2]}, cl_int{g.voxel_units}, cl_int{g.patches}, structure,
-         offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, shafts, triangles_, sorted, lsCandBack_, has_back,
-         cl_int{method_.method}, cl_int{method_.k}, cl_int{method_.min_candidates}, cl_int{method_.plane}, layout,
-         lsCompact_, offLSBack_, lsCompactBack_);
-  return k;
+namespace {
+
+// Sets the structure's kernel arguments in the order of trace_arguments.h's
+// table: the scalars from the walk's ls_structure, the buffers from
+// OpenClStructureBuffers. Returns the index of the kernel's next argument.
+cl_uint set_structure_arguments(OpenClKernel& k, const ls_structure& S, const OpenClStructureBuffers& b) {
+  cl_uint i = 0;
+#define LS_SET_SCALAR(name, field)                                                                      \
+  static_assert(std::is_same_v<std::remove_cv_t<std::remove_reference_t<decltype(S.field)>>, ls_i32>, \
+                #name ": an ls_i32 field");                                                           \
+  k.args_from(i++, cl_int{S.field});
+#define LS_SET_BUFFER(type, name)                                                                     \
+  static_assert(std::is_same_v<decltype(S.name), const type*>, #name ": the field's type is the row's"); \
+  k.args_from(i++, b.name);
+  LS_TRACE_STRUCTURE(LS_SET_SCALAR, LS_SET_BUFFER)
+#undef LS_SET_SCALAR
+#undef LS_SET_BUFFER
+  return i;
 }
 
-// Kernel arguments after the 25 of the structure.
-constexpr cl_uint kStructureArgs = 25;
+}  // namespace
+
+OpenClKernel OpenClTracer::kernel_with_structure(const char* name, cl_uint* next) const {
+  OpenClKernel k = ctx_->kernel("trace.cl", name);
+  *next = set_structure_arguments(k, walk_, buffers_);
+  return k;
+}
 
 Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   Frame frame;
@@ -202,7 +199,8 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
   ctx_->require_memory(pixels * (32 + 3 + 4 + 4 + 4 + 16), pixels * 32, "rendering this frame");
 
-  OpenClKernel k = kernel_with_structure("render_pixels");
+  cl_uint next = 0;
+  OpenClKernel k = kernel_with_structure("render_pixels", &next);
   const auto start = std::chrono::steady_clock::now();
   const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "primary rays");
   const OpenClBuffer rgb = ctx_->buffer(3 * pixels, "rgb");
@@ -211,14 +209,7 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   const OpenClBuffer lit = ctx_->buffer(4 * pixels, "lit lights");
   const OpenClBuffer counters = ctx_->buffer(16 * pixels, "counters");
   const cl_uint pixel_count = static_cast<cl_uint>(pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
-  // Arguments after the structure's (set one by one: OpenClKernel::args starts at 0).
-  const cl_mem mems_before[] = {ray_buffer.get(), albedo_.get(), lights_.get()};
-  cl_uint i = kStructureArgs;
-  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &pixel_count), "clSetKernelArg(render_pixels)");
-  for (cl_mem m : mems_before) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(render_pixels)");
-  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &light_count), "clSetKernelArg(render_pixels)");
-  const cl_mem mems_after[] = {shading_.get(), rgb.get(), ids.get(), depth.get(), lit.get(), counters.get()};
-  for (cl_mem m : mems_after) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(render_pixels)");
+  k.args_from(next, pixel_count, ray_buffer, albedo_, lights_, light_count, shading_, rgb, ids, depth, lit, counters);
   // Work-groups of 64 pixels (or the most the kernel allows): on PoCL's 2 CPU
   // threads 8-12% faster than letting the runtime choose (teapot, 850 x 850:
   // kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no local size); 64 is
@@ -238,7 +229,8 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
 RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit) const {
   RayBatch batch;
   if (rays.empty()) return batch;
-  OpenClKernel k = kernel_with_structure("trace_rays");
+  cl_uint next = 0;
+  OpenClKernel k = kernel_with_structure("trace_rays", &next);
   const size_t n = rays.size();
   const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "rays");
   const OpenClBuffer t_out = ctx_->buffer(4 * n, "t");
@@ -246,12 +238,7 @@ RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit
   const OpenClBuffer c_out = ctx_->buffer(16 * n, "counters");
   const cl_uint count = static_cast<cl_uint>(n);
   const cl_int mode = any_hit ? 1 : 0;
-  cl_uint i = kStructureArgs;
-  const cl_mem rb = ray_buffer.get(), tb = t_out.get(), pb = p_out.get(), cb = c_out.get();
-  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_uint), &count), "clSetKernelArg(trace_rays)");
-  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &rb), "clSetKernelArg(trace_rays)");
-  cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_int), &mode), "clSetKernelArg(trace_rays)");
-  for (cl_mem m : {tb, pb, cb}) cl_check(clSetKernelArg(k.get(), i++, sizeof(cl_mem), &m), "clSetKernelArg(trace_rays)");
+  k.args_from(next, count, ray_buffer, mode, t_out, p_out, c_out);
   batch.kernel_ms = ctx_->run_timed(k, n, ctx_->group_size(k, 64));
   const std::vector<float> t = ctx_->read_vector<float>(t_out, n);
   const std::vector<uint32_t> p = ctx_->read_vector<uint32_t>(p_out, n);

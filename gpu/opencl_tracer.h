@@ -14,12 +14,25 @@
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
 #include "common/trace_methods.h"
+#include "common/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
+#include "gpu/kernels/trace_arguments.h"
 #include "gpu/opencl_context.h"
 #include "reference/sort_candidates.h"
 
 namespace ls {
+
+// The device buffers of the structure a trace kernel walks: one per BUFFER
+// row of gpu/kernels/trace_arguments.h, named as the row. A buffer the
+// structure does not read stays empty (passed as NULL).
+struct OpenClStructureBuffers {
+#define LS_HOST_BUFFER(type, name) OpenClBuffer name;
+#define LS_NO_MEMBER(name, field)
+  LS_TRACE_STRUCTURE(LS_NO_MEMBER, LS_HOST_BUFFER)
+#undef LS_HOST_BUFFER
+#undef LS_NO_MEMBER
+};
 
 // Throws ls::Error unless the device can reproduce the host's float results:
 // double precision (cl_khr_fp64, for ray_triangle.h's exact fallback) and
@@ -62,7 +75,9 @@ class OpenClTracer : public Tracer {
   OpenClContext& context() const { return *ctx_; }
 
  private:
-  OpenClKernel kernel_with_structure(const char* name) const;
+  // Kernel `name` of trace.cl with the structure's arguments set; the
+  // kernel's own arguments start at *next.
+  OpenClKernel kernel_with_structure(const char* name, cl_uint* next) const;
   // What every structure uploads: the checks, the scene and the grid.
   void upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer);
 
@@ -75,9 +90,10 @@ class OpenClTracer : public Tracer {
   const CompactLineSpace* compact_back_ = nullptr;
   bool sorted_lists_ = false;
   ls_trace_method method_;
-  bool walks_line_space_ = false;  // some voxel has a line space: the kernels walk the line space
-  OpenClBuffer offV_, cand_, offLS_, lineSpaces_, offLSCand_, lsCand_, lsCandBack_, lsCompact_, offLSBack_,
-      lsCompactBack_, triangles_, albedo_, lights_, shading_;
+  // The walk's scalars (its pointers stay null: the buffers are buffers_).
+  ls_structure walk_{};
+  OpenClStructureBuffers buffers_;
+  OpenClBuffer albedo_, lights_, shading_;
 };
 
 }  // namespace ls
