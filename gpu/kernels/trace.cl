@@ -31,10 +31,10 @@
 #define LS_PARAMETER_BUFFER(type, name) __global const type* name,
 #define LS_STRUCTURE_PARAMETERS LS_TRACE_STRUCTURE(LS_PARAMETER_SCALAR, LS_PARAMETER_BUFFER)
 
-// The ls_structure S of those parameters.
+// Fills the kernel's ls_structure, named S, from those parameters.
 #define LS_FILL_SCALAR(name, field) S.field = name;
 #define LS_FILL_BUFFER(type, name) S.name = name;
-#define LS_FILL_STRUCTURE(S) LS_TRACE_STRUCTURE(LS_FILL_SCALAR, LS_FILL_BUFFER)
+#define LS_FILL_STRUCTURE_S LS_TRACE_STRUCTURE(LS_FILL_SCALAR, LS_FILL_BUFFER)
 
 ls_ray ls_load_ray(__global const float* r) {
   ls_ray ray;
@@ -62,7 +62,7 @@ __kernel void render_pixels(LS_STRUCTURE_PARAMETERS uint pixel_count, __global c
   const uint p = (uint)get_global_id(0);
   if (p >= pixel_count) return;
   ls_structure S;
-  LS_FILL_STRUCTURE(S)
+  LS_FILL_STRUCTURE_S
   ls_counts c;
   c.rays = c.triangle_tests = c.shaft_lookups = c.shaft_fallbacks = 0;
 
@@ -87,7 +87,7 @@ __kernel void trace_rays(LS_STRUCTURE_PARAMETERS uint ray_count, __global const 
   const uint r = (uint)get_global_id(0);
   if (r >= ray_count) return;
   ls_structure S;
-  LS_FILL_STRUCTURE(S)
+  LS_FILL_STRUCTURE_S
   ls_counts c;
   c.rays = c.triangle_tests = c.shaft_lookups = c.shaft_fallbacks = 0;
   const ls_ray ray = ls_load_ray(rays + 8 * (size_t)r);

@@ -10,7 +10,7 @@
 //                        the same name (a device buffer on the host)
 // From it follow
 //   * the kernels' parameter list and the filling of their ls_structure
-//     (trace.cl: LS_STRUCTURE_PARAMETERS, LS_FILL_STRUCTURE);
+//     (trace.cl: LS_STRUCTURE_PARAMETERS, LS_FILL_STRUCTURE_S);
 //   * the host's buffers and argument setting (gpu/opencl_tracer.h:
 //     OpenClStructureBuffers; gpu/opencl_tracer.cpp: set_structure_arguments,
 //     which also checks at compile time that each row's type is its field's).
