@@ -16,7 +16,7 @@
 //      line space; offset_LSCandList the prefix sums of whole line spaces;
 //   4. fill: each shaft's candidates, in ascending triangle index.
 // Passes 2-4 run line space by line space; the membership found while counting
-// is kept for that voxel (one bit per candidate and shaft) so the fill need not
+// is kept for that voxel (each candidate's list of shafts) so the fill need not
 // clip again. The result is the same as with separate global passes.
 #include "linespace_build.h"
 
@@ -57,7 +57,10 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
   uint32_t done = 0;
-  std::vector<uint8_t> member;  // member[c * shafts + s]: candidate c of the voxel intersects shaft s
+  std::vector<uint8_t> row(shafts);    // one candidate's shafts: row[s] = 1 when it intersects shaft s
+  std::vector<uint32_t> cursor;        // pass 4: where shaft s's next candidate goes
+  std::vector<int32_t> member;         // the shafts of every candidate of the voxel, candidate after candidate,
+  std::vector<uint32_t> member_end;    // candidate c's from member_end[c - 1] (0 for c = 0) to member_end[c]
   uint64_t list_total = 0;
   for (uint32_t v = 0; v < voxels; ++v) {
     ls.offset_LSCandList[v] = static_cast<uint32_t>(list_total);
@@ -70,7 +73,8 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
 
     // Pass 2: count each shaft's candidates, exactly (shaft_clipping.h: the
     // block walk, exact shortcuts per pair, CGAL for the pairs they leave open).
-    member.assign(static_cast<size_t>(count) * shafts, 0);
+    member.clear();
+    member_end.clear();
     uint32_t* counts = &ls.lineSpaces[ls.offset_LS[v]];
     for (uint32_t c = 0; c < count; ++c) {
       ls_vec3l a, b, t;
@@ -78,9 +82,13 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
       a = ls_subl(a, lo);
       b = ls_subl(b, lo);
       t = ls_subl(t, lo);
-      uint8_t* row = &member[static_cast<size_t>(c) * shafts];
-      clipper.intersecting_shafts_relative(a, b, t, row, stats);
-      for (int32_t s = 0; s < shafts; ++s) counts[s] += row[s];
+      clipper.intersecting_shafts_relative(a, b, t, row.data(), stats);
+      for (int32_t s = 0; s < shafts; ++s)
+        if (row[s]) {
+          counts[s]++;
+          member.push_back(s);
+        }
+      member_end.push_back(static_cast<uint32_t>(member.size()));
     }
 
     // Pass 3: prefix sums within the line space, and of whole line spaces.
@@ -92,12 +100,14 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
     }
     if (list_total + running > UINT32_MAX) throw Error("shaft candidate list exceeds 2^32 entries; use a coarser grid");
 
-    // Pass 4: fill, shaft by shaft, candidates in ascending triangle index.
+    // Pass 4: fill: candidate after candidate, each appended to its shafts'
+    // lists (a cursor per shaft from its prefix sum), so every shaft's list
+    // is in ascending candidate order, which is ascending triangle index.
     ls.lsCandList.resize(list_total + running);
     uint32_t* out = ls.lsCandList.data() + list_total;
-    for (int32_t s = 0; s < shafts; ++s)
-      for (uint32_t c = 0; c < count; ++c)
-        if (member[static_cast<size_t>(c) * shafts + s]) *out++ = grid.voxelCandList[first + c];
+    cursor.assign(counts, counts + shafts);
+    for (uint32_t c = 0, m = 0; c < count; ++c)
+      for (; m < member_end[c]; ++m) out[cursor[member[m]]++] = grid.voxelCandList[first + c];
     list_total += running;
 
     // Progress on long builds, every 5 seconds.

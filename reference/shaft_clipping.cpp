@@ -178,15 +178,19 @@ ShaftClipper::Hull ShaftClipper::make_hull(const ls_vec3l v[8], std::map<std::tu
 void ShaftClipper::add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids) {
   hulls_.push_back(make_hull(v, distinct_ids));
   const Hull& hull = hulls_.back();
-  Hot hot;
+  Box box;
+  box.first_plane = static_cast<uint32_t>(plane_ids_.size());
+  box.planes = static_cast<uint8_t>(hull.end - hull.begin);
+  box.unused = 0;
+  const ls_i64 size = units_ / n_;  // the patch size: every corner is a multiple of it
   for (int k = 0; k < 3; ++k) {
-    hot.lo[k] = static_cast<int32_t>(ls_compl(hull.lo, k));
-    hot.hi[k] = static_cast<int32_t>(ls_compl(hull.hi, k));
+    box.lo[k] = static_cast<uint8_t>(ls_compl(hull.lo, k) / size);
+    box.hi[k] = static_cast<uint8_t>(ls_compl(hull.hi, k) / size);
   }
-  hot.planes = hull.end - hull.begin;
-  for (int q = hull.begin; q < hull.end; ++q) hot.plane[q - hull.begin] = planes_[q].distinct;
-  hot_.push_back(hot);
-  corners_.insert(corners_.end(), v, v + 8);
+  boxes_.push_back(box);
+  for (int q = hull.begin; q < hull.end; ++q) plane_ids_.push_back(planes_[q].distinct);
+  for (int i = 0; i < 8; ++i)
+    for (int k = 0; k < 3; ++k) corners_.push_back(static_cast<uint8_t>(ls_compl(v[i], k) / size));
   // The hull's edge directions as corner pairs, one pair parallel to each
   // (from the prepared record of the separating-axis test, which is not
   // kept: 1.2 KB a hull). A parallel pair gives the same axis up to scale.
@@ -232,13 +236,36 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
   // A table of the triangle's distances from the distinct planes pays while
   // the planes are few (1,674 at N = 5, 6,732 at N = 8; they grow as N^3).
   use_table_ = distinct_.size() <= 65536;
-  // Each shaft's phase and coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
+  // Each block's children (levels 1..L), listed once.
+  children_first_.assign(levels_ + 1, std::vector<int>());
+  for (int k = 1; k <= levels_; ++k) {
+    children_first_[k].push_back(static_cast<int>(children_.size()));
+    for (int b = 0; b < ls_block_count(patches, k); ++b) {
+      int children[16];
+      const int m = ls_block_children(b, k, patches, children);
+      children_.insert(children_.end(), children, children + m);
+      children_first_[k].push_back(static_cast<int>(children_.size()));
+    }
+  }
+  // Each shaft's phase and odd coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
   for (int s = 0; s < count; ++s) {
-    Lines l;
+    Lines l{};
     l.phase = static_cast<uint8_t>(ls_shaft_phase(s, patches));
-    for (int axis = 0; axis < 4; ++axis) l.coord[axis] = static_cast<uint8_t>(ls_shaft_coordinate(s, patches, axis));
+    int odd = 0;
+    for (int axis = 0; axis < 4; ++axis) {
+      const int coord = ls_shaft_coordinate(s, patches, axis);
+      if ((coord & 1) == 0) continue;
+      l.coord[odd] = static_cast<uint8_t>(coord);
+      l.stride[odd++] = ls_shaft_axis_stride(patches, axis);
+    }
     shaft_lines_.push_back(l);
   }
+}
+
+void ShaftClipper::corners(int hull, ls_vec3l out[8]) const {
+  const uint8_t* k = &corners_[static_cast<size_t>(hull) * 24];
+  const ls_i64 size = units_ / n_;
+  for (int i = 0; i < 8; ++i) out[i] = ls_v3l(k[3 * i] * size, k[3 * i + 1] * size, k[3 * i + 2] * size);
 }
 
 // out[s] = 1 for every shaft s of block `block` of level `level`.
@@ -247,14 +274,12 @@ void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
     out[block] = kBlockHit;  // made 1 at the end
     return;
   }
-  int children[16];
-  const int count = ls_block_children(block, level, n_, children);
-  for (int i = 0; i < count; ++i) accept_block(level - 1, children[i], out);
+  const std::vector<int>& first = children_first_[level];
+  for (int i = first[block]; i < first[block + 1]; ++i) accept_block(level - 1, children_[i], out);
 }
 
-void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, PlaneDistances* table, uint8_t* out,
-                               std::vector<int>* open, ShaftClipStats* stats) const {
-  const ls_vec3l a = tri->v[0], b = tri->v[1], c = tri->v[2], normal = tri->n;
+void ShaftClipper::visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table,
+                               uint8_t* out, std::vector<int>* open, ShaftClipStats* stats) const {
   if (level == 0) {  // a shaft: left open, decided after the walk in its phase
     out[block] = kOpen;
     open[shaft_lines_[block].phase].push_back(block);
@@ -264,22 +289,40 @@ void ShaftClipper::visit_block(int level, int block, const ls_tri_sat* tri, Plan
   // Disjoint from the block's hull (the exact decision of a pair, decide(),
   // for the hull of the block's 8 corners): every shaft of the block is a miss.
   const int hull = block_first_[level] + block;
-  if (!decide(hull, a, b, c, table, nullptr)) return;
-  const ls_vec3l* corners = &corners_[static_cast<size_t>(hull) * 8];
-  if (ls_triangle_covers_block(a, b, c, normal, corners)) {
+  if (!decide(hull, t, table, nullptr)) return;
+  ls_vec3l corners[8];
+  this->corners(hull, corners);
+  if (ls_triangle_covers_block(t.a, t.b, t.c, normal, corners)) {
     accept_block(level, block, out);
     return;
   }
-  int children[16];
-  const int count = ls_block_children(block, level, n_, children);
-  for (int i = 0; i < count; ++i) visit_block(level - 1, children[i], tri, table, out, open, stats);
+  const std::vector<int>& first = children_first_[level];
+  for (int i = first[block]; i < first[block + 1]; ++i)
+    visit_block(level - 1, children_[i], t, normal, table, out, open, stats);
+}
+
+// floor(x / s) for s > 0 (C++ division truncates toward zero).
+static int32_t floor_div(ls_i64 x, ls_i64 s) { return static_cast<int32_t>(x >= 0 ? x / s : -((-x + s - 1) / s)); }
+
+ShaftClipper::Triangle ShaftClipper::prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c) const {
+  Triangle t;
+  t.a = a;
+  t.b = b;
+  t.c = c;
+  const ls_i64 size = units_ / n_;
+  for (int k = 0; k < 3; ++k) {
+    const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
+    t.cell_min[k] = -floor_div(-ls_min3l(pa, pb, pc), size);  // ceil(min / s)
+    t.cell_max[k] = floor_div(ls_max3l(pa, pb, pc), size);
+  }
+  return t;
 }
 
 int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                                ShaftClipStats* stats) const {
   std::fill(out, out + shaft_count(), uint8_t{0});
-  ls_tri_sat tri;
-  ls_tri_sat_init(a, b, c, &tri);
+  const Triangle t = prepare(a, b, c);
+  const ls_vec3l normal = ls_crossl(ls_subl(b, a), ls_subl(c, a));
   // The triangle's vertices against the distinct planes (hulls share most of
   // their planes: 1,674 distinct planes for the 63,150 facets of the 9,375
   // shafts at N = 5, and the blocks' facets are among them), each computed
@@ -289,13 +332,13 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   PlaneDistances* table = nullptr;
   if (use_table_) {
     distances.d.reset(new ls_i64[3 * distinct_.size()]);
-    distances.known.assign(distinct_.size(), 0);
+    distances.code.assign(distinct_.size(), 0);
     table = &distances;
   }
   // Level L's blocks are the 15 face pairs (ids 0..14). The walk leaves the
   // shafts it cannot decide open, listed by phase.
   std::vector<int> open[5];
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, &tri, table, out, open, stats);
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, t, normal, table, out, open, stats);
   // The open shafts, phase after phase (common/shaft_blocks.h, LINES OF
   // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
   // and a miss is a miss; only the others are decided pair by pair. A shaft's
@@ -306,12 +349,11 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
     for (const int s : open[phase]) {
       ++tested;
       uint32_t sure_hit = 0, sure_miss = 0;
-      for (int axis = 0; axis < 4; ++axis) {
-        const int coord = shaft_lines_[s].coord[axis];
-        if ((coord & 1) == 0) continue;
-        const int stride = ls_shaft_axis_stride(n_, axis);
+      const Lines& line = shaft_lines_[s];
+      for (int i = 0; i < line.phase; ++i) {
+        const int coord = line.coord[i], stride = line.stride[i];
         uint32_t hit[32];
-        for (int t = 0; t < n_; t += 2) hit[t] = out[s + (t - coord) * stride] != 0;
+        for (int u = 0; u < n_; u += 2) hit[u] = out[s + (u - coord) * stride] != 0;
         ls_line_inference(hit, n_, coord, &sure_hit, &sure_miss);
       }
       if (sure_hit) {
@@ -321,7 +363,7 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
         out[s] = 0;
         if (stats) stats->line_rejects++;
       } else {
-        out[s] = decide(s, a, b, c, table, stats) ? kTestedHit : 0;
+        out[s] = decide(s, t, table, stats) ? kTestedHit : 0;
       }
     }
   }
@@ -347,62 +389,66 @@ bool ShaftClipper::intersects(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_
 }
 
 bool ShaftClipper::intersects_relative(int shaft, ls_vec3l a, ls_vec3l b, ls_vec3l c, ShaftClipStats* stats) const {
-  return decide(shaft, a, b, c, nullptr, stats);
+  return decide(shaft, prepare(a, b, c), nullptr, stats);
 }
 
-bool ShaftClipper::decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDistances* table,
-                          ShaftClipStats* stats) const {
+bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, ShaftClipStats* stats) const {
   if (stats) stats->pairs++;
-  // The hull's compact record (bounding box, plane numbers): the hot data of
-  // all hulls fits a core's cache, the full planes would not. (Below, "the
+  const ls_vec3l a = t.a, b = t.b, c = t.c;
+  // The hull's compact record (bounding box, plane numbers). (Below, "the
   // shaft" is the hull: a shaft, or a block's hull for the block walk.)
-  const Hot& h = hot_[hull];
-  for (int k = 0; k < 3; ++k) {
-    const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
-    const ls_i64 tmin = pa < pb ? (pa < pc ? pa : pc) : (pb < pc ? pb : pc);
-    const ls_i64 tmax = pa > pb ? (pa > pc ? pa : pc) : (pb > pc ? pb : pc);
-    if (tmax < h.lo[k] || tmin > h.hi[k]) {
+  // Bounding boxes, in patch units (exact: see Triangle).
+  const Box& h = boxes_[hull];
+  for (int k = 0; k < 3; ++k)
+    if (t.cell_max[k] < h.lo[k] || t.cell_min[k] > h.hi[k]) {
       if (stats) stats->bbox_rejects++;
       return false;
     }
-  }
-  // Classify the vertices against every plane (exact int64).
-  int cutting[kMaxPlanes];
-  ls_i64 dist[3][kMaxPlanes];  // n . (v - p0) of a, b, c for the cutting planes
-  int ncut = 0;
-  bool a_in = true, b_in = true, c_in = true;
+  // Classify the vertices against every plane (exact int64): code bit v set
+  // when vertex v is strictly outside. A plane with all 3 outside rejects; a
+  // vertex outside no plane is inside the shaft.
+  const ls_i64* d[kMaxPlanes];  // n . (v - p0) of a, b, c
+  uint8_t code[kMaxPlanes];
+  ls_i64 own[kMaxPlanes][3];
+  const int32_t* ids = &plane_ids_[h.first_plane];
+  unsigned outside = 0;
   for (int q = 0; q < h.planes; ++q) {
     // n . a - offset = n . (a - p0) for a hull corner p0 on the plane: both
     // terms and the result are below 3 * 2^61 in magnitude (the bound of
     // shaft_predicates.h), so int64 neither overflows nor rounds.
-    const int id = h.plane[q];
-    ls_i64 own[3];
-    ls_i64* t = table ? &table->d[3 * static_cast<size_t>(id)] : own;
-    if (!table || !table->known[id]) {
+    const int id = ids[q];
+    ls_i64* dist = table ? &table->d[3 * static_cast<size_t>(id)] : own[q];
+    uint8_t cq = table ? table->code[id] : 0;
+    if (cq == 0) {
       const Distinct& pl = distinct_[id];
-      t[0] = ls_dotl(pl.n, a) - pl.offset;
-      t[1] = ls_dotl(pl.n, b) - pl.offset;
-      t[2] = ls_dotl(pl.n, c) - pl.offset;
-      if (table) table->known[id] = 1;
+      dist[0] = ls_dotl(pl.n, a) - pl.offset;
+      dist[1] = ls_dotl(pl.n, b) - pl.offset;
+      dist[2] = ls_dotl(pl.n, c) - pl.offset;
+      cq = static_cast<uint8_t>(8 | (dist[0] > 0) | (dist[1] > 0) << 1 | (dist[2] > 0) << 2);
+      if (table) table->code[id] = cq;
     }
-    const ls_i64 da = t[0], db = t[1], dc = t[2];
-    if (da > 0 && db > 0 && dc > 0) {
+    if ((cq & 7) == 7) {
       if (stats) stats->plane_rejects++;
       return false;
     }
-    a_in &= da <= 0;
-    b_in &= db <= 0;
-    c_in &= dc <= 0;
-    if (da > 0 || db > 0 || dc > 0) {
-      dist[0][ncut] = da;
-      dist[1][ncut] = db;
-      dist[2][ncut] = dc;
-      cutting[ncut++] = q;
-    }
+    outside |= cq;
+    d[q] = dist;
+    code[q] = cq;
   }
-  if (a_in || b_in || c_in) {
+  if ((outside & 7) != 7) {
     if (stats) stats->vertex_accepts++;
     return true;
+  }
+  // The cutting planes: some vertex strictly outside.
+  int cutting[kMaxPlanes];
+  ls_i64 dist[3][kMaxPlanes];
+  int ncut = 0;
+  for (int q = 0; q < h.planes; ++q) {
+    if ((code[q] & 7) == 0) continue;
+    dist[0][ncut] = d[q][0];
+    dist[1][ncut] = d[q][1];
+    dist[2][ncut] = d[q][2];
+    cutting[ncut++] = q;
   }
   // A triangle edge that meets the shaft: exact 1D clipping of the edge.
   for (int e = 0; e < 3; ++e)
@@ -413,7 +459,8 @@ bool ShaftClipper::decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDis
   // The triangle's plane against the shaft's corners: all strictly on one side
   // means no. Products of lattice differences (below 2^20) stay below
   // 3 * 2^61: exact in int64.
-  const ls_vec3l* v = &corners_[static_cast<size_t>(hull) * 8];
+  ls_vec3l v[8];
+  corners(hull, v);
   const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
   ls_i64 side[8];
   if (!ls_is_zerol(tn)) {
@@ -441,9 +488,9 @@ bool ShaftClipper::decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDis
       const int bit = __builtin_ctzll(m);
       dirs[ndirs++] = ls_subl(v[bit % 8], v[bit / 8]);
     }
-    ls_tri_sat t;
-    ls_tri_sat_init(a, b, c, &t);
-    if (ls_edge_axes_separate_points(&t, v, 8, dirs, ndirs)) {
+    ls_tri_sat sat;
+    ls_tri_sat_init(a, b, c, &sat);
+    if (ls_edge_axes_separate_points(&sat, v, 8, dirs, ndirs)) {
       if (stats) stats->edge_axis_rejects++;
       return false;
     }

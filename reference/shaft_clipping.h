@@ -145,16 +145,29 @@ class ShaftClipper {
   };
   Hull make_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
   void add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int>& distinct_ids);
-  // The exact decision for hull `hull` (a shaft, or a block: see hulls_);
-  // table: the distances of the triangle's vertices from the distinct planes,
-  // filled as needed, or null to compute them.
-  struct PlaneDistances {  // per triangle: d[3 q .. 3 q + 2] for plane q of distinct_ once known[q]
-    std::unique_ptr<ls_i64[]> d;
-    std::vector<uint8_t> known;
+  // A triangle relative to the voxel's lower corner, prepared once for all
+  // the hulls it is decided against: its corners and its bounding box in
+  // patch units. Every hull corner is a multiple of the patch size s
+  // (voxel_units / N), so for a hull coordinate k s and a lattice value x,
+  //   x < k s  iff  floor(x / s) < k,   x > k s  iff  ceil(x / s) > k
+  // (floor(x / s) <= x / s < k; and floor(x / s) <= k - 1 gives
+  // x < (floor(x / s) + 1) s <= k s; ceil alike): the box test on patch
+  // units is the box test on lattice units, exactly.
+  struct Triangle {
+    ls_vec3l a, b, c;
+    int32_t cell_min[3], cell_max[3];  // ceil(min / s), floor(max / s) per axis
   };
-  bool decide(int hull, ls_vec3l a, ls_vec3l b, ls_vec3l c, PlaneDistances* table, ShaftClipStats* stats) const;
+  Triangle prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c) const;
+  // The exact decision for hull `hull` (a shaft, or a block: see hulls_);
+  // table: the triangle's vertices against the distinct planes, filled as
+  // needed, or null to compute them.
+  struct PlaneDistances {  // per triangle, for plane q of distinct_:
+    std::unique_ptr<ls_i64[]> d;  // d[3 q .. 3 q + 2]: n . v - offset of a, b, c, once code[q] != 0
+    std::vector<uint8_t> code;    // 0: not computed yet; else 8 | bit v for each vertex v strictly outside
+  };
+  bool decide(int hull, const Triangle& t, PlaneDistances* table, ShaftClipStats* stats) const;
   void accept_block(int level, int block, uint8_t* out) const;
-  void visit_block(int level, int block, const ls_tri_sat* tri, PlaneDistances* table, uint8_t* out,
+  void visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table, uint8_t* out,
                    std::vector<int>* open, ShaftClipStats* stats) const;
 
   int n_;
@@ -167,16 +180,29 @@ class ShaftClipper {
   std::vector<Plane> planes_;       // the hulls' facets, hulls_[h].begin .. end
   std::vector<Distinct> distinct_;  // the distinct planes of all hulls
   bool use_table_;                  // few enough distinct planes for a table per triangle
-  struct Hot {  // what decide() reads first, compact: bounding box (relative), plane numbers in distinct_
-    int32_t lo[3], hi[3];
-    int32_t plane[12];
-    int32_t planes;
+  // What decide() reads first, compact (the hot data of all hulls then fits
+  // a core's cache; the full planes would not): the bounding box relative to
+  // the voxel's corner in patch units (all hull corners are multiples of the
+  // patch size), the number of planes and where their numbers in distinct_
+  // start in plane_ids_.
+  struct Box {
+    uint32_t first_plane;
+    uint8_t lo[3], hi[3], planes, unused;
   };
-  std::vector<Hot> hot_;               // by hull id
-  std::vector<ls_vec3l> corners_;      // 8 per hull (ls_shaft_vertices, ls_block_vertices), relative
+  std::vector<Box> boxes_;            // by hull id
+  std::vector<int32_t> plane_ids_;    // the hulls' planes as numbers in distinct_
+  std::vector<int> children_;         // the children of block b of level k >= 1: children_first_[k][b] ..
+  std::vector<std::vector<int>> children_first_;  // .. children_first_[k][b + 1] (ls_block_children's order)
+  // 8 corners per hull (ls_shaft_vertices, ls_block_vertices), relative, in
+  // patch units (multiples of the patch size, 0..N: a byte each, so that all
+  // hulls' corners stay in the cache); corners() gives them in lattice units.
+  std::vector<uint8_t> corners_;
+  void corners(int hull, ls_vec3l out[8]) const;
   std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
-  struct Lines {  // a shaft's phase and its 4 coordinates (ia, ja, ib, jb), common/shaft_blocks.h
-    uint8_t phase, coord[4];
+  struct Lines {  // a shaft's phase and its odd coordinates among (ia, ja, ib, jb), common/shaft_blocks.h
+    uint8_t phase;              // how many of the 4 coordinates are odd
+    uint8_t coord[4];           // coord[0 .. phase): the odd coordinates' values
+    int32_t stride[4];          // ... and the strides of the shaft id along their axes
   };
   std::vector<Lines> shaft_lines_;  // by shaft id
 };

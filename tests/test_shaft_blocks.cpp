@@ -215,6 +215,44 @@ TEST_CASE("shaft blocks: the block walk equals the per-pair decisions at extreme
   CHECK(counts.hits > 0);
 }
 
+// The ShaftClipper compares bounding boxes in patch units (floor and ceil of
+// the triangle's extent divided by the patch size): at the borders of that
+// rounding (a triangle's extreme exactly on a patch line, one lattice unit
+// before or after it, on either side of the voxel, so also at negative
+// voxel-relative coordinates) every decision must still equal the simple
+// int64 test's.
+TEST_CASE("shaft blocks: bounding boxes in patch units at patch lines and one unit off them inside and outside the voxel",
+          "[shaft][blocks]") {
+  Rng r(7);
+  Counts counts;
+  ls::ShaftClipStats stats;
+  const Config configs[] = {{5, 16380, 0, 0}, {3, 15, 0, 0}, {4, 8, 0, 0}};
+  for (const auto& cfg : configs) {
+    const ls_i64 L = cfg.units, s = L / cfg.n;
+    const ls_vec3l lo = ls_v3l(2 * L, 3 * L, 2 * L);
+    const ls::ShaftClipper clipper(cfg.n, L);
+    const uint64_t before = stats.bbox_rejects;
+    for (int t = 0; t < 120; ++t) {
+      // Each coordinate of each vertex: a patch line k s (k from -1 to N + 1)
+      // moved by -1, 0 or +1 lattice units.
+      ls_vec3l p[3];
+      for (ls_vec3l& q : p) {
+        ls_i64 x[3];
+        for (ls_i64& v : x) v = s * r.in(-1, cfg.n + 1) + r.in(-1, 1);
+        q = add(lo, ls_v3l(x[0], x[1], x[2]));
+      }
+      if (t % 5 == 1) p[2] = p[1];  // a segment
+      compare_all_shafts(clipper, lo, p[0], p[1], p[2], 0, counts, stats);
+    }
+    CHECK(stats.bbox_rejects > before);  // the box decided some pairs here
+  }
+  std::printf("patch-unit boxes: %ld triangles, %ld pairs, %ld intersecting, %ld mismatches\n", counts.triangles,
+              counts.pairs, counts.hits, counts.mismatches);
+  CHECK(counts.mismatches == 0);
+  CHECK(counts.hits > 0);
+  CHECK(counts.hits < counts.pairs);
+}
+
 // LINES OF SHAFTS (common/shaft_blocks.h): along each of a shaft's 4 patch
 // coordinates the hits are consecutive, and the walk's line decisions (a hit
 // between two hits, a miss beyond a hit and a miss) equal the per-pair int64
