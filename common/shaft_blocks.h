@@ -229,6 +229,20 @@ LS_FN ls_i32 ls_shaft_axis_stride(ls_i32 n, ls_i32 axis) {
   return strides[axis];
 }
 
+// The odd coordinates of a shaft (as many as its phase) and the strides of
+// its id along their axes: what its lines are read with, listed once per
+// shaft by the builds (coord, stride: room for 4). Returns how many.
+LS_FN ls_i32 ls_shaft_odd_axes(ls_i32 shaft, ls_i32 n, ls_i32* coord, ls_i32* stride) {
+  ls_i32 odd = 0;
+  for (ls_i32 axis = 0; axis < 4; ++axis) {
+    const ls_i32 c = ls_shaft_coordinate(shaft, n, axis);
+    if ((c & 1) == 0) continue;
+    coord[odd] = c;
+    stride[odd++] = ls_shaft_axis_stride(n, axis);
+  }
+  return odd;
+}
+
 // Along one line: c is the target's coordinate (odd), hit[t] for the even t
 // of [0, n) (t != c) the hit masks of the decided shafts of the line (bit i:
 // candidate i; 0 = a proven miss). Adds to *sure_hit the candidates with a

@@ -250,14 +250,9 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
   // Each shaft's phase and odd coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
   for (int s = 0; s < count; ++s) {
     Lines l{};
-    l.phase = static_cast<uint8_t>(ls_shaft_phase(s, patches));
-    int odd = 0;
-    for (int axis = 0; axis < 4; ++axis) {
-      const int coord = ls_shaft_coordinate(s, patches, axis);
-      if ((coord & 1) == 0) continue;
-      l.coord[odd] = static_cast<uint8_t>(coord);
-      l.stride[odd++] = ls_shaft_axis_stride(patches, axis);
-    }
+    int coord[4];
+    l.phase = static_cast<uint8_t>(ls_shaft_odd_axes(s, patches, coord, l.stride));
+    for (int i = 0; i < l.phase; ++i) l.coord[i] = static_cast<uint8_t>(coord[i]);
     shaft_lines_.push_back(l);
   }
 }
@@ -490,7 +485,9 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
     }
     ls_tri_sat sat;
     ls_tri_sat_init(a, b, c, &sat);
-    if (ls_edge_axes_separate_points(&sat, v, 8, dirs, ndirs)) {
+    ls_rect_pair rects;  // the corners are two rectangles: their intervals from 2 dot products
+    ls_rect_pair_init(v, &rects);
+    if (ls_edge_axes_separate_hull(&sat, v, 8, &rects, dirs, ndirs)) {
       if (stats) stats->edge_axis_rejects++;
       return false;
     }
