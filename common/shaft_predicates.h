@@ -190,64 +190,6 @@ LS_FN int ls_triangle_overlaps_shaft(ls_vec3l a, ls_vec3l b, ls_vec3l c, const l
 }
 
 // ---------------------------------------------------------------------------
-// Hulls of two axis-aligned rectangles. Every shaft and every block hull is
-// conv(A ∪ B) of two rectangles of the voxel's faces (patches or tiles),
-// given as 8 corners, each rectangle's 4 in cyclic order (ls_shaft_vertices,
-// ls_block_vertices): c0, c0 + w1 e_k1, c0 + w1 e_k1 + w2 e_k2, c0 + w2 e_k2
-// (e_k the unit vector of axis k). On any axis x the projections of the 4
-// corners are x . c0 + {0, t1, t2, t1 + t2} with t1 = w1 x_k1, t2 = w2 x_k2,
-// so their minimum is x . c0 + min(0, t1) + min(0, t2) and their maximum
-// x . c0 + max(0, t1) + max(0, t2): the same integers as the 4 dot products
-// (integer arithmetic is exact), from 1 dot product and 2 products. Each
-// partial sum, x . c0 + min(0, t1) included, is the projection of a corner,
-// and each t is the projection of a difference of two corners, so all stay
-// below the bound of the dot products (3 * 2^61, NO OVERFLOW above).
-typedef struct {
-  ls_vec3l c0[2];          // rectangle r's first corner
-  ls_i32 k1[2], k2[2];     // the axes of its two sides
-  ls_i64 w1[2], w2[2];     // their signed lengths
-  ls_i32 valid;            // 0: the 8 corners are not two such rectangles (then use the points)
-} ls_rect_pair;
-
-LS_FN ls_i32 ls_single_axis(ls_vec3l d) {  // the axis of a vector along one axis, -1 otherwise
-  if (d.y == 0 && d.z == 0) return 0;
-  if (d.x == 0 && d.z == 0) return 1;
-  if (d.x == 0 && d.y == 0) return 2;
-  return -1;
-}
-
-LS_FN void ls_rect_pair_init(const ls_vec3l v[8], ls_rect_pair* out) {
-  out->valid = 1;
-  for (int r = 0; r < 2; ++r) {
-    const ls_vec3l c0 = v[4 * r], d1 = ls_subl(v[4 * r + 1], c0), d2 = ls_subl(v[4 * r + 3], c0);
-    const ls_i32 k1 = ls_single_axis(d1), k2 = ls_single_axis(d2);
-    const ls_vec3l far = v[4 * r + 2];
-    out->c0[r] = c0;
-    out->k1[r] = k1 < 0 ? 0 : k1;
-    out->k2[r] = k2 < 0 ? 0 : k2;
-    out->w1[r] = ls_compl(d1, out->k1[r]);
-    out->w2[r] = ls_compl(d2, out->k2[r]);
-    out->valid &= k1 >= 0 && k2 >= 0 && far.x == c0.x + d1.x + d2.x && far.y == c0.y + d1.y + d2.y &&
-                  far.z == c0.z + d1.z + d2.z;
-  }
-}
-
-// Projection interval of the 8 corners of a valid rect pair onto `axis`.
-LS_FN void ls_rect_pair_interval(const ls_rect_pair* h, ls_vec3l axis, ls_i64* out_min, ls_i64* out_max) {
-  ls_i64 mn = 0, mx = 0;
-  for (int r = 0; r < 2; ++r) {
-    const ls_i64 base = ls_dotl(axis, h->c0[r]);
-    const ls_i64 t1 = h->w1[r] * ls_compl(axis, h->k1[r]), t2 = h->w2[r] * ls_compl(axis, h->k2[r]);
-    const ls_i64 lo = base + (t1 < 0 ? t1 : 0) + (t2 < 0 ? t2 : 0);
-    const ls_i64 hi = base + (t1 > 0 ? t1 : 0) + (t2 > 0 ? t2 : 0);
-    mn = (r == 0 || lo < mn) ? lo : mn;
-    mx = (r == 0 || hi > mx) ? hi : mx;
-  }
-  *out_min = mn;
-  *out_max = mx;
-}
-
-// ---------------------------------------------------------------------------
 // The precomputed version. A hull of 8 points has at most 2*8-4 = 12 facets and
 // 3*8-6 = 18 edges.
 #define LS_SHAFT_MAX_FACES 12
@@ -260,7 +202,6 @@ typedef struct {
   ls_i64 face_max[LS_SHAFT_MAX_FACES];         // max over the shaft of face_n . x (the facet plane)
   ls_i64 face_min[LS_SHAFT_MAX_FACES];         // min over the shaft of face_n . x
   ls_vec3l edge_d[LS_SHAFT_MAX_EDGES];         // edge directions, divided by gcd, sign-normalised, distinct
-  ls_rect_pair rects;                          // the 8 points as two rectangles, where they are
   ls_i32 npts, nfaces, nedges;
 } ls_shaft_sat;
 
@@ -295,7 +236,6 @@ LS_FN int ls_equall(ls_vec3l a, ls_vec3l b) { return a.x == b.x && a.y == b.y &&
 // patch or face of another face of the voxel): the facets found are then
 // complete, which the "vertex inside" accept relies on.
 LS_FN void ls_shaft_sat_init(const ls_vec3l shaft[8], ls_shaft_sat* out) {
-  ls_rect_pair_init(shaft, &out->rects);
   // Distinct points and bounding box.
   out->npts = 0;
   for (int i = 0; i < 8; ++i) {
@@ -381,10 +321,8 @@ LS_FN void ls_tri_sat_init(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_tri_sat* t) {
 // are disjoint (any nonzero axis with strictly disjoint projections is). With
 // dirs = the edge directions of conv(p) this is case (iii) of the proof above.
 // dirs[k]: differences of two points (or such divided by a common factor).
-// With rects valid (the points are those 8 corners, ls_rect_pair) the
-// points' interval comes from ls_rect_pair_interval: the same integers.
-LS_FN int ls_edge_axes_separate_hull(const ls_tri_sat* t, const ls_vec3l* p, int np, const ls_rect_pair* rects,
-                                     const ls_vec3l* dirs, int ndirs) {
+LS_FN int ls_edge_axes_separate_points(const ls_tri_sat* t, const ls_vec3l* p, int np, const ls_vec3l* dirs,
+                                       int ndirs) {
   for (int e = 0; e < 3; ++e) {
     ls_vec3l te = t->e[e];
     if (ls_is_zerol(te)) continue;
@@ -396,27 +334,16 @@ LS_FN int ls_edge_axes_separate_hull(const ls_tri_sat* t, const ls_vec3l* p, int
       ls_i64 p0 = ls_dotl(axis, v_on), p1 = ls_dotl(axis, v_off);
       ls_i64 tmin = p0 < p1 ? p0 : p1, tmax = p0 < p1 ? p1 : p0;
       ls_i64 smin, smax;
-      if (rects->valid)
-        ls_rect_pair_interval(rects, axis, &smin, &smax);
-      else
-        ls_points_interval(p, np, axis, &smin, &smax);
+      ls_points_interval(p, np, axis, &smin, &smax);
       if (tmax < smin || tmin > smax) return 1;
     }
   }
   return 0;
 }
 
-// The same for any points.
-LS_FN int ls_edge_axes_separate_points(const ls_tri_sat* t, const ls_vec3l* p, int np, const ls_vec3l* dirs,
-                                       int ndirs) {
-  ls_rect_pair none;
-  none.valid = 0;
-  return ls_edge_axes_separate_hull(t, p, np, &none, dirs, ndirs);
-}
-
 // The same for a prepared shaft: its points and edge directions.
 LS_FN int ls_edge_axes_separate(const ls_tri_sat* t, const ls_shaft_sat* s) {
-  return ls_edge_axes_separate_hull(t, s->pts, s->npts, &s->rects, s->edge_d, s->nedges);
+  return ls_edge_axes_separate_points(t, s->pts, s->npts, s->edge_d, s->nedges);
 }
 
 // Sign of the orientation of (p, q, x, y): which side of the plane through the
@@ -476,19 +403,13 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
   // The shaft's points against the triangle's plane: all strictly on one side
   // separates (the triangle's normal, case (ii)).
   if (!ls_is_zerol(t->n)) {
-    if (s->rects.valid) {  // n . (p - a) < 0 for all p iff max n . p < n . a (and > 0 alike): same integers
-      ls_i64 smin, smax, on = ls_dotl(t->n, a);
-      ls_rect_pair_interval(&s->rects, t->n, &smin, &smax);
-      if (smax < on || smin > on) return 0;
-    } else {
-      int pos = 0, neg = 0;
-      for (int m = 0; m < np; ++m) {
-        ls_i64 side = ls_dotl(t->n, ls_subl(p[m], a));
-        pos |= side >= 0;
-        neg |= side <= 0;
-      }
-      if (!pos || !neg) return 0;
+    int pos = 0, neg = 0;
+    for (int m = 0; m < np; ++m) {
+      ls_i64 side = ls_dotl(t->n, ls_subl(p[m], a));
+      pos |= side >= 0;
+      neg |= side <= 0;
     }
+    if (!pos || !neg) return 0;
   }
   // The facet normals (the plane loop above) and the triangle's normal did
   // not separate; the edge-edge axes, case (iii), are the last candidates:

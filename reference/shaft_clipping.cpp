@@ -74,12 +74,11 @@ bool clip_triangle(const Point& a, const Point& b, const Point& c, const std::ve
   return true;
 }
 
-// States of a shaft in intersecting_shafts_relative's out[] (all made 0 or 1
-// at the end): a miss is 0 throughout.
-constexpr uint8_t kTestedHit = 1;  // a hit decided pair by pair
-constexpr uint8_t kBlockHit = 2;   // a hit with its covered block
-constexpr uint8_t kLineHit = 3;    // a hit between two hits of its line
-constexpr uint8_t kOpen = 4;       // left open by the block walk, not decided yet
+// States of a shaft in intersecting_shafts_relative's out[]: a miss is 0
+// throughout, a hit 1; an open shaft is decided in its phase, before any
+// shaft reads it (the lines read shafts of earlier phases only).
+constexpr uint8_t kHit = 1;
+constexpr uint8_t kOpen = 2;  // left open by the block walk, not decided yet
 
 }  // namespace
 
@@ -263,37 +262,38 @@ void ShaftClipper::corners(int hull, ls_vec3l out[8]) const {
   for (int i = 0; i < 8; ++i) out[i] = ls_v3l(k[3 * i] * size, k[3 * i + 1] * size, k[3 * i + 2] * size);
 }
 
-// out[s] = 1 for every shaft s of block `block` of level `level`.
-void ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
+// out[s] = 1 for every shaft s of block `block` of level `level`; returns how many.
+int ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
   if (level == 0) {
-    out[block] = kBlockHit;  // made 1 at the end
-    return;
+    out[block] = kHit;
+    return 1;
   }
+  int count = 0;
   const std::vector<int>& first = children_first_[level];
-  for (int i = first[block]; i < first[block + 1]; ++i) accept_block(level - 1, children_[i], out);
+  for (int i = first[block]; i < first[block + 1]; ++i) count += accept_block(level - 1, children_[i], out);
+  return count;
 }
 
-void ShaftClipper::visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table,
-                               uint8_t* out, std::vector<int>* open, ShaftClipStats* stats) const {
+int ShaftClipper::visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table,
+                              uint8_t* out, std::vector<int>* open, ShaftClipStats* stats) const {
   if (level == 0) {  // a shaft: left open, decided after the walk in its phase
     out[block] = kOpen;
     open[shaft_lines_[block].phase].push_back(block);
-    return;
+    return 0;
   }
   if (stats) stats->block_tests++;
   // Disjoint from the block's hull (the exact decision of a pair, decide(),
   // for the hull of the block's 8 corners): every shaft of the block is a miss.
   const int hull = block_first_[level] + block;
-  if (!decide(hull, t, table, nullptr)) return;
+  if (!decide(hull, t, table, nullptr)) return 0;
   ls_vec3l corners[8];
   this->corners(hull, corners);
-  if (ls_triangle_covers_block(t.a, t.b, t.c, normal, corners)) {
-    accept_block(level, block, out);
-    return;
-  }
+  if (ls_triangle_covers_block(t.a, t.b, t.c, normal, corners)) return accept_block(level, block, out);
+  int accepted = 0;
   const std::vector<int>& first = children_first_[level];
   for (int i = first[block]; i < first[block + 1]; ++i)
-    visit_block(level - 1, children_[i], t, normal, table, out, open, stats);
+    accepted += visit_block(level - 1, children_[i], t, normal, table, out, open, stats);
+  return accepted;
 }
 
 // floor(x / s) for s > 0 (C++ division truncates toward zero).
@@ -333,13 +333,15 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   // Level L's blocks are the 15 face pairs (ids 0..14). The walk leaves the
   // shafts it cannot decide open, listed by phase.
   std::vector<int> open[5];
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) visit_block(levels_, pair, t, normal, table, out, open, stats);
+  int block_hits = 0;  // shafts accepted with a covered block
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair)
+    block_hits += visit_block(levels_, pair, t, normal, table, out, open, stats);
   // The open shafts, phase after phase (common/shaft_blocks.h, LINES OF
   // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
   // and a miss is a miss; only the others are decided pair by pair. A shaft's
   // lines are read where its coordinate is odd, at the even coordinates:
   // shafts of the phase before, all decided.
-  int tested = 0;
+  int tested = 0, hits = block_hits;
   for (int phase = 0; phase <= 4; ++phase) {
     for (const int s : open[phase]) {
       ++tested;
@@ -348,28 +350,20 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
       for (int i = 0; i < line.phase; ++i) {
         const int coord = line.coord[i], stride = line.stride[i];
         uint32_t hit[32];
-        for (int u = 0; u < n_; u += 2) hit[u] = out[s + (u - coord) * stride] != 0;
+        for (int u = 0; u < n_; u += 2) hit[u] = out[s + (u - coord) * stride];
         ls_line_inference(hit, n_, coord, &sure_hit, &sure_miss);
       }
       if (sure_hit) {
-        out[s] = kLineHit;
+        out[s] = kHit;
         if (stats) stats->line_accepts++;
       } else if (sure_miss) {
         out[s] = 0;
         if (stats) stats->line_rejects++;
       } else {
-        out[s] = decide(s, t, table, stats) ? kTestedHit : 0;
+        out[s] = decide(s, t, table, stats) ? kHit : 0;
       }
+      hits += out[s];
     }
-  }
-  // One pass: count the hits and those that came with a covered block, and
-  // make every state 0 or 1.
-  int hits = 0, block_hits = 0;
-  for (int s = 0; s < shaft_count(); ++s) {
-    const uint8_t state = out[s];
-    hits += state != 0;
-    block_hits += state == kBlockHit;
-    out[s] = state != 0;
   }
   if (stats) {
     stats->block_accepts += block_hits;
@@ -485,9 +479,7 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
     }
     ls_tri_sat sat;
     ls_tri_sat_init(a, b, c, &sat);
-    ls_rect_pair rects;  // the corners are two rectangles: their intervals from 2 dot products
-    ls_rect_pair_init(v, &rects);
-    if (ls_edge_axes_separate_hull(&sat, v, 8, &rects, dirs, ndirs)) {
+    if (ls_edge_axes_separate_points(&sat, v, 8, dirs, ndirs)) {
       if (stats) stats->edge_axis_rejects++;
       return false;
     }

@@ -166,9 +166,9 @@ class ShaftClipper {
     std::vector<uint8_t> code;    // 0: not computed yet; else 8 | bit v for each vertex v strictly outside
   };
   bool decide(int hull, const Triangle& t, PlaneDistances* table, ShaftClipStats* stats) const;
-  void accept_block(int level, int block, uint8_t* out) const;
-  void visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table, uint8_t* out,
-                   std::vector<int>* open, ShaftClipStats* stats) const;
+  int accept_block(int level, int block, uint8_t* out) const;
+  int visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table, uint8_t* out,
+                  std::vector<int>* open, ShaftClipStats* stats) const;  // returns the shafts accepted with blocks
 
   int n_;
   int64_t units_;

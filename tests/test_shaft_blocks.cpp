@@ -215,67 +215,6 @@ TEST_CASE("shaft blocks: the block walk equals the per-pair decisions at extreme
   CHECK(counts.hits > 0);
 }
 
-// ls_rect_pair_interval (common/shaft_predicates.h) gives a hull's interval
-// on an axis from its two rectangles: every shaft and block hull must be two
-// valid rectangles, and on random, axis-aligned and extreme axes (components
-// up to 2^41, corners at the lattice's far end) the interval must be the
-// points' own, and the edge-axis test with the rectangles the test with the
-// points.
-TEST_CASE("shaft blocks: hull intervals from two rectangles equal the corners' intervals", "[shaft][blocks]") {
-  Rng r(41);
-  const ls_i64 M = LS_LATTICE_MAX_UNITS, big = ls_i64{1} << 41;
-  long hulls = 0, axes = 0, mismatches = 0, separated = 0;
-  for (int n = 1; n <= 6; ++n) {
-    const ls_i64 units = n == 6 ? 16380 : (M / n) * n;
-    const ls_vec3l lo = n == 6 ? ls_v3l(M - units, M - units, 0) : ls_v3l(0, 0, 0);
-    for (int k = 0; k <= ls_block_levels(n); ++k) {
-      for (int b = 0; b < ls_block_count(n, k); ++b) {
-        ls_vec3l v[8];
-        ls_block_vertices(b, k, n, units, lo, v);
-        ls_rect_pair rects;
-        ls_rect_pair_init(v, &rects);
-        mismatches += rects.valid != 1;
-        ++hulls;
-        if (b % 7 != 0) continue;
-        for (int i = 0; i < 12; ++i) {
-          ls_vec3l axis = i < 3 ? ls_v3l(i == 0, i == 1, i == 2)
-                        : i < 6 ? ls_v3l(r.in(0, 1) ? big : -big, r.in(0, 1) ? big : -big, r.in(0, 1) ? big : -big)
-                                : r.box(-big, big);
-          if (i >= 9) axis = ls_v3l(0, r.in(-big, big), r.in(-big, big));
-          ls_i64 a0, a1, b0, b1;
-          ls_rect_pair_interval(&rects, axis, &a0, &a1);
-          ls_points_interval(v, 8, axis, &b0, &b1);
-          mismatches += a0 != b0 || a1 != b1;
-          ++axes;
-        }
-        // The edge-axis test with and without the rectangles.
-        ls_shaft_sat sat;
-        ls_shaft_sat_init(v, &sat);
-        for (int t = 0; t < 3; ++t) {
-          const ls_vec3l c = add(lo, r.box(-units / 4, units + units / 4));
-          const ls_i64 size = t == 0 ? units / 50 + 1 : units / 3 + 1;
-          ls_tri_sat tri;
-          ls_tri_sat_init(add(c, r.box(-size, size)), add(c, r.box(-size, size)), add(c, r.box(-size, size)), &tri);
-          const int with = ls_edge_axes_separate(&tri, &sat);
-          mismatches += with != ls_edge_axes_separate_points(&tri, sat.pts, sat.npts, sat.edge_d, sat.nedges);
-          separated += with;
-        }
-      }
-    }
-  }
-  // Corners that are not two rectangles are refused.
-  ls_vec3l v[8];
-  ls_shaft_vertices(0, 3, 15, ls_v3l(0, 0, 0), v);
-  v[2].x += 1;
-  ls_rect_pair rects;
-  ls_rect_pair_init(v, &rects);
-  CHECK(rects.valid == 0);
-  std::printf("rect intervals: %ld hulls, %ld axes, %ld edge-axis separations, %ld mismatches\n", hulls, axes,
-              separated, mismatches);
-  CHECK(mismatches == 0);
-  CHECK(separated > 0);
-}
-
 // The ShaftClipper compares bounding boxes in patch units (floor and ceil of
 // the triangle's extent divided by the patch size): at the borders of that
 // rounding (a triangle's extreme exactly on a patch line, one lattice unit
