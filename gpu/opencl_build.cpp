@@ -143,7 +143,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const cl_uint H = level_first[levels + 1];
   if (grid.offset_VoxelCandList.size() != static_cast<size_t>(V) + 1)
     throw Error("OpenCL line space build: the voxel grid does not belong to the scene");
-  const cl_int units = g.voxel_units, patches = n;
+  const cl_int rx = g.res[0], ry = g.res[1], units = g.voxel_units, patches = n;
 
   OpenClKernel mark = ctx.kernel("linespace_build.cl", "mark_nonempty");
   OpenClKernel assign = ctx.kernel("linespace_build.cl", "assign_line_spaces");
@@ -178,8 +178,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   // of one voxel needs: checked before any work starts.
   const std::vector<int32_t> tri_host = scene.packed_lattice_triangles();
   const uint64_t resident = tri_host.size() * 4 + (static_cast<uint64_t>(V) + 1) * 4 * 5 +
-                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + S * 4 * 7 +
-                            nonempty * 4 * 5 + (static_cast<uint64_t>(H) + 1) * 4 * 25 + (1u << 16);
+                            grid.voxelCandList.size() * 4 + static_cast<uint64_t>(S + H) * sat_bytes + S * 4 + (1u << 16);
   const uint64_t largest_words = (largest_count + 31) / 32;
   const uint64_t one_voxel = static_cast<uint64_t>(S) * 4 + largest_words * (S + 2 * H) * 4;
   ctx.require_memory(resident + one_voxel,
@@ -205,51 +204,16 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   assign.args(offV, index, V, S, options.min_candidates, offset_LS, nonempty_voxels);
   ctx.run(assign, V);
 
-  // Per voxel with a line space: its lower corner and candidate range
-  // (LS_VOXEL_INFO in linespace_build.cl), so that no work-item divides.
-  std::vector<cl_uint> voxel_info;
-  voxel_info.reserve(std::max<size_t>(nonempty, 1) * 5);
-  for (const uint32_t v : nonempty_host) {
-    const uint32_t x = v % g.res[0], y = (v / g.res[0]) % g.res[1], z = v / (static_cast<uint32_t>(g.res[0]) * g.res[1]);
-    const ls_vec3l lo = ls_voxel_lo(g, static_cast<int32_t>(x), static_cast<int32_t>(y), static_cast<int32_t>(z));
-    voxel_info.insert(voxel_info.end(), {static_cast<cl_uint>(lo.x), static_cast<cl_uint>(lo.y),
-                                         static_cast<cl_uint>(lo.z), grid.begin(v), grid.count(v)});
-  }
-  if (voxel_info.empty()) voxel_info.assign(5, 0);
-  const OpenClBuffer voxel_table = ctx.buffer_from(voxel_info, "voxel corners and candidate ranges");
-
-  // The shafts by phase, then by id (common/shaft_blocks.h, LINES OF
-  // SHAFTS): count_shafts runs once per phase. Each with its level-1 block
-  // and its odd coordinates and their strides (LS_SHAFT_LINE).
-  std::vector<cl_uint> shaft_lines;
+  // The shaft ids by phase, then by id (common/shaft_blocks.h, LINES OF
+  // SHAFTS): count_shafts runs once per phase.
+  std::vector<cl_uint> phase_order;
   cl_uint phase_first[6] = {0, 0, 0, 0, 0, 0};
   for (int phase = 0; phase <= 4; ++phase) {
-    for (cl_uint s = 0; s < S; ++s) {
-      ls_i32 coord[4] = {0, 0, 0, 0}, stride[4] = {0, 0, 0, 0};
-      const ls_i32 shaft = static_cast<ls_i32>(s);
-      if (ls_shaft_odd_axes(shaft, n, coord, stride) != phase) continue;
-      shaft_lines.push_back(s);
-      shaft_lines.push_back(levels >= 1 ? static_cast<cl_uint>(ls_block_parent(shaft, 0, n)) : 0u);
-      shaft_lines.push_back(static_cast<cl_uint>(phase));
-      for (int i = 0; i < 4; ++i) shaft_lines.push_back(static_cast<cl_uint>(coord[i]) | static_cast<cl_uint>(stride[i]) << 8);
-    }
-    phase_first[phase + 1] = static_cast<cl_uint>(shaft_lines.size() / 7);
+    for (cl_uint s = 0; s < S; ++s)
+      if (ls_shaft_phase(static_cast<ls_i32>(s), n) == phase) phase_order.push_back(s);
+    phase_first[phase + 1] = static_cast<cl_uint>(phase_order.size());
   }
-  const OpenClBuffer phase_shafts = ctx.buffer_from(shaft_lines, "shafts by phase");
-
-  // Per block of levels 1..L (h = level_first[k] + block): its parent's h and
-  // its 8 corners relative to the voxel (LS_BLOCK_INFO).
-  std::vector<cl_int> block_info;
-  for (int k = 1; k <= levels; ++k)
-    for (int b = 0; b < ls_block_count(n, k); ++b) {
-      block_info.push_back(k < levels ? static_cast<cl_int>(level_first[k + 1] + ls_block_parent(b, k, n)) : 0);
-      ls_vec3l corners[8];
-      ls_block_vertices(b, k, n, g.voxel_units, ls_v3l(0, 0, 0), corners);
-      for (const ls_vec3l& c : corners)
-        block_info.insert(block_info.end(), {static_cast<cl_int>(c.x), static_cast<cl_int>(c.y), static_cast<cl_int>(c.z)});
-    }
-  if (block_info.empty()) block_info.assign(25, 0);
-  const OpenClBuffer block_infos = ctx.buffer_from(block_info, "block parents and corners");
+  const OpenClBuffer phase_shafts = ctx.buffer_from(phase_order, "shafts by phase");
 
   // The shafts relative to a voxel's corner, prepared once.
   const OpenClBuffer table = ctx.buffer(static_cast<size_t>(S) * sat_bytes, "shaft table");
@@ -305,16 +269,16 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     // The blocks from the face pairs (level L) down to level 1, then the shafts.
     for (int k = levels; k >= 1; --k) {
       const cl_int level = k;
-      const cl_uint first_k = level_first[k];
-      cull.args(chunk_first, chunk_voxels, voxel_table, cand, tri, patches, level, first_k, H, block_table,
-                block_infos, hull_bases, hull_bits);
+      const cl_uint first_k = level_first[k], parent_first = k < levels ? level_first[k + 1] : 0;
+      cull.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, level, first_k,
+                parent_first, H, block_table, hull_bases, hull_bits);
       ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k), group);
     }
     for (int phase = 0; phase <= 4; ++phase) {
       const cl_uint size = phase_first[phase + 1] - phase_first[phase];
       if (size == 0) continue;
-      count.args(chunk_first, chunk_voxels, voxel_table, cand, tri, patches, S, phase_first[phase], size,
-                 phase_shafts, H, table, hull_bases, hull_bits, bases, bits, counts);
+      count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S,
+                 phase_first[phase], size, phase_shafts, H, table, hull_bases, hull_bits, bases, bits, counts);
       ctx.run(count, static_cast<size_t>(chunk_voxels) * size, group);
     }
     ctx.finish();

@@ -139,27 +139,24 @@ int ls_candidate_meets(__global const int* tri, uint t, ls_vec3l lo, const ls_sh
   return 1;
 }
 
-// The chunk's k-th voxel with a line space: its lower corner and candidate
-// range, from voxel_info (LS_VOXEL_INFO uints per voxel, made by the host:
-// lo x, y, z, first candidate, candidate count; no divisions per work-item).
-#define LS_VOXEL_INFO 5
-void ls_chunk_voxel(uint k, uint chunk_first, __global const uint* voxel_info, ls_vec3l* lo, uint* first,
-                    uint* count) {
-  __global const uint* info = voxel_info + LS_VOXEL_INFO * (size_t)(chunk_first + k);
-  *lo = ls_v3l((ls_i64)info[0], (ls_i64)info[1], (ls_i64)info[2]);
-  *first = info[3];
-  *count = info[4];
+// The voxel of the chunk's k-th non-empty voxel, its lower corner and candidate range.
+void ls_chunk_voxel(uint k, uint chunk_first, __global const uint* nonempty_voxels,
+                    __global const uint* offset_VoxelCandList, int rx, int ry, int voxel_units, ls_vec3l* lo,
+                    uint* first, uint* count) {
+  const uint v = nonempty_voxels[chunk_first + k];
+  const uint x = v % (uint)rx, y = (v / (uint)rx) % (uint)ry, z = v / ((uint)rx * (uint)ry);
+  *lo = ls_v3l((ls_i64)x * voxel_units, (ls_i64)y * voxel_units, (ls_i64)z * voxel_units);
+  *first = offset_VoxelCandList[v];
+  *count = offset_VoxelCandList[v + 1] - *first;
 }
 
 // One work-item per (chunk voxel, block of level `level`): which of the
 // candidates its parent left open meet the block's hull, and which cover it.
-// block_info: per block h of levels 1..L (h = level_first(k) + block), its
-// parent's h (levels below L) and its 8 corners (24 ints), made by the host.
-#define LS_BLOCK_INFO 25
-__kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const uint* voxel_info,
-                          __global const uint* voxelCandList, __global const int* tri, int patches, int level,
-                          uint level_first, uint blocks_total, __global const ls_shaft_sat* block_table,
-                          __global const int* block_info, __global const ulong* hull_base,
+__kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
+                          __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
+                          __global const int* tri, int rx, int ry, int voxel_units, int patches, int level,
+                          uint level_first, uint parent_first, uint blocks_total,
+                          __global const ls_shaft_sat* block_table, __global const ulong* hull_base,
                           __global uint* hull_bits) {
   const uint blocks = (uint)ls_block_count(patches, level);
   const size_t gid = get_global_id(0);
@@ -167,7 +164,7 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
   const uint k = (uint)(gid / blocks), blk = (uint)(gid % blocks);
   ls_vec3l lo;
   uint first, count;
-  ls_chunk_voxel(k, chunk_first, voxel_info, &lo, &first, &count);
+  ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
   ls_shaft_sat hull;  // the block's hull and corners, at the first open candidate
   ls_vec3l corners[8];
   int loaded = 0;
@@ -176,8 +173,7 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
   __global uint* maybe_out = base + (size_t)(level_first + blk) * words;
   __global uint* sure_out = base + (size_t)(blocks_total + level_first + blk) * words;
   const int top = level == ls_block_levels(patches);  // the face pairs: no parent
-  __global const int* info = block_info + LS_BLOCK_INFO * (size_t)(level_first + blk);
-  const uint parent = top ? 0u : (uint)info[0];
+  const uint parent = top ? 0u : parent_first + (uint)ls_block_parent((int)blk, level, patches);
   for (uint w = 0; w < words; ++w) {
     const uint all = (w + 1 < words || count % 32 == 0) ? 0xFFFFFFFFu : (1u << (count % 32)) - 1u;
     const uint parent_maybe = top ? all : base[(size_t)parent * words + w];
@@ -187,7 +183,7 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
       const uint bit = 31 - clz(open & (0u - open));
       if (!loaded) {
         ls_load_hull(block_table + level_first + blk, &hull);
-        for (int m = 0; m < 8; ++m) corners[m] = ls_v3l(info[1 + 3 * m], info[2 + 3 * m], info[3 + 3 * m]);
+        ls_block_vertices((int)blk, level, patches, voxel_units, ls_v3l(0, 0, 0), corners);
         loaded = 1;
       }
       int covers = 0;
@@ -203,34 +199,29 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
 }
 
 // One work-item per (chunk voxel, shaft of phase `phase`): the shafts
-// shaft_lines[phase_first .. phase_first + phase_size) (by phase, then by id;
-// common/shaft_blocks.h, LINES OF SHAFTS), LS_SHAFT_LINE uints each, made by
-// the host: the shaft, its level-1 block, how many odd coordinates it has and
-// each of them with the stride of its axis (coordinate | stride << 8). The
-// candidates its level-1 block left open are decided from the shaft's lines
-// where that is proven (their shafts of even coordinate were decided in the
-// launches of earlier phases) and tested otherwise, as the reference does.
-#define LS_SHAFT_LINE 7
-__kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const uint* voxel_info,
-                           __global const uint* voxelCandList, __global const int* tri, int patches, uint shafts,
-                           uint phase_first, uint phase_size, __global const uint* shaft_lines, uint blocks_total,
+// phase_order[phase_first .. phase_first + phase_size) (by phase, then by id;
+// common/shaft_blocks.h, LINES OF SHAFTS). The candidates its level-1 block
+// left open are decided from the shaft's 4 lines where that is proven (their
+// shafts of even coordinate were decided in the launches of earlier phases)
+// and tested otherwise, as the reference does.
+__kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
+                           __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
+                           __global const int* tri, int rx, int ry, int voxel_units, int patches, uint shafts,
+                           uint phase_first, uint phase_size, __global const uint* phase_order, uint blocks_total,
                            __global const ls_shaft_sat* table, __global const ulong* hull_base,
                            __global const uint* hull_bits, __global const ulong* bit_base, __global uint* bits,
                            __global uint* counts) {
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)chunk_voxels * phase_size) return;
-  const uint k = (uint)(gid / phase_size);
-  __global const uint* line = shaft_lines + LS_SHAFT_LINE * (size_t)(phase_first + (uint)(gid % phase_size));
-  const uint s = line[0];
+  const uint k = (uint)(gid / phase_size), s = phase_order[phase_first + (uint)(gid % phase_size)];
   ls_vec3l lo;
   uint first, count;
-  ls_chunk_voxel(k, chunk_first, voxel_info, &lo, &first, &count);
+  ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
   ls_shaft_sat shaft;  // copied from the table at the first open candidate (most shafts have none)
   int loaded = 0;
   // The shaft's level-1 block (none for N = 1: every candidate is open).
-  const int has_parent = patches > 1;
-  const uint parent = line[1];
-  const int odd = (int)line[2];
+  const int has_parent = ls_block_levels(patches) >= 1;
+  const uint parent = has_parent ? (uint)ls_block_parent((int)s, 0, patches) : 0u;
   const uint words = (count + 31) / 32;
   __global const uint* base = hull_bits + hull_base[k];
   __global uint* word_base = bits + bit_base[k];
@@ -242,10 +233,11 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
     uint open = maybe & ~sure, word = sure;
     if (open != 0) {  // the shaft's lines: the shafts of even coordinate are decided
       uint sure_hit = 0, sure_miss = 0, hit[32];
-      __global const uint* shaft_words = word_base + (size_t)w * shafts;
-      for (int i = 0; i < odd; ++i) {
-        const int coord = (int)(line[3 + i] & 0xFFu), stride = (int)(line[3 + i] >> 8);
-        for (int t = 0; t < patches; t += 2) hit[t] = shaft_words[(int)s + (t - coord) * stride];
+      for (int axis = 0; axis < 4; ++axis) {
+        const int coord = ls_shaft_coordinate((int)s, patches, axis);
+        if ((coord & 1) == 0) continue;
+        const int stride = ls_shaft_axis_stride(patches, axis);
+        for (int t = 0; t < patches; t += 2) hit[t] = word_base[(size_t)w * shafts + (uint)((int)s + (t - coord) * stride)];
         ls_line_inference(hit, patches, coord, &sure_hit, &sure_miss);
       }
       word |= open & sure_hit;
