@@ -80,8 +80,9 @@ typedef struct {
 
 // Is lattice coordinate x (relative to the voxel corner, in [0, voxel_units])
 // within `margin` of a patch border (including the voxel's edges)?
-LS_FN int ls_near_patch_border(float x, float patch_width, float margin) {
-  float k = ls_floorf(x / patch_width + 0.5f);
+// x_in_patches is x / patch_width, computed once for this test and the patch.
+LS_FN int ls_near_patch_border(float x, float x_in_patches, float patch_width, float margin) {
+  float k = ls_floorf(x_in_patches + 0.5f);
   return ls_fabsf(x - k * patch_width) <= margin;
 }
 
@@ -93,9 +94,14 @@ LS_FN ls_i32 ls_patch_of_point(ls_vec3f p, ls_i32 face, ls_vec3f lo, ls_i32 n, f
   ls_i32 axis = ls_face_axis(face);
   ls_i32 u = axis == 2 ? 0 : axis + 1, v = u == 2 ? 0 : u + 1;
   float patch_width = voxel_units / (float)n;
-  float pu = ls_comp(p, u) - ls_comp(lo, u), pv = ls_comp(p, v) - ls_comp(lo, v);
-  if (ls_near_patch_border(pu, patch_width, margin) || ls_near_patch_border(pv, patch_width, margin)) *ambiguous = 1;
-  ls_i32 i = (ls_i32)ls_floorf(pu / patch_width), j = (ls_i32)ls_floorf(pv / patch_width);
+  // The face's two coordinates, indexed (the face, and so u and v, changes
+  // from voxel to voxel: ls_comp would branch on it).
+  const float pc[3] = {p.x, p.y, p.z}, lc[3] = {lo.x, lo.y, lo.z};
+  float pu = pc[u] - lc[u], pv = pc[v] - lc[v];
+  float qu = pu / patch_width, qv = pv / patch_width;
+  if (ls_near_patch_border(pu, qu, patch_width, margin) | ls_near_patch_border(pv, qv, patch_width, margin))
+    *ambiguous = 1;
+  ls_i32 i = (ls_i32)ls_floorf(qu), j = (ls_i32)ls_floorf(qv);
   i = i < 0 ? 0 : (i > n - 1 ? n - 1 : i);
   j = j < 0 ? 0 : (j > n - 1 ? n - 1 : j);
   return ls_patch_id(face, i, j, n);
@@ -154,8 +160,9 @@ LS_FN ls_shaft_choice ls_choose_shaft_between(ls_grid g, ls_ray ray, ls_i32 x, l
     }
   }
   if (axis_in < 0 || !(t_in < t_out)) return choice;
-  ls_i32 face_in = 2 * axis_in + (ls_comp(ray.d, axis_in) > 0.0f ? 0 : 1);
-  ls_i32 face_out = 2 * axis_out + (ls_comp(ray.d, axis_out) > 0.0f ? 1 : 0);
+  const float d[3] = {ray.d.x, ray.d.y, ray.d.z};
+  ls_i32 face_in = 2 * axis_in + (d[axis_in] > 0.0f ? 0 : 1);
+  ls_i32 face_out = 2 * axis_out + (d[axis_out] > 0.0f ? 1 : 0);
 
   // Entry and exit patches, each with its rounding margin.
   float o_max = ls_fabsf(ray.o.x);
