@@ -111,7 +111,8 @@ void run_dump(const DumpArgs& args) {
     throw Error("cannot create output folder '" + args.folder + "'" + (ec ? ": " + ec.message() : ""));
   std::vector<std::pair<std::string, const std::vector<uint32_t>*>> buffers = {
       {"offset_VoxelCandList", &grid.offset_VoxelCandList}, {"voxelCandList", &grid.voxelCandList}};
-  std::vector<std::pair<std::string, const std::vector<uint8_t>*>> byte_buffers;
+  std::vector<std::pair<std::string, const std::vector<uint8_t>*>> byte_buffers = {
+      {"emptyDistance", &grid.emptyDistance}};
   if (with_line_space && compact) {
     buffers.push_back({"offset_LS", &compact_unsorted.offset_LS});
     byte_buffers.push_back({"lsCompact", &compact_unsorted.lsCompact});

@@ -283,7 +283,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
       const CompactLineSpace ocl_compact_all = compact_line_space(ocl_ls, ocl_ls.lsCandList, ocl_grid);
       const CompactLineSpace ocl_compact_auto = compact_line_space(ocl_auto_ls, ocl_auto_ls.lsCandList, ocl_grid);
       const bool grid_same = same_buffer(grid.offset_VoxelCandList, ocl_grid.offset_VoxelCandList) &&
-                             same_buffer(grid.voxelCandList, ocl_grid.voxelCandList);
+                             same_buffer(grid.voxelCandList, ocl_grid.voxelCandList) &&
+                             same_buffer(grid.emptyDistance, ocl_grid.emptyDistance);
       const bool ls_same = line_space.shafts_per_voxel == ocl_ls.shafts_per_voxel &&
                            same_buffer(line_space.offset_LS, ocl_ls.offset_LS) &&
                            same_buffer(line_space.lineSpaces, ocl_ls.lineSpaces) &&

@@ -124,6 +124,128 @@ LS_FN int ls_dda_next(ls_grid g, ls_dda* w) {
   return 1;
 }
 
+// JUMPING OVER AN EMPTY CUBE. The steps of ls_dda_next visit the slab
+// crossings of the three axes merged in the order of (t, axis): the least t
+// first, ties x before y before z (each axis' crossings come in order of their
+// t, since (face - o) / d is monotone in the face). So the state the steps
+// reach after any crossing follows from that crossing alone: on every other
+// axis, the walk has taken exactly the crossings that come before it in this
+// order. ls_dda_jump uses that to leave a cube of cells the caller knows to be
+// empty in one go, landing in exactly the cell, with exactly the values, that
+// ls_dda_next's steps reach when they first leave the cube.
+
+// Is crossing (t, axis) before crossing (t_ref, axis_ref) in the walk's order?
+LS_FN int ls_dda_crossing_before(float t, int axis, float t_ref, int axis_ref) {
+  return t < t_ref || (t == t_ref && axis < axis_ref);
+}
+
+// Lattice coordinate of the j-th boundary (j >= 1) the ray crosses along
+// `axis` from the current cell: j = 1 is the cell's exit face.
+LS_FN ls_i32 ls_dda_crossing_face(ls_grid g, const ls_dda* w, int axis, ls_i32 j) {
+  const ls_i32 s = w->step[axis];
+  return (w->cell[axis] + (s > 0 ? 1 : 0) + s * (j - 1)) * g.voxel_units;
+}
+
+// Set axis' slab state for the cell j >= 1 cells on from the current one,
+// entered through crossing j at t_entry and left through crossing j + 1 at
+// t_leave.
+LS_FN void ls_dda_move_axis(ls_grid g, ls_dda* w, int axis, ls_i32 j, float t_entry, float t_leave) {
+  const ls_i32 s = w->step[axis];
+  w->after_face[axis] = ls_dda_crossing_face(g, w, axis, j + 2);
+  w->cell[axis] += s * j;
+  w->t_prev[axis] = t_entry;
+  w->t_next[axis] = t_leave;
+  w->t_after[axis] = ls_dda_face_t(w, axis, w->after_face[axis]);
+}
+
+// How many crossings along axis b (at most `most`) the walk takes before
+// crossing (t_a, a), with the t of the last of them and of the one after it.
+// The first two are the walk's own t_next and t_after; beyond them the count
+// starts from where the ray's line is at t_a (an estimate) and is settled
+// with the exact crossings, since the walk's own t values decide.
+LS_FN ls_i32 ls_dda_crossings_before(ls_grid g, const ls_dda* w, int b, ls_i32 most, float t_a, int a,
+                                     float* t_last, float* t_following) {
+  if (most == 0 || !ls_dda_crossing_before(w->t_next[b], b, t_a, a)) return 0;
+  if (most == 1 || !ls_dda_crossing_before(w->t_after[b], b, t_a, a)) {
+    *t_last = w->t_next[b];
+    *t_following = w->t_after[b];
+    return 1;
+  }
+  const float p = w->o[b] + w->d[b] * t_a;
+  ls_i32 j = w->step[b] * ((ls_i32)ls_floorf(p / (float)g.voxel_units) - w->cell[b]);
+  j = j < 2 ? 2 : (j > most ? most : j);
+  float t_j = ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j));
+  float t_j1 = ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j + 1));
+  while (j < most && ls_dda_crossing_before(t_j1, b, t_a, a)) {
+    ++j;
+    t_j = t_j1;
+    t_j1 = ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j + 1));
+  }
+  while (j > 2 && !ls_dda_crossing_before(t_j, b, t_a, a)) {
+    --j;
+    t_j1 = t_j;
+    t_j = ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j));
+  }
+  // Crossing 2 (t_after) is before t_a, so j >= 2 holds.
+  *t_last = t_j;
+  *t_following = t_j1;
+  return j;
+}
+
+// Leave the cube of cells within Chebyshev distance `radius` (>= 1) of the
+// current cell, clipped to the grid, which the caller knows to be empty: the
+// walk moves to the first cell outside it, in the state ls_dda_next's steps
+// reach there. Returns 0 when those steps would end the walk inside the cube
+// or leave the grid from it. *t_cube_exit is the t of the crossing that leaves
+// the cube (the grid's walk, which ends once t_exit reaches its best hit,
+// needs it: no cell inside the cube has a larger t_exit).
+LS_FN int ls_dda_jump(ls_grid g, ls_dda* w, ls_i32 radius, float* t_cube_exit) {
+  // Compute the cube's far cell on each axis and the crossing that leaves it.
+  ls_i32 far[3];
+  float t_leave[3];
+  for (int k = 0; k < 3; ++k) {
+    const ls_i32 s = w->step[k];
+    ls_i32 f = w->cell[k] + s * radius;
+    f = f < 0 ? 0 : (f > g.res[k] - 1 ? g.res[k] - 1 : f);
+    far[k] = f;
+    t_leave[k] = f == w->cell[k] ? w->t_next[k]
+                                 : ls_dda_face_t(w, k, ls_dda_crossing_face(g, w, k, s * (f - w->cell[k]) + 1));
+  }
+  // The first of the three in the walk's order is where the walk leaves the cube.
+  int a = 0;
+  if (t_leave[1] < t_leave[a]) a = 1;
+  if (t_leave[2] < t_leave[a]) a = 2;
+  const float t_a = t_leave[a];
+  *t_cube_exit = t_a;
+  // The steps end inside the cube when a crossing up to this one reaches the
+  // walk's end, and leave the grid when the cube's face is the grid's.
+  if (w->t_exit >= w->t_end || t_a >= w->t_end) return 0;
+  const ls_i32 s_a = w->step[a];
+  if (far[a] + s_a < 0 || far[a] + s_a >= g.res[a]) return 0;
+
+  // Move each other axis past the crossings it takes before t_a, then axis a
+  // past the cube's face.
+  for (int b = 0; b < 3; ++b) {
+    if (b == a || w->step[b] == 0) continue;
+    float t_last, t_following;
+    const ls_i32 j = ls_dda_crossings_before(g, w, b, w->step[b] * (far[b] - w->cell[b]), t_a, a, &t_last,
+                                             &t_following);
+    if (j > 0) ls_dda_move_axis(g, w, b, j, t_last, t_following);
+  }
+  const ls_i32 j_a = s_a * (far[a] - w->cell[a]) + 1;
+  ls_dda_move_axis(g, w, a, j_a, t_a, ls_dda_face_t(w, a, ls_dda_crossing_face(g, w, a, j_a + 1)));
+
+  // The new cell's interval, as ls_dda_next sets it (every crossing in the
+  // cube came before t_end, so the walk entered the new cell at t_a, or at its
+  // old t_enter should the ray's first cell have been entered later).
+  w->t_enter = t_a > w->t_enter ? t_a : w->t_enter;
+  float tn = w->t_next[0] < w->t_next[1] ? w->t_next[0] : w->t_next[1];
+  tn = tn < w->t_next[2] ? tn : w->t_next[2];
+  w->t_exit = tn < w->t_end ? tn : w->t_end;
+  if (w->t_exit < w->t_enter) w->t_exit = w->t_enter;
+  return 1;
+}
+
 LS_FN ls_i32 ls_dda_voxel(ls_grid g, const ls_dda* w) {
   return ls_voxel_index(g, w->cell[0], w->cell[1], w->cell[2]);
 }

@@ -26,6 +26,7 @@
 #include "compact_layout.h"
 #include "dda.h"
 #include "early_out.h"
+#include "empty_space.h"
 #include "linespace_layout.h"
 #include "ray_triangle.h"
 #include "trace_methods.h"
@@ -44,6 +45,7 @@ typedef struct {
   ls_i32 structure;  // LS_STRUCTURE_*
   LS_GLOBAL const ls_u32* offset_VoxelCandList;
   LS_GLOBAL const ls_u32* voxelCandList;
+  LS_GLOBAL const ls_u8* emptyDistance;  // per voxel (empty_space.h); may be null
   LS_GLOBAL const float* triangles;  // 9 floats per triangle (grid space)
   ls_i32 shafts;                     // 15 N^4
   ls_i32 layout;                     // LS_LAYOUT_*
@@ -251,6 +253,21 @@ LS_HOT_FN int ls_early_out_here(const ls_structure* S, const ls_selection* sel, 
 // After a voxel: a hit inside its interval cannot be beaten by a later voxel.
 LS_FN int ls_walk_done(ls_hit best, const ls_dda* walk) { return best.t <= walk->t_exit; }
 
+// Advance the walk to the next voxel it must look at; 0 when the walk ends.
+// An empty voxel of empty distance d >= LS_EMPTY_JUMP_DISTANCE sits in a cube
+// of empty voxels d - 1 wide on every side (empty_space.h): the walk jumps to
+// the first voxel after it (ls_dda_jump), in exactly the state its steps
+// would reach there, so every hit and counter stays the same. The grid, which
+// checks ls_walk_done after every voxel (the line space only after voxels
+// with candidates), ends where a step inside the cube would have ended it.
+LS_HOT_FN int ls_walk_next(const ls_structure* S, ls_dda* walk, ls_hit best) {
+  const ls_i32 d = S->emptyDistance ? (ls_i32)S->emptyDistance[ls_dda_voxel(S->g, walk)] : 0;
+  if (d < LS_EMPTY_JUMP_DISTANCE) return ls_dda_next(S->g, walk);
+  float t_cube_exit;
+  if (!ls_dda_jump(S->g, walk, d - 1, &t_cube_exit)) return 0;
+  return !(S->structure == LS_STRUCTURE_GRID && best.t <= t_cube_exit);
+}
+
 // The closest hit, or the trace method's hit. (app/explain/ray_walk_record.cpp
 // walks with the same steps and records each.)
 LS_FN ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
@@ -274,7 +291,7 @@ LS_FN ls_hit ls_trace_closest(const ls_structure* S, ls_ray ray, ls_counts* c) {
         return best;
     }
     if (ls_walk_done(best, &walk)) break;
-  } while (ls_dda_next(S->g, &walk));
+  } while (ls_walk_next(S, &walk, best));
   return best;
 }
 
@@ -284,6 +301,9 @@ LS_FN int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
   ls_dda walk;
   if (!ls_dda_begin(S->g, ray, &walk)) return 0;
   const ls_ray_shear shear = ls_make_shear(ray.d);
+  ls_hit no_hit;  // any hit ends the walk, so it never goes on with one
+  no_hit.t = LS_FLOAT_INF;
+  no_hit.primitive = LS_NO_HIT;
   do {
     ls_selection sel;
     if (!ls_voxel_candidates(S, ray, &walk, &sel, c)) continue;
@@ -292,7 +312,7 @@ LS_FN int ls_trace_occluded(const ls_structure* S, ls_ray ray, ls_counts* c) {
       ++c->triangle_tests;
       if (ls_hit_candidate(S, ray, shear, &walk, &sel, ls_selection_triangle(&sel, i), &t)) return 1;
     }
-  } while (ls_dda_next(S->g, &walk));
+  } while (ls_walk_next(S, &walk, no_hit));
   return 0;
 }
 

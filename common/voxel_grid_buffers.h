@@ -14,6 +14,7 @@ struct VoxelGridBuffers {
   ls_grid grid{};
   std::vector<uint32_t> offset_VoxelCandList;  // V+1 exclusive prefix sums of the candidate counts
   std::vector<uint32_t> voxelCandList;         // triangle indices, ascending within each voxel
+  std::vector<uint8_t> emptyDistance;          // V bytes: how far empty space reaches (empty_space.h)
 
   uint32_t begin(uint32_t voxel) const { return offset_VoxelCandList[voxel]; }
   uint32_t end(uint32_t voxel) const { return offset_VoxelCandList[voxel + 1]; }

@@ -123,10 +123,22 @@ VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
   sort.args(offsets, V, list);
   ctx.run(sort, V);
 
+  // Pass 3: the empty distances, seeded from the counts, one pass per axis.
+  OpenClKernel seed = ctx.kernel("voxelize.cl", "empty_distance_seed");
+  OpenClKernel pass = ctx.kernel("voxelize.cl", "empty_distance_pass");
+  OpenClBuffer distance[2] = {ctx.buffer(V, "emptyDistance"), ctx.buffer(V, "emptyDistance (pass)")};
+  seed.args(offsets, V, distance[0]);
+  ctx.run(seed, V);
+  for (cl_int axis = 0; axis < 3; ++axis) {
+    pass.args(rx, ry, rz, units, n, axis, distance[axis % 2], distance[(axis + 1) % 2]);
+    ctx.run(pass, V);
+  }
+
   VoxelGridBuffers out;
   out.grid = g;
   out.offset_VoxelCandList = ctx.read_vector<uint32_t>(offsets, static_cast<size_t>(V) + 1);
   out.voxelCandList = ctx.read_vector<uint32_t>(list, total);
+  out.emptyDistance = ctx.read_vector<uint8_t>(distance[1], V);
   return out;
 }
 

@@ -155,6 +155,7 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
   ctx_->require_memory(bytes, largest, "tracing this structure");
   buffers_.offset_VoxelCandList = ctx_->buffer_from(grid_.offset_VoxelCandList, "offset_VoxelCandList");
   buffers_.voxelCandList = ctx_->buffer_from(grid_.voxelCandList, "voxelCandList");
+  if (!grid_.emptyDistance.empty()) buffers_.emptyDistance = ctx_->buffer_from(grid_.emptyDistance, "emptyDistance");
   buffers_.triangles = ctx_->buffer_from(scene_.triangle_vertices, "triangles");
   albedo_ = ctx_->buffer_from(scene_.albedo, "albedo");
   lights_ = ctx_->buffer_from(scene_.lights, "lights");
@@ -269,6 +270,7 @@ std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
   std::map<std::string, uint64_t> out = {
       {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
       {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
+      {"emptyDistance", grid_.emptyDistance.size()},
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
   if (compact_) add_compact_buffer_bytes(*compact_, compact_back_, out);  // as the reference: what the tracer reads
   if (ls_) {

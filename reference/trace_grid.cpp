@@ -28,6 +28,7 @@ bool GridTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
 std::map<std::string, uint64_t> GridTracer::buffer_bytes() const {
   return {{"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
           {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
+          {"emptyDistance", grid_.emptyDistance.size()},
           {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
 }
 

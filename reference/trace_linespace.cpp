@@ -67,6 +67,7 @@ std::map<std::string, uint64_t> LineSpaceTracer::buffer_bytes() const {
   std::map<std::string, uint64_t> bytes = {
       {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
       {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
+      {"emptyDistance", grid_.emptyDistance.size()},
       {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
   if (compact_) {
     // The compact layout: what the tracer reads, nothing else.

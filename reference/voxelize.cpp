@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "common/empty_space.h"
 #include "common/exact_predicates.h"
 
 namespace ls {
@@ -42,6 +43,20 @@ void for_each_overlapped_voxel(const GridScene& scene, size_t t, Visit visit) {
 
 }  // namespace
 
+std::vector<uint8_t> empty_distances(const ls_grid& g, const std::vector<uint32_t>& offsets) {
+  const size_t voxels = static_cast<size_t>(ls_voxel_count(g));
+  std::vector<uint8_t> in(voxels), out(voxels);
+  for (size_t v = 0; v < voxels; ++v) in[v] = ls_empty_distance_seed(offsets[v + 1] - offsets[v]);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int z = 0; z < g.res[2]; ++z)
+      for (int y = 0; y < g.res[1]; ++y)
+        for (int x = 0; x < g.res[0]; ++x)
+          out[static_cast<size_t>(ls_voxel_index(g, x, y, z))] = ls_empty_distance_pass(g, in.data(), axis, x, y, z);
+    in.swap(out);
+  }
+  return in;
+}
+
 VoxelGridBuffers voxelize(const GridScene& scene) {
   VoxelGridBuffers out;
   out.grid = scene.grid;
@@ -60,6 +75,8 @@ VoxelGridBuffers voxelize(const GridScene& scene) {
   std::vector<uint32_t> cursor(offsets.begin(), offsets.end() - 1);
   for (size_t t = 0; t < scene.triangle_count(); ++t)
     for_each_overlapped_voxel(scene, t, [&](uint32_t v) { out.voxelCandList[cursor[v]++] = static_cast<uint32_t>(t); });
+  // Pass 3: how far the empty space around each voxel reaches.
+  out.emptyDistance = empty_distances(scene.grid, offsets);
   out.offset_VoxelCandList = std::move(offsets);
   return out;
 }

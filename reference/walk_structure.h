@@ -25,6 +25,7 @@ inline ls_structure grid_walk_structure(const GridScene& scene, const VoxelGridB
   S.structure = LS_STRUCTURE_GRID;
   S.offset_VoxelCandList = grid.offset_VoxelCandList.data();
   S.voxelCandList = grid.voxelCandList.data();
+  S.emptyDistance = grid.emptyDistance.empty() ? nullptr : grid.emptyDistance.data();
   S.triangles = reinterpret_cast<const float*>(scene.triangle_vertices.data());
   S.method = {LS_TRACE_CLOSEST, 2, 1, 0};
   return S;

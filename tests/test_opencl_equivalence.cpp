@@ -67,6 +67,7 @@ void require_same(const std::string& what, const std::vector<T>& reference, cons
 void require_same_grid(const std::string& scene, const VoxelGridBuffers& ref, const VoxelGridBuffers& ocl) {
   require_same(scene + " offset_VoxelCandList", ref.offset_VoxelCandList, ocl.offset_VoxelCandList);
   require_same(scene + " voxelCandList", ref.voxelCandList, ocl.voxelCandList);
+  require_same(scene + " emptyDistance", ref.emptyDistance, ocl.emptyDistance);
 }
 
 void require_same_line_space(const std::string& scene, const LineSpaceBuffers& ref, const LineSpaceBuffers& ocl) {

@@ -55,6 +55,7 @@
   BUFFER(float, triangles)                    \
   BUFFER(ls_u32, offset_VoxelCandList)        \
   BUFFER(ls_u32, voxelCandList)               \
+  BUFFER(ls_u8, emptyDistance)                \
   /* the line space, thesis layout */         \
   BUFFER(ls_u32, offset_LS)                   \
   BUFFER(ls_u32, lineSpaces)                  \

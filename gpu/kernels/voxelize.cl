@@ -10,8 +10,13 @@
 //                     next slot taken with an atomic increment of a cursor;
 //   sort_voxel_slices one work-item per voxel sorts its slice ascending, so the
 //                     result is the reference's "ascending triangle index per
-//                     voxel" whatever order the atomics handed out the slots.
+//                     voxel" whatever order the atomics handed out the slots;
+//   empty_distance_seed, empty_distance_pass
+//                     one work-item per voxel: its empty distance
+//                     (common/empty_space.h), seeded from the counts, then one
+//                     pass along each axis.
 // Triangles come as 9 lattice integers each (int32, absolute grid space).
+#include "empty_space.h"
 #include "exact_predicates.h"
 #include "grid_layout.h"
 
@@ -121,4 +126,20 @@ __kernel void sort_voxel_slices(__global const uint* offset_VoxelCandList, uint 
     list[end] = top;
     ls_sift_down(list, 0, end);
   }
+}
+
+__kernel void empty_distance_seed(__global const uint* offset_VoxelCandList, uint voxel_count,
+                                  __global uchar* emptyDistance) {
+  const uint v = (uint)get_global_id(0);
+  if (v >= voxel_count) return;
+  emptyDistance[v] = ls_empty_distance_seed(offset_VoxelCandList[v + 1] - offset_VoxelCandList[v]);
+}
+
+__kernel void empty_distance_pass(int rx, int ry, int rz, int voxel_units, int patches, int axis,
+                                  __global const uchar* in, __global uchar* out) {
+  const ls_grid g = ls_make_grid(rx, ry, rz, voxel_units, patches);
+  const uint v = (uint)get_global_id(0);
+  if (v >= (uint)ls_voxel_count(g)) return;
+  const int x = (int)(v % (uint)rx), y = (int)((v / (uint)rx) % (uint)ry), z = (int)(v / ((uint)rx * (uint)ry));
+  out[v] = ls_empty_distance_pass(g, in, axis, x, y, z);
 }
