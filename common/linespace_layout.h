@@ -183,20 +183,4 @@ LS_FN ls_shaft_choice ls_choose_shaft_between(ls_grid g, ls_ray ray, ls_i32 x, l
   return choice;
 }
 
-// The same choice for a ray not being walked: the slab crossings from the box.
-LS_FN ls_shaft_choice ls_choose_shaft(ls_grid g, ls_ray ray, ls_i32 x, ls_i32 y, ls_i32 z) {
-  const float unit = (float)g.voxel_units;
-  const ls_i32 cell[3] = {x, y, z};
-  float t_near[3] = {0.0f, 0.0f, 0.0f}, t_far[3] = {0.0f, 0.0f, 0.0f};
-  for (int k = 0; k < 3; ++k) {
-    const float d = ls_comp(ray.d, k);
-    if (d == 0.0f) continue;
-    const float o = ls_comp(ray.o, k), l = (float)cell[k] * unit;
-    const float ta = (l - o) / d, tb = (l + unit - o) / d;
-    t_near[k] = ta < tb ? ta : tb;
-    t_far[k] = ta < tb ? tb : ta;
-  }
-  return ls_choose_shaft_between(g, ray, x, y, z, t_near, t_far);
-}
-
 #endif

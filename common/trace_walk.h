@@ -7,7 +7,7 @@
 // tests a selection of candidates:
 //   - the grid: the voxel's whole list;
 //   - the line space: the list of the shaft its line passes through
-//     (ls_choose_shaft, linespace_layout.h), in either layout (thesis or
+//     (ls_choose_shaft_between, linespace_layout.h), in either layout (thesis or
 //     compact, compact_layout.h); the voxel's whole list where the shaft is
 //     not certain (near a patch border) or where the build left the voxel
 //     without a line space (LS_VOXEL_LIST); nothing in an empty voxel.
@@ -156,7 +156,7 @@ LS_FN void ls_select_thesis_shaft(const ls_structure* S, ls_u32 v, ls_i32 shaft,
 }
 
 // The shaft of the walk's current voxel, from the slab crossings the DDA has
-// already computed (the same values ls_choose_shaft computes from the box).
+// already computed: the voxel's slab crossings, entry and exit, per axis.
 LS_FN ls_shaft_choice ls_choose_shaft_in_walk(ls_grid g, ls_ray ray, const ls_dda* walk) {
   return ls_choose_shaft_between(g, ray, walk->cell[0], walk->cell[1], walk->cell[2], walk->t_prev, walk->t_next);
 }

@@ -3,7 +3,7 @@
 //
 // In each non-empty voxel the ray's entry and exit points give the entry and
 // exit patches, hence the shaft and the direction it is walked in
-// (ls_choose_shaft in common/linespace_layout.h). The exact segment of the
+// (ls_choose_shaft_between in common/linespace_layout.h). The exact segment of the
 // ray inside the voxel lies in that shaft, so the shaft's list holds every
 // triangle whose closed geometry meets it, and the closest-hit method tests
 // them all. It can still differ from the grid by a near tie: where the float

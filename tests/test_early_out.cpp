@@ -8,6 +8,7 @@
 #include <random>
 
 #include "common/early_out.h"
+#include "common/trace_walk.h"
 #include "reference/sort_candidates.h"
 #include "test_scenes.h"
 
@@ -41,7 +42,9 @@ TEST_CASE("exact early-out: the depth function never decreases along a shaft's r
   for (int i = 0; i < 20000; ++i) {
     const ls_vec3f o = ls_v3f(pos(rng), pos(rng), pos(rng)), t = ls_v3f(pos(rng), pos(rng), pos(rng));
     const ls_ray ray{o, ls_sub(t, o), 0.0f, LS_FLOAT_INF};
-    const ls_shaft_choice choice = ls_choose_shaft(g, ray, 0, 0, 0);
+    ls_dda walk;
+    if (!ls_dda_begin(g, ray, &walk)) continue;  // the voxel is the whole grid: its walk's first voxel
+    const ls_shaft_choice choice = ls_choose_shaft_in_walk(g, ray, &walk);
     if (choice.shaft < 0) continue;
     ++chosen;
     const ls_early_out_shaft e = ls_early_out_begin(ray, choice.shaft, choice.front_to_back, g, ls_v3f(0, 0, 0));
