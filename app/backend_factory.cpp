@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
 #include "gpu/opencl_build.h"
@@ -110,6 +111,7 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
                           : std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, kept->line_space.get(),
                                                            kept->sorted.get(), m);
     const OpenClTracer* device_tracer = tracer.get();
+    b.camera_renderer = [device_tracer](const Camera& camera) { return device_tracer->render(camera); };
     b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
     b.tracer = std::move(tracer);
   };
@@ -122,6 +124,10 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
 }
 
 }  // namespace
+
+Frame BuiltBackend::render(const GridScene& scene, const Camera& camera) const {
+  return camera_renderer ? camera_renderer(camera) : render_frame(scene, primary_rays(camera, scene), *tracer);
+}
 
 Frame BuiltBackend::render(const GridScene& scene, const std::vector<ls_ray>& rays) const {
   return frame_renderer ? frame_renderer(rays) : render_frame(scene, rays, *tracer);

@@ -43,8 +43,10 @@ struct BuiltBackend {
   std::shared_ptr<void> buffers;            // whatever the tracer reads
   std::map<std::string, double> build_ms;   // per build step
   std::map<std::string, uint64_t> counts;   // structure statistics for --json
-  // Set by backends that render a whole frame at once (opencl); else null and
-  // common/frame.h's render_frame drives the tracer.
+  // Set by backends that render a whole frame at once (opencl): the frame of
+  // a camera (its rays made where the frame is traced) and the frame of given
+  // rays; else null and common/frame.h's render_frame drives the tracer.
+  std::function<Frame(const Camera&)> camera_renderer;
   std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
   // Where the structure serves every trace method (the line space: a method
   // only chooses which candidates of its lists are tested), this replaces
@@ -53,7 +55,11 @@ struct BuiltBackend {
   // Embree).
   std::function<void(BuiltBackend&, ls_trace_method)> switch_method;
   double total_build_ms() const;
-  // One frame: the backend's own frame renderer, or render_frame with the tracer.
+  // One frame of `camera` (primary_rays' rays): the backend's own renderer,
+  // or render_frame with the tracer over primary_rays (made inside, so the
+  // frame's CPU time includes them on every backend).
+  Frame render(const GridScene& scene, const Camera& camera) const;
+  // One frame of given rays (one per pixel), as above.
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
 

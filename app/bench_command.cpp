@@ -112,7 +112,7 @@ void run_bench(const BenchArgs& args) {
       Frame frame;
       for (int i = 0; i < args.frames; ++i) {
         const std::clock_t cpu_start = std::clock();
-        frame = built.render(gs, rays);
+        frame = built.render(gs, scene.camera);
         cpu_times.push_back(1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
         times.push_back(frame.render_ms);
         kernel_times.push_back(frame.kernel_ms);

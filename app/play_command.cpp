@@ -3,6 +3,7 @@
 //
 // The structure is built once for the scene's lattice; each frame then only
 // makes the primary rays of its camera (camera_path.h) in the same grid space
+// (on the host, or on the device for OpenCL: common/pinhole.h either way)
 // and traces them with the built backend, exactly as `render --camera` traces
 // one camera. Per frame it keeps the trace time (wall and the process' CPU
 // time), rays per second and triangle tests per ray; the summary is the median
@@ -26,7 +27,6 @@
 #include "scene_options.h"
 #include "scene_summary.h"
 #include "common/camera_file.h"
-#include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/output_files.h"
 
@@ -108,14 +108,13 @@ void run_play(const PlayArgs& args) {
   const std::vector<Camera> cameras = path_cameras(path, scene);
   const BuiltBackend built = build_backend(gs, args.options);
 
-  // Each frame: its rays in the same grid space, then the trace alone is timed.
+  // Each frame: the camera's rays in the same grid space and their trace, timed.
   nlohmann::json frames = nlohmann::json::array();
   std::vector<double> frame_ms;
   uint64_t rays = 0, tests = 0;
   for (size_t k = 0; k < cameras.size(); ++k) {
-    const std::vector<ls_ray> primary = primary_rays(cameras[k], gs);
     const std::clock_t cpu_start = std::clock();
-    const Frame frame = built.render(gs, primary);
+    const Frame frame = built.render(gs, cameras[k]);
     const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (pattern) write_image((*pattern)(static_cast<int>(k)), frame.width, frame.height, frame.rgb);
     frame_ms.push_back(frame.render_ms);

@@ -33,9 +33,8 @@ void run_render(const RenderArgs& args) {
   const SceneRays frame_setup = load_scene_rays(args.scene, args.overrides, args.options.line_space);
   const Scene& scene = frame_setup.scene;
   const GridScene& grid_scene = frame_setup.grid_scene;
-  const std::vector<ls_ray>& rays = frame_setup.rays;
   BuiltBackend built = build_backend(grid_scene, args.options);
-  const Frame frame = built.render(grid_scene, rays);
+  const Frame frame = built.render(grid_scene, scene.camera);
 
   // Write the outputs, each whole or not at all.
   const std::string image = args.image.empty() ? scene.name + ".png" : args.image;

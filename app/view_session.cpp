@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "common/camera_rays.h"
 #include "common/error.h"
 
 namespace ls {
@@ -143,11 +142,9 @@ bool ViewSession::approximate() const {
 
 bool ViewSession::update() {
   if (!dirty_) return false;
-  // The rays of the current camera, in the grid space the structures were built in.
-  const std::vector<ls_ray> rays = primary_rays(camera_, grid_scene_);
   const BuiltBackend& built = built_for(settings_);
   build_ms_ = built.total_build_ms();
-  frame_ = built.render(grid_scene_, rays);
+  frame_ = built.render(grid_scene_, camera_);
   error_.reset();
   difference_.clear();
   if (approximate()) {
@@ -157,7 +154,7 @@ bool ViewSession::update() {
       truth.backend = "embree";
       embree_ = std::make_shared<BuiltBackend>(build_backend(grid_scene_, truth));
     }
-    const Frame truth = embree_->render(grid_scene_, rays);
+    const Frame truth = embree_->render(grid_scene_, camera_);
     error_ = frame_error(frame_, truth);
     difference_ = difference_image(frame_, truth);
   }

@@ -27,6 +27,8 @@ typedef uchar ls_u8;
 #define ls_sqrtf(x) sqrt(x)
 #define ls_fabsf(x) fabs(x)
 #define ls_floorf(x) floor(x)
+#define ls_sqrtd(x) sqrt(x)
+#define ls_isfinitef(x) isfinite(x)
 #else
 #include <cmath>
 #include <cstdint>
@@ -47,6 +49,8 @@ typedef uint8_t ls_u8;
 inline float ls_sqrtf(float x) { return std::sqrt(x); }
 inline float ls_fabsf(float x) { return std::fabs(x); }
 inline float ls_floorf(float x) { return std::floor(x); }
+inline double ls_sqrtd(double x) { return std::sqrt(x); }  // correctly rounded in OpenCL C too
+inline int ls_isfinitef(float x) { return std::isfinite(x); }
 #endif
 
 #define LS_NO_HIT 0xFFFFFFFFu

@@ -31,8 +31,9 @@ static_assert(sizeof(ls_ray) == 8 * sizeof(float) && std::is_trivially_copyable_
               "trace.cl reads a ray as 8 floats: o, d, tmin, tmax");
 static_assert(sizeof(ls_vec3f) == 3 * sizeof(float) && std::is_trivially_copyable_v<ls_vec3f>,
               "trace.cl reads vectors as 3 floats (triangles: 9 floats each)");
-static_assert(std::is_trivially_copyable_v<ls_shading> && std::is_trivially_copyable_v<ls_light>,
-              "ls_shading and ls_light are uploaded as bytes");
+static_assert(std::is_trivially_copyable_v<ls_shading> && std::is_trivially_copyable_v<ls_light> &&
+                  std::is_trivially_copyable_v<ls_pinhole>,
+              "ls_shading, ls_light and ls_pinhole are uploaded as bytes");
 
 std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
   std::vector<float> out(8 * rays.size());
@@ -134,17 +135,17 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
   // The device's layout of what the host uploads as bytes.
   {
     OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
-    const OpenClBuffer out = ctx_->buffer(16, "layout sizes");
+    const OpenClBuffer out = ctx_->buffer(20, "layout sizes");
     sizes.args(out);
     ctx_->run(sizes, 1);
-    uint32_t got[4] = {0, 0, 0, 0};
+    uint32_t got[5] = {0, 0, 0, 0, 0};
     ctx_->read(out, got, sizeof(got));
     if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray) || got[2] != sizeof(ls_light) ||
-        got[3] != sizeof(ls_vec3f))
+        got[3] != sizeof(ls_vec3f) || got[4] != sizeof(ls_pinhole))
       throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
-                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {})",
+                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {}, ls_pinhole {} vs {})",
                               d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray), got[2], sizeof(ls_light),
-                              got[3], sizeof(ls_vec3f)));
+                              got[3], sizeof(ls_vec3f), got[4], sizeof(ls_pinhole)));
   }
   const uint64_t triangle_bytes = scene_.triangle_vertices.size() * sizeof(ls_vec3f);
   const uint64_t bytes = triangle_bytes + scene_.albedo.size() * sizeof(ls_vec3f) +
@@ -189,32 +190,53 @@ OpenClKernel OpenClTracer::kernel_with_structure(const char* name, cl_uint* next
   return k;
 }
 
+Frame OpenClTracer::render(const Camera& camera) const { return render_frame(nullptr, pinhole_camera(camera, scene_)); }
+
 Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
+  const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
+  if (rays.size() != pixels)
+    throw Error(fmt::format("OpenCL render: {} rays for {} pixels", rays.size(), pixels));
+  ls_pinhole size_only{};  // the kernel reads no camera when it has rays
+  size_only.width = scene_.width;
+  size_only.height = scene_.height;
+  return render_frame(&rays, size_only);
+}
+
+void OpenClTracer::check_camera_rays(const OpenClBuffer& bad_pixel) const {
+  cl_uint p = 0;
+  ctx_->read(bad_pixel, &p, sizeof(p));
+  if (p != UINT32_MAX) throw_bad_camera_ray(static_cast<int>(p % scene_.width), static_cast<int>(p / scene_.width));
+}
+
+Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinhole& camera) const {
   Frame frame;
   frame.width = scene_.width;
   frame.height = scene_.height;
   const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
-  if (rays.size() != pixels)
-    throw Error(fmt::format("OpenCL render: {} rays for {} pixels", rays.size(), pixels));
   if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
-  ctx_->require_memory(pixels * (32 + 3 + 4 + 4 + 4 + 16), pixels * 32, "rendering this frame");
+  ctx_->require_memory(pixels * ((rays ? 32 : 0) + 3 + 4 + 4 + 4 + 16), pixels * 16, "rendering this frame");
 
   cl_uint next = 0;
   OpenClKernel k = kernel_with_structure("render_pixels", &next);
   const auto start = std::chrono::steady_clock::now();
-  const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "primary rays");
+  const OpenClBuffer ray_buffer = rays ? ctx_->buffer_from(floats_of(*rays), "primary rays") : OpenClBuffer();
+  const cl_uint none = UINT32_MAX;
+  const OpenClBuffer camera_buffer = ctx_->buffer(sizeof(camera), "camera", &camera);
+  const OpenClBuffer bad_pixel = ctx_->buffer(sizeof(none), "bad pixel", &none);
   const OpenClBuffer rgb = ctx_->buffer(3 * pixels, "rgb");
   const OpenClBuffer ids = ctx_->buffer(4 * pixels, "ids");
   const OpenClBuffer depth = ctx_->buffer(4 * pixels, "depth");
   const OpenClBuffer lit = ctx_->buffer(4 * pixels, "lit lights");
   const OpenClBuffer counters = ctx_->buffer(16 * pixels, "counters");
   const cl_uint pixel_count = static_cast<cl_uint>(pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
-  k.args_from(next, pixel_count, ray_buffer, albedo_, lights_, light_count, shading_, rgb, ids, depth, lit, counters);
+  k.args_from(next, pixel_count, ray_buffer, camera_buffer, bad_pixel, albedo_, lights_, light_count, shading_, rgb,
+              ids, depth, lit, counters);
   // Work-groups of 64 pixels (or the most the kernel allows): on PoCL's 2 CPU
   // threads 8-12% faster than letting the runtime choose (teapot, 850 x 850:
   // kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no local size); 64 is
   // also a common good size on GPUs. The images do not depend on it.
   frame.kernel_ms = ctx_->run_timed(k, pixels, ctx_->group_size(k, 64));
+  check_camera_rays(bad_pixel);
 
   frame.rgb = ctx_->read_vector<uint8_t>(rgb, 3 * pixels);
   frame.ids = ctx_->read_vector<uint32_t>(ids, pixels);
@@ -224,6 +246,20 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   frame.counters = summed_counters(c);
   return frame;
+}
+
+std::vector<ls_ray> OpenClTracer::camera_rays(const Camera& camera) const {
+  const ls_pinhole c = pinhole_camera(camera, scene_);
+  const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
+  OpenClKernel k = ctx_->kernel("trace.cl", "camera_rays");
+  const cl_uint none = UINT32_MAX;
+  const OpenClBuffer camera_buffer = ctx_->buffer(sizeof(c), "camera", &c);
+  const OpenClBuffer bad_pixel = ctx_->buffer(sizeof(none), "bad pixel", &none);
+  const OpenClBuffer out = ctx_->buffer(pixels * sizeof(ls_ray), "camera rays");
+  k.args(static_cast<cl_uint>(pixels), camera_buffer, bad_pixel, out);
+  ctx_->run(k, pixels);
+  check_camera_rays(bad_pixel);
+  return ctx_->read_vector<ls_ray>(out, pixels);
 }
 
 RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit) const {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/frame.h"
 #include "common/grid_scene.h"
@@ -59,10 +60,17 @@ class OpenClTracer : public Tracer {
                const CompactLineSpace& lists, bool sorted_lists, const CompactLineSpace* back,
                ls_trace_method method);
 
-  // The whole frame of `rays` (one per pixel, row-major, as primary_rays
-  // makes them), one work-item per pixel; render_ms covers uploading the rays,
-  // the kernel and reading the results back.
+  // The whole frame of `camera`, one work-item per pixel, its rays made on the
+  // device by common/pinhole.h (the rays primary_rays makes on the host);
+  // render_ms covers handing over the camera, the kernel and reading the
+  // results back. Throws ls::Error as primary_rays does for a camera that
+  // makes no image or a ray that cannot be traced.
+  Frame render(const Camera& camera) const;
+  // The whole frame of `rays` (one per pixel, row-major: any rays, such as the
+  // tests' random ones), uploaded; render_ms includes their upload.
   Frame render(const std::vector<ls_ray>& rays) const;
+  // The camera rays render(camera) traces, read back (for the tests).
+  std::vector<ls_ray> camera_rays(const Camera& camera) const;
 
   // One ray per kernel launch: correct but slow; render() and trace_batch()
   // are the fast paths.
@@ -80,6 +88,11 @@ class OpenClTracer : public Tracer {
   OpenClKernel kernel_with_structure(const char* name, cl_uint* next) const;
   // What every structure uploads: the checks, the scene and the grid.
   void upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer);
+  // A frame from `rays` (uploaded) or, when null, from `camera`.
+  Frame render_frame(const std::vector<ls_ray>* rays, const ls_pinhole& camera) const;
+  // Throws the error of primary_rays when the frame's kernel found a camera
+  // ray it could not trace (bad_pixel: its least pixel, UINT32_MAX for none).
+  void check_camera_rays(const OpenClBuffer& bad_pixel) const;
 
   std::shared_ptr<OpenClContext> ctx_;
   const GridScene& scene_;

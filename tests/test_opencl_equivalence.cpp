@@ -18,6 +18,7 @@
 
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
+#include "common/error.h"
 #include "common/secondary_rays.h"
 #include "common/frame.h"
 #include "common/scene_loader.h"
@@ -117,13 +118,17 @@ void require_same_frames(const std::string& what, const Frame& ref, const Frame&
   CHECK(ref.counters.shaft_fallbacks == ocl.counters.shaft_fallbacks);
 }
 
-// Render with the grid and the line space on both backends and compare.
+// Render with the grid and the line space on both backends and compare; with
+// `camera` (whose primary_rays are `rays`) also the device's frame of the
+// camera, its rays made on the device.
 void check_frames(const std::shared_ptr<OpenClContext>& ctx, const std::string& name, const GridScene& gs,
-                  const std::vector<ls_ray>& rays, const Built& built) {
+                  const std::vector<ls_ray>& rays, const Built& built, const Camera* camera = nullptr) {
   {
     const GridTracer ref(gs, built.grid);
     const OpenClTracer ocl(ctx, gs, built.grid, nullptr);
-    require_same_frames(name + " grid frame", render_frame(gs, rays, ref), ocl.render(rays));
+    const Frame r = render_frame(gs, rays, ref);
+    require_same_frames(name + " grid frame", r, ocl.render(rays));
+    if (camera) require_same_frames(name + " grid frame, camera rays on the device", r, ocl.render(*camera));
   }
   {
     const LineSpaceTracer ref(gs, built.grid, built.line_space);
@@ -131,6 +136,7 @@ void check_frames(const std::shared_ptr<OpenClContext>& ctx, const std::string& 
     const Frame r = render_frame(gs, rays, ref);
     const Frame o = ocl.render(rays);
     require_same_frames(name + " line space frame", r, o);
+    if (camera) require_same_frames(name + " line space frame, camera rays on the device", r, ocl.render(*camera));
     // Some hits and shadows, so the comparison means something.
     size_t hits = 0, lit = 0;
     for (size_t p = 0; p < r.ids.size(); ++p) {
@@ -314,7 +320,7 @@ TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[op
   const Built built = check_builds(*ctx, "cornell", gs);
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 128;
-  check_frames(ctx, "cornell", gs, primary_rays(scene.camera, gs), built);
+  check_frames(ctx, "cornell", gs, primary_rays(scene.camera, gs), built, &scene.camera);
   // Every sort and trace method, at 96 x 96.
   GridScene small = gs;
   small.width = small.height = scene.width = scene.height = 96;
@@ -329,10 +335,59 @@ TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]
   const Built built = check_builds(*ctx, "teapot", gs);
   Scene scene = load_scene(path);
   scene.width = scene.height = 128;
-  check_frames(ctx, "teapot", gs, primary_rays(scene.camera, gs), built);
+  check_frames(ctx, "teapot", gs, primary_rays(scene.camera, gs), built, &scene.camera);
   GridScene small = gs;
   small.width = small.height = scene.width = scene.height = 96;
   check_sorts_and_methods(ctx, "teapot", small, primary_rays(scene.camera, small), built);
+}
+
+// common/pinhole.h on both sides: the device's camera rays are the host's,
+// bit for bit, for cameras looking in any direction, wide and narrow fields of
+// view and image sizes that are not square; a camera too far from the scene
+// is refused with the host's message.
+TEST_CASE("OpenCL makes the camera rays of the host, bit for bit", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const Scene scene = load_scene("cornell");
+  GridScene gs = snapped("cornell", 0, 0, 8);
+  const Built built = check_builds(*ctx, "cornell", gs);
+  Camera below = scene.camera;
+  below.eye = ls_v3f(0.3f, -2.0f, 0.7f);
+  below.up = ls_v3f(0.2f, 0.1f, 1.0f);
+  Camera wide = scene.camera, narrow = scene.camera;
+  wide.fov_y_degrees = 150.0f;
+  narrow.fov_y_degrees = 0.5f;
+  const struct {
+    const char* name;
+    Camera camera;
+    int width, height;
+  } cases[] = {{"scene camera", scene.camera, 128, 128}, {"scene camera", scene.camera, 37, 23},
+               {"from below, tilted", below, 64, 48},   {"wide", wide, 33, 65},
+               {"narrow", narrow, 50, 50}};
+  for (const auto& c : cases) {
+    gs.width = c.width;
+    gs.height = c.height;
+    const OpenClTracer ocl(ctx, gs, built.grid, nullptr);
+    const std::string what = std::string(c.name) + " " + std::to_string(c.width) + "x" + std::to_string(c.height);
+    const std::vector<ls_ray> host = primary_rays(c.camera, gs), on_device = ocl.camera_rays(c.camera);
+    REQUIRE(host.size() == on_device.size());
+    for (size_t i = 0; i < host.size(); ++i) {
+      INFO(what << ", pixel " << i);
+      REQUIRE(std::memcmp(&host[i], &on_device[i], sizeof(ls_ray)) == 0);
+    }
+  }
+  // Far away, the eye leaves float's range in grid space.
+  Camera far = scene.camera;
+  far.eye = ls_v3f(1e38f, 0.0f, 0.0f);
+  const OpenClTracer ocl(ctx, gs, built.grid, nullptr);
+  std::string host_error;
+  try {
+    primary_rays(far, gs);
+  } catch (const Error& e) {
+    host_error = e.what();
+  }
+  REQUIRE(host_error.find("is not finite in grid space") != std::string::npos);
+  REQUIRE_THROWS_WITH(ocl.camera_rays(far), host_error);
+  REQUIRE_THROWS_WITH(ocl.render(far), host_error);
 }
 
 TEST_CASE("OpenCL build and frames equal the reference on random triangle soups", "[opencl]") {

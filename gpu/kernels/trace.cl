@@ -13,14 +13,19 @@
 //     common/trace_methods.h on the sorted lists (with the DDA of dda.h, the
 //     shaft choice of linespace_layout.h and the watertight ray-triangle test
 //     of ray_triangle.h, whose double fallback needs cl_khr_fp64).
-// The primary rays are made on the host (common/camera_rays.cpp) and uploaded.
+//   * the primary rays: common/pinhole.h's ls_pinhole_ray, from the camera
+//     the host hands over (camera_rays.cpp runs the same function), or the
+//     rays of a frame the host made otherwise (the tests' random rays).
 //
 // The structure walked (ls_structure: the grid, the line space, its layout,
 // sort and trace method) comes as the kernel arguments of trace_arguments.h's
 // table, which gpu/opencl_tracer.cpp sets from the same table. The other
-// buffers: rays 8 floats each (o, d, tmin, tmax, as ls_ray); albedo one
+// buffers: rays 8 floats each (o, d, tmin, tmax, as ls_ray); camera one
+// ls_pinhole; bad_pixel one uint (the least pixel whose camera ray cannot be
+// traced, UINT_MAX while there is none); albedo one
 // ls_vec3f per triangle; lights ls_light each (grid-space position, colour);
 // counters 4 per work-item (ls_counts).
+#include "pinhole.h"
 #include "pixel.h"
 #include "trace_arguments.h"
 #include "trace_walk.h"
@@ -45,6 +50,21 @@ ls_ray ls_load_ray(__global const float* r) {
   return ray;
 }
 
+// Pixel p's primary ray into *ray: rays[p] when the frame came as rays, else
+// the camera's ray. Returns 0 for a camera ray that cannot be traced, and
+// keeps the least such pixel in *bad_pixel (the host refuses the frame).
+int ls_primary_ray(uint p, __global const float* rays, __constant ls_pinhole* camera, __global uint* bad_pixel,
+                   ls_ray* ray) {
+  if (rays) {
+    *ray = ls_load_ray(rays + 8 * (size_t)p);
+    return 1;
+  }
+  *ray = ls_pinhole_ray(camera, (int)(p % (uint)camera->width), (int)(p / (uint)camera->width));
+  if (ls_camera_ray_ok(*ray)) return 1;
+  atomic_min(bad_pixel, p);
+  return 0;
+}
+
 // Work-item i's counters, 4 per work-item.
 void ls_store_counts(__global uint* counters, uint i, ls_counts c) {
   counters[4 * (size_t)i + 0] = c.rays;
@@ -56,7 +76,7 @@ void ls_store_counts(__global uint* counters, uint i, ls_counts c) {
 // One pixel of the frame: common/pixel.h's steps, as common/frame.cpp's
 // render_frame runs them.
 __kernel void render_pixels(LS_STRUCTURE_PARAMETERS uint pixel_count, __global const float* rays,
-                            __global const ls_vec3f* albedo, __global const ls_light* lights, uint light_count,
+                            __constant ls_pinhole* camera, __global uint* bad_pixel, __global const ls_vec3f* albedo, __global const ls_light* lights, uint light_count,
                             __constant ls_shading* shading, __global uchar* rgb, __global uint* ids,
                             __global float* depth, __global uint* lit_lights, __global uint* counters) {
   const uint p = (uint)get_global_id(0);
@@ -67,7 +87,8 @@ __kernel void render_pixels(LS_STRUCTURE_PARAMETERS uint pixel_count, __global c
   c.rays = c.triangle_tests = c.shaft_lookups = c.shaft_fallbacks = 0;
 
   // 1. The primary ray's closest hit.
-  const ls_ray ray = ls_load_ray(rays + 8 * (size_t)p);
+  ls_ray ray;
+  if (!ls_primary_ray(p, rays, camera, bad_pixel, &ray)) return;
   const ls_hit hit = ls_trace_closest(&S, ray, &c);
   ls_pixel px;
   ls_pixel_begin(&px, ray, hit.t, hit.primitive, S.triangles, shading);
@@ -102,11 +123,27 @@ __kernel void trace_rays(LS_STRUCTURE_PARAMETERS uint ray_count, __global const 
   ls_store_counts(counters, r, c);
 }
 
-// Layout check: the host uploads ls_shading, ls_light and ls_vec3f as bytes
-// and ls_ray as 8 floats.
+// The camera rays alone, for the tests that compare them with the host's
+// (row-major, 8 floats each; a ray that cannot be traced is reported in
+// *bad_pixel as render_pixels does).
+__kernel void camera_rays(uint pixel_count, __constant ls_pinhole* camera, __global uint* bad_pixel,
+                          __global float* rays) {
+  const uint p = (uint)get_global_id(0);
+  if (p >= pixel_count) return;
+  ls_ray ray;
+  ls_primary_ray(p, 0, camera, bad_pixel, &ray);
+  __global float* r = rays + 8 * (size_t)p;
+  r[0] = ray.o.x, r[1] = ray.o.y, r[2] = ray.o.z;
+  r[3] = ray.d.x, r[4] = ray.d.y, r[5] = ray.d.z;
+  r[6] = ray.tmin, r[7] = ray.tmax;
+}
+
+// Layout check: the host uploads ls_shading, ls_light, ls_vec3f and
+// ls_pinhole as bytes and ls_ray as 8 floats.
 __kernel void layout_sizes(__global uint* out) {
   out[0] = (uint)sizeof(ls_shading);
   out[1] = (uint)sizeof(ls_ray);
   out[2] = (uint)sizeof(ls_light);
   out[3] = (uint)sizeof(ls_vec3f);
+  out[4] = (uint)sizeof(ls_pinhole);
 }
