@@ -208,41 +208,60 @@ void OpenClTracer::check_camera_rays(const OpenClBuffer& bad_pixel) const {
   if (p != UINT32_MAX) throw_bad_camera_ray(static_cast<int>(p % scene_.width), static_cast<int>(p / scene_.width));
 }
 
+OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with_rays) const {
+  if (frames_.pixels != pixels) {
+    if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
+    frames_ = FrameBuffers();
+    ctx_->require_memory(pixels * (3 + 4 + 4 + 4 + 16), pixels * 16, "rendering this frame");
+    frames_.pixels = pixels;
+    frames_.camera = ctx_->buffer(sizeof(ls_pinhole), "camera");
+    frames_.bad_pixel = ctx_->buffer(sizeof(cl_uint), "bad pixel");
+    frames_.rgb = ctx_->buffer(3 * pixels, "rgb");
+    frames_.ids = ctx_->buffer(4 * pixels, "ids");
+    frames_.depth = ctx_->buffer(4 * pixels, "depth");
+    frames_.lit = ctx_->buffer(4 * pixels, "lit lights");
+    frames_.counters = ctx_->buffer(16 * pixels, "counters");
+    frames_.render_pixels = ctx_->kernel("trace.cl", "render_pixels");
+  }
+  if (with_rays && !frames_.rays.get()) {
+    ctx_->require_memory(pixels * sizeof(ls_ray), pixels * sizeof(ls_ray), "uploading the rays of this frame");
+    frames_.rays = ctx_->buffer(pixels * sizeof(ls_ray), "primary rays");
+  }
+  return frames_;
+}
+
 Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinhole& camera) const {
   Frame frame;
   frame.width = scene_.width;
   frame.height = scene_.height;
   const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
-  if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
-  ctx_->require_memory(pixels * ((rays ? 32 : 0) + 3 + 4 + 4 + 4 + 16), pixels * 16, "rendering this frame");
+  FrameBuffers& b = frame_buffers(pixels, rays != nullptr);
 
-  cl_uint next = 0;
-  OpenClKernel k = kernel_with_structure("render_pixels", &next);
   const auto start = std::chrono::steady_clock::now();
-  const OpenClBuffer ray_buffer = rays ? ctx_->buffer_from(floats_of(*rays), "primary rays") : OpenClBuffer();
+  // What changes per frame goes to the device: the camera (or the rays), and
+  // "no pixel with a bad camera ray yet".
+  if (rays) ctx_->write(b.rays, rays->data(), pixels * sizeof(ls_ray));
+  else ctx_->write(b.camera, &camera, sizeof(camera));
   const cl_uint none = UINT32_MAX;
-  const OpenClBuffer camera_buffer = ctx_->buffer(sizeof(camera), "camera", &camera);
-  const OpenClBuffer bad_pixel = ctx_->buffer(sizeof(none), "bad pixel", &none);
-  const OpenClBuffer rgb = ctx_->buffer(3 * pixels, "rgb");
-  const OpenClBuffer ids = ctx_->buffer(4 * pixels, "ids");
-  const OpenClBuffer depth = ctx_->buffer(4 * pixels, "depth");
-  const OpenClBuffer lit = ctx_->buffer(4 * pixels, "lit lights");
-  const OpenClBuffer counters = ctx_->buffer(16 * pixels, "counters");
+  ctx_->write(b.bad_pixel, &none, sizeof(none));
+  OpenClKernel& k = b.render_pixels;
+  const cl_uint next = set_structure_arguments(k, walk_, buffers_);
   const cl_uint pixel_count = static_cast<cl_uint>(pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
-  k.args_from(next, pixel_count, ray_buffer, camera_buffer, bad_pixel, albedo_, lights_, light_count, shading_, rgb,
-              ids, depth, lit, counters);
+  const OpenClBuffer no_rays;
+  k.args_from(next, pixel_count, rays ? b.rays : no_rays, b.camera, b.bad_pixel, albedo_, lights_, light_count,
+              shading_, b.rgb, b.ids, b.depth, b.lit, b.counters);
   // Work-groups of 64 pixels (or the most the kernel allows): on PoCL's 2 CPU
   // threads 8-12% faster than letting the runtime choose (teapot, 850 x 850:
   // kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no local size); 64 is
   // also a common good size on GPUs. The images do not depend on it.
   frame.kernel_ms = ctx_->run_timed(k, pixels, ctx_->group_size(k, 64));
-  check_camera_rays(bad_pixel);
+  check_camera_rays(b.bad_pixel);
 
-  frame.rgb = ctx_->read_vector<uint8_t>(rgb, 3 * pixels);
-  frame.ids = ctx_->read_vector<uint32_t>(ids, pixels);
-  frame.depth = ctx_->read_vector<float>(depth, pixels);
-  frame.lit_lights = ctx_->read_vector<uint32_t>(lit, pixels);
-  const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(counters, 4 * pixels);
+  frame.rgb = ctx_->read_vector<uint8_t>(b.rgb, 3 * pixels);
+  frame.ids = ctx_->read_vector<uint32_t>(b.ids, pixels);
+  frame.depth = ctx_->read_vector<float>(b.depth, pixels);
+  frame.lit_lights = ctx_->read_vector<uint32_t>(b.lit, pixels);
+  const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(b.counters, 4 * pixels);
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   frame.counters = summed_counters(c);
   return frame;

@@ -90,6 +90,17 @@ class OpenClTracer : public Tracer {
   void upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer);
   // A frame from `rays` (uploaded) or, when null, from `camera`.
   Frame render_frame(const std::vector<ls_ray>* rays, const ls_pinhole& camera) const;
+  // The device buffers of a frame, made at the first frame of a size and
+  // kept for the frames after it, so that a frame moves only what changes:
+  // the camera (or the rays) to the device, the outputs back.
+  struct FrameBuffers {
+    size_t pixels = 0;
+    OpenClBuffer rays;  // made at the first frame that comes as rays
+    OpenClBuffer camera, bad_pixel, rgb, ids, depth, lit, counters;
+    OpenClKernel render_pixels;
+  };
+  // frames_, made for `pixels` pixels (and rays) unless it is already.
+  FrameBuffers& frame_buffers(size_t pixels, bool with_rays) const;
   // Throws the error of primary_rays when the frame's kernel found a camera
   // ray it could not trace (bad_pixel: its least pixel, UINT32_MAX for none).
   void check_camera_rays(const OpenClBuffer& bad_pixel) const;
@@ -107,6 +118,7 @@ class OpenClTracer : public Tracer {
   ls_structure walk_{};
   OpenClStructureBuffers buffers_;
   OpenClBuffer albedo_, lights_, shading_;
+  mutable FrameBuffers frames_;  // a cache: render() is const
 };
 
 }  // namespace ls
