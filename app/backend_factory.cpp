@@ -105,11 +105,13 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
   if (compact) encode_compact(*grid, *kept, built);
   // The device tracer of a trace method on these buffers (uploaded), rendering whole frames.
   const bool sorted_lists = sorted != nullptr;
-  auto install = [ctx, &scene, kept, compact, sorted_lists](BuiltBackend& b, ls_trace_method m) {
+  const OpenClPasses passes = parse_opencl_passes(options.opencl_passes);
+  auto install = [ctx, &scene, kept, compact, sorted_lists, passes](BuiltBackend& b, ls_trace_method m) {
     auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, *kept->compact, sorted_lists,
                                                            kept->compact_back.get(), m)
                           : std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, kept->line_space.get(),
                                                            kept->sorted.get(), m);
+    tracer->set_passes(passes);
     const OpenClTracer* device_tracer = tracer.get();
     b.camera_renderer = [device_tracer](const Camera& camera) { return device_tracer->render(camera); };
     b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
@@ -169,6 +171,7 @@ void check_render_options(const RenderOptions& options) {
     throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
   line_space_min_candidates(options.line_space);
   parse_layout(options.layout);
+  parse_opencl_passes(options.opencl_passes);
   const ls_trace_method method = parse_trace_method(options);
   const SortMethod sort = parse_sort_method(options.sort);
   if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))

@@ -25,6 +25,7 @@ struct RenderOptions {
   std::string line_space = "auto";      // auto | all | none | N: which voxels get one (line_space_rule.h)
   std::string layout = "compact";       // compact | thesis: the line space's buffers (common/compact_layout.h)
   std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
+  std::string opencl_passes = "wavefront";  // opencl: wavefront | fused (gpu/opencl_tracer.h: OpenClPasses)
   std::string sort = "none";            // none | intersection | projection | mean-projection | depth-bound
   std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit | exact-early-out
   int k = 2;                            // first-nk

@@ -9,6 +9,7 @@ namespace ls {
 void add_backend_options(CLI::App* cmd, RenderOptions& o) {
   cmd->add_option("--backend", o.backend, "reference | embree | opencl")->capture_default_str();
   cmd->add_option("--device", o.device, "OpenCL device: index or name (see 'linespace devices')");
+  add_opencl_passes_option(cmd, o.opencl_passes);
   cmd->add_option("--structure", o.structure, "grid | linespace (the exact line space)")->capture_default_str();
   add_line_space_option(cmd, o.line_space);
   add_layout_option(cmd, o.layout);
@@ -21,10 +22,18 @@ void add_backend_options(CLI::App* cmd, RenderOptions& o) {
   cmd->add_flag("--plane", o.plane, "Intersect candidate planes (first-candidate, first-nk)");
 }
 
+void add_opencl_passes_option(CLI::App* cmd, std::string& passes) {
+  cmd->add_option("--opencl-passes", passes,
+                  "opencl: wavefront (primary hits, the shadow rays compacted, shading: separate passes) | "
+                  "fused (a pixel's rays in one work-item); the same images")
+      ->capture_default_str();
+}
+
 nlohmann::json backend_json(const RenderOptions& o) {
   nlohmann::json j;
   j["backend"] = o.backend;
   j["structure"] = o.backend == "embree" ? "bvh" : o.structure;
+  if (o.backend == "opencl") j["opencl_passes"] = o.opencl_passes;
   if (o.structure == "linespace" && o.backend != "embree") {
     j["line_space"] = o.line_space;
     j["layout"] = o.layout;

@@ -13,9 +13,13 @@
 
 namespace ls {
 
-// --backend, --device, --structure, --line-space, --layout, --sort, --trace,
-// --k, --min-candidates, --plane.
+// --backend, --device, --opencl-passes, --structure, --line-space, --layout,
+// --sort, --trace, --k, --min-candidates, --plane.
 void add_backend_options(CLI::App* cmd, RenderOptions& options);
+
+// --opencl-passes fused|wavefront (OpenClPasses): how the OpenCL backend runs
+// a frame's pixels.
+void add_opencl_passes_option(CLI::App* cmd, std::string& passes);
 
 // The options as the fields of a command's JSON: backend, structure ("bvh"
 // for Embree), line_space and layout (line space only), sort, trace, k,

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "backend_factory.h"
+#include "backend_options.h"
 #include "commands.h"
 #include "layout_option.h"
 #include "line_space_rule.h"
@@ -28,6 +29,7 @@
 #include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/output_files.h"
+#include "gpu/opencl_tracer.h"
 #include "scene_options.h"
 #include "scene_summary.h"
 
@@ -39,6 +41,7 @@ struct BenchArgs {
   SceneOverrides overrides;
   std::vector<std::string> backends{"embree", "reference", "opencl"};
   std::string device, json;
+  std::string opencl_passes = RenderOptions().opencl_passes;
   std::string line_space = "auto";
   std::string layout = "compact";
   std::vector<std::string> rays{"primary+shadow"};
@@ -55,6 +58,7 @@ void run_bench(const BenchArgs& args) {
   if (args.frames < 1) throw Error("--frames must be at least 1");
   line_space_min_candidates(args.line_space);  // a bad --line-space or --layout is refused before any work
   parse_layout(args.layout);
+  parse_opencl_passes(args.opencl_passes);
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
@@ -77,6 +81,7 @@ void run_bench(const BenchArgs& args) {
       options.backend = backend;
       options.structure = structure == "bvh" ? "grid" : structure;
       options.device = args.device;
+      options.opencl_passes = args.opencl_passes;
       options.line_space = args.line_space;
       options.layout = args.layout;
       BuiltBackend built;
@@ -92,6 +97,7 @@ void run_bench(const BenchArgs& args) {
       // What describes the configuration in each of its rows.
       nlohmann::json config = {{"backend", backend}, {"structure", structure}, {"sort", "none"}, {"trace", "closest"},
                                {"build_ms", built.total_build_ms()}};
+      if (backend == "opencl") config["opencl_passes"] = args.opencl_passes;
       if (structure == "linespace") {
         config["line_space"] = args.line_space;
         config["layout"] = args.layout;
@@ -164,6 +170,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--backends", args->backends, "Backends to run, Embree first for the ratios")->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--device", args->device, "OpenCL device NAME or INDEX");
+  add_opencl_passes_option(cmd, args->opencl_passes);
   cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);

@@ -10,63 +10,10 @@
 
 #include "common/error.h"
 #include "common/shaft_blocks.h"
+#include "opencl_scan.h"
 
 namespace ls {
 namespace {
-
-// The scans of prefix_sum.cl.
-class DeviceScan {
- public:
-  explicit DeviceScan(OpenClContext& ctx)
-      : ctx_(ctx),
-        segments_(ctx.kernel("prefix_sum.cl", "scan_segments")),
-        totals_(ctx.kernel("prefix_sum.cl", "scan_totals")),
-        add_(ctx.kernel("prefix_sum.cl", "add_segment_base")) {
-    // Work-group size for the scan kernels: a power of two up to 256.
-    group_ = std::min(ctx.group_size(segments_, 256), ctx.group_size(totals_, 256));
-  }
-
-  // Exclusive prefix sums of each segment of seg_len of the n uint32 values of
-  // `data`, in place; totals[s] (uint64) = the sum of segment s.
-  void segmented(const OpenClBuffer& data, uint64_t n, uint64_t seg_len, const OpenClBuffer& totals) {
-    if (n == 0) return;
-    const uint64_t segments = (n + seg_len - 1) / seg_len;
-    const cl_ulong n_arg = n, len_arg = seg_len;
-    segments_.args(data, n_arg, len_arg, totals, OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
-    ctx_.run(segments_, segments * group_, group_);
-  }
-
-  // Exclusive prefix sums of `count` uint64 values in place; returns their sum.
-  uint64_t totals(const OpenClBuffer& totals, uint64_t count) {
-    const OpenClBuffer grand = ctx_.buffer(sizeof(cl_ulong), "scan total");
-    const cl_ulong count_arg = count;
-    totals_.args(totals, count_arg, grand, OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
-    ctx_.run(totals_, group_, group_);
-    cl_ulong sum = 0;
-    ctx_.read(grand, &sum, sizeof(sum));
-    return sum;
-  }
-
-  // Exclusive prefix sums of the n uint32 values of `data` in place; returns
-  // the total (which may exceed 2^32: then the values are not meaningful).
-  uint64_t exclusive(const OpenClBuffer& data, uint64_t n) {
-    if (n == 0) return 0;
-    const uint64_t seg_len = 16 * group_;
-    const uint64_t segments = (n + seg_len - 1) / seg_len;
-    const OpenClBuffer bases = ctx_.buffer(segments * sizeof(cl_ulong), "scan segment totals");
-    segmented(data, n, seg_len, bases);
-    const uint64_t total = totals(bases, segments);
-    const cl_ulong n_arg = n, len_arg = seg_len;
-    add_.args(data, n_arg, len_arg, bases);
-    ctx_.run(add_, n);
-    return total;
-  }
-
- private:
-  OpenClContext& ctx_;
-  OpenClKernel segments_, totals_, add_;
-  size_t group_ = 1;
-};
 
 cl_uint checked_u32(uint64_t value, const char* what) {
   if (value > UINT32_MAX) throw Error(fmt::format("{} exceeds 2^32", what));

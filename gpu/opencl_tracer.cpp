@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/pixel.h"
 #include "common/trace_walk.h"
 
 namespace ls {
@@ -42,6 +43,12 @@ std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
 }
 
 }  // namespace
+
+OpenClPasses parse_opencl_passes(const std::string& name) {
+  if (name == "fused") return OpenClPasses::fused;
+  if (name == "wavefront") return OpenClPasses::wavefront;
+  throw Error("unknown --opencl-passes '" + name + "' (choose fused or wavefront)");
+}
 
 void opencl_prepare_trace(OpenClContext& ctx) {
   const OpenClDeviceInfo& d = ctx.device();
@@ -135,17 +142,18 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
   // The device's layout of what the host uploads as bytes.
   {
     OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
-    const OpenClBuffer out = ctx_->buffer(20, "layout sizes");
+    const OpenClBuffer out = ctx_->buffer(24, "layout sizes");
     sizes.args(out);
     ctx_->run(sizes, 1);
-    uint32_t got[5] = {0, 0, 0, 0, 0};
+    uint32_t got[6] = {0, 0, 0, 0, 0, 0};
     ctx_->read(out, got, sizeof(got));
     if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray) || got[2] != sizeof(ls_light) ||
-        got[3] != sizeof(ls_vec3f) || got[4] != sizeof(ls_pinhole))
+        got[3] != sizeof(ls_vec3f) || got[4] != sizeof(ls_pinhole) || got[5] != sizeof(ls_pixel))
       throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
-                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {}, ls_pinhole {} vs {})",
+                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {}, ls_pinhole {} vs {}, "
+                              "ls_pixel {} vs {})",
                               d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray), got[2], sizeof(ls_light),
-                              got[3], sizeof(ls_vec3f), got[4], sizeof(ls_pinhole)));
+                              got[3], sizeof(ls_vec3f), got[4], sizeof(ls_pinhole), got[5], sizeof(ls_pixel)));
   }
   const uint64_t triangle_bytes = scene_.triangle_vertices.size() * sizeof(ls_vec3f);
   const uint64_t bytes = triangle_bytes + scene_.albedo.size() * sizeof(ls_vec3f) +
@@ -244,18 +252,7 @@ Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinho
   else ctx_->write(b.camera, &camera, sizeof(camera));
   const cl_uint none = UINT32_MAX;
   ctx_->write(b.bad_pixel, &none, sizeof(none));
-  OpenClKernel& k = b.render_pixels;
-  const cl_uint next = set_structure_arguments(k, walk_, buffers_);
-  const cl_uint pixel_count = static_cast<cl_uint>(pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
-  const OpenClBuffer no_rays;
-  k.args_from(next, pixel_count, rays ? b.rays : no_rays, b.camera, b.bad_pixel, albedo_, lights_, light_count,
-              shading_, b.rgb, b.ids, b.depth, b.lit, b.counters);
-  // Work-groups of 64 pixels (or the most the kernel allows): on PoCL's 2 CPU
-  // threads 8-12% faster than letting the runtime choose (teapot, 850 x 850:
-  // kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no local size); 64 is
-  // also a common good size on GPUs. The images do not depend on it.
-  frame.kernel_ms = ctx_->run_timed(k, pixels, ctx_->group_size(k, 64));
-  check_camera_rays(b.bad_pixel);
+  frame.kernel_ms = passes_ == OpenClPasses::fused ? run_fused(b, rays != nullptr) : run_wavefront(b, rays != nullptr);
 
   frame.rgb = ctx_->read_vector<uint8_t>(b.rgb, 3 * pixels);
   frame.ids = ctx_->read_vector<uint32_t>(b.ids, pixels);
@@ -265,6 +262,77 @@ Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinho
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   frame.counters = summed_counters(c);
   return frame;
+}
+
+// Work-groups of 64 work-items (or the most the kernel allows): on PoCL's 2
+// CPU threads 8-12% faster than letting the runtime choose (render_pixels,
+// teapot, 850 x 850: kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no
+// local size); 64 is also a common good size on GPUs. The images do not
+// depend on it.
+constexpr size_t kGroupSize = 64;
+
+double OpenClTracer::run_fused(FrameBuffers& b, bool with_rays) const {
+  OpenClKernel& k = b.render_pixels;
+  const cl_uint next = set_structure_arguments(k, walk_, buffers_);
+  const cl_uint pixel_count = static_cast<cl_uint>(b.pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
+  const OpenClBuffer no_rays;
+  k.args_from(next, pixel_count, with_rays ? b.rays : no_rays, b.camera, b.bad_pixel, albedo_, lights_, light_count,
+              shading_, b.rgb, b.ids, b.depth, b.lit, b.counters);
+  const double ms = ctx_->run_timed(k, b.pixels, ctx_->group_size(k, kGroupSize));
+  check_camera_rays(b.bad_pixel);
+  return ms;
+}
+
+void OpenClTracer::prepare_wavefront(FrameBuffers& b) const {
+  if (b.scan) return;
+  ctx_->require_memory(b.pixels * (sizeof(ls_pixel) + 4), b.pixels * sizeof(ls_pixel), "the wavefront's pixel states");
+  b.pixel_states = ctx_->buffer(b.pixels * sizeof(ls_pixel), "pixel states");
+  b.shadow_start = ctx_->buffer(b.pixels * 4, "first shadow ray of each pixel");
+  b.primary_pass = ctx_->kernel("trace.cl", "primary_pass");
+  b.shadow_rays_pass = ctx_->kernel("trace.cl", "shadow_rays_pass");
+  b.trace_rays = ctx_->kernel("trace.cl", "trace_rays");
+  b.shade_pass = ctx_->kernel("trace.cl", "shade_pass");
+  b.scan = std::make_unique<DeviceScan>(*ctx_);
+}
+
+double OpenClTracer::run_wavefront(FrameBuffers& b, bool with_rays) const {
+  prepare_wavefront(b);
+  const cl_uint pixel_count = static_cast<cl_uint>(b.pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
+  const OpenClBuffer no_rays;
+  // 1. Every pixel's primary hit and state, and how many shadow rays it needs.
+  OpenClKernel& primary = b.primary_pass;
+  const cl_uint next = set_structure_arguments(primary, walk_, buffers_);
+  primary.args_from(next, pixel_count, with_rays ? b.rays : no_rays, b.camera, b.bad_pixel, lights_, light_count,
+                    shading_, b.pixel_states, b.shadow_start, b.counters);
+  double ms = ctx_->run_timed(primary, b.pixels, ctx_->group_size(primary, kGroupSize));
+  check_camera_rays(b.bad_pixel);
+  // 2. The counts become each pixel's first slot in the frame's list of shadow rays.
+  const uint64_t shadow_rays = b.scan->exclusive(b.shadow_start, b.pixels);
+  if (shadow_rays > UINT32_MAX) throw Error("OpenCL render: more than 2^32 shadow rays in one frame");
+  if (shadow_rays > b.shadow_capacity) {
+    ctx_->require_memory(shadow_rays * (sizeof(ls_ray) + 4 + 4 + 16), shadow_rays * sizeof(ls_ray),
+                         "the shadow rays of this frame");
+    for (OpenClBuffer* old : {&b.shadow_rays, &b.blocked, &b.shadow_t, &b.shadow_counters}) *old = OpenClBuffer();
+    b.shadow_rays = ctx_->buffer(shadow_rays * sizeof(ls_ray), "shadow rays");
+    b.blocked = ctx_->buffer(shadow_rays * 4, "shadow ray blocked");
+    b.shadow_t = ctx_->buffer(shadow_rays * 4, "shadow ray t");
+    b.shadow_counters = ctx_->buffer(shadow_rays * 16, "shadow ray counters");
+    b.shadow_capacity = shadow_rays;
+  }
+  // 3. The shadow rays, into the list.
+  b.shadow_rays_pass.args(pixel_count, lights_, light_count, shading_, b.pixel_states, b.shadow_start, b.shadow_rays);
+  ms += ctx_->run_timed(b.shadow_rays_pass, b.pixels, ctx_->group_size(b.shadow_rays_pass, kGroupSize));
+  // 4. Any hit for each.
+  OpenClKernel& shadows = b.trace_rays;
+  const cl_uint shadow_next = set_structure_arguments(shadows, walk_, buffers_);
+  shadows.args_from(shadow_next, static_cast<cl_uint>(shadow_rays), b.shadow_rays, cl_int{1}, b.shadow_t, b.blocked,
+                    b.shadow_counters);
+  ms += ctx_->run_timed(shadows, shadow_rays, ctx_->group_size(shadows, kGroupSize));
+  // 5. Each pixel takes its answers in light order, and writes its outputs.
+  b.shade_pass.args(pixel_count, albedo_, lights_, light_count, shading_, b.pixel_states, b.shadow_start, b.blocked,
+                    b.shadow_counters, b.rgb, b.ids, b.depth, b.lit, b.counters);
+  ms += ctx_->run_timed(b.shade_pass, b.pixels, ctx_->group_size(b.shade_pass, kGroupSize));
+  return ms;
 }
 
 std::vector<ls_ray> OpenClTracer::camera_rays(const Camera& camera) const {

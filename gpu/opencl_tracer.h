@@ -7,6 +7,7 @@
 #define LINESPACE_GPU_OPENCL_TRACER_H
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "common/camera_rays.h"
@@ -20,6 +21,7 @@
 #include "common/voxel_grid_buffers.h"
 #include "gpu/kernels/trace_arguments.h"
 #include "gpu/opencl_context.h"
+#include "gpu/opencl_scan.h"
 #include "reference/sort_candidates.h"
 
 namespace ls {
@@ -34,6 +36,14 @@ struct OpenClStructureBuffers {
 #undef LS_HOST_BUFFER
 #undef LS_NO_MEMBER
 };
+
+// How OpenClTracer::render runs a frame's pixels (gpu/kernels/trace.cl):
+// every step of a pixel in one work-item (render_pixels), or the wavefront's
+// passes over the whole frame (primary hits, the compacted list of shadow
+// rays, shading). Both give the same frame to the bit.
+enum class OpenClPasses { fused, wavefront };
+// "fused" or "wavefront" (--opencl-passes); throws ls::Error for another name.
+OpenClPasses parse_opencl_passes(const std::string& name);
 
 // Throws ls::Error unless the device can reproduce the host's float results:
 // double precision (cl_khr_fp64, for ray_triangle.h's exact fallback) and
@@ -60,10 +70,10 @@ class OpenClTracer : public Tracer {
                const CompactLineSpace& lists, bool sorted_lists, const CompactLineSpace* back,
                ls_trace_method method);
 
-  // The whole frame of `camera`, one work-item per pixel, its rays made on the
-  // device by common/pinhole.h (the rays primary_rays makes on the host);
-  // render_ms covers handing over the camera, the kernel and reading the
-  // results back. Throws ls::Error as primary_rays does for a camera that
+  // The whole frame of `camera`, run as set_passes says, its rays made on
+  // the device by common/pinhole.h (the rays primary_rays makes on the
+  // host); render_ms covers handing over the camera, the kernels and reading
+  // the results back. Throws ls::Error as primary_rays does for a camera that
   // makes no image or a ray that cannot be traced.
   Frame render(const Camera& camera) const;
   // The whole frame of `rays` (one per pixel, row-major: any rays, such as the
@@ -71,6 +81,9 @@ class OpenClTracer : public Tracer {
   Frame render(const std::vector<ls_ray>& rays) const;
   // The camera rays render(camera) traces, read back (for the tests).
   std::vector<ls_ray> camera_rays(const Camera& camera) const;
+  // How render() runs the pixels; the wavefront until set (measured faster on
+  // PoCL: docs/opencl.md).
+  void set_passes(OpenClPasses passes) { passes_ = passes; }
 
   // One ray per kernel launch: correct but slow; render() and trace_batch()
   // are the fast paths.
@@ -98,9 +111,23 @@ class OpenClTracer : public Tracer {
     OpenClBuffer rays;  // made at the first frame that comes as rays
     OpenClBuffer camera, bad_pixel, rgb, ids, depth, lit, counters;
     OpenClKernel render_pixels;
+    // The wavefront's: the pixels' states and first shadow slots, made at its
+    // first frame; the list of shadow rays (ray, answer, t, counters), grown
+    // to the most shadow rays a frame has had.
+    OpenClBuffer pixel_states, shadow_start;
+    size_t shadow_capacity = 0;
+    OpenClBuffer shadow_rays, blocked, shadow_t, shadow_counters;
+    OpenClKernel primary_pass, shadow_rays_pass, trace_rays, shade_pass;
+    std::unique_ptr<DeviceScan> scan;
   };
   // frames_, made for `pixels` pixels (and rays) unless it is already.
   FrameBuffers& frame_buffers(size_t pixels, bool with_rays) const;
+  // The frame's pixels into b's outputs and counters, from its rays or its
+  // camera (already on the device); each returns the kernels' time in ms.
+  double run_fused(FrameBuffers& b, bool with_rays) const;
+  double run_wavefront(FrameBuffers& b, bool with_rays) const;
+  // The wavefront's buffers, made once for the frame size.
+  void prepare_wavefront(FrameBuffers& b) const;
   // Throws the error of primary_rays when the frame's kernel found a camera
   // ray it could not trace (bad_pixel: its least pixel, UINT32_MAX for none).
   void check_camera_rays(const OpenClBuffer& bad_pixel) const;
@@ -118,6 +145,7 @@ class OpenClTracer : public Tracer {
   ls_structure walk_{};
   OpenClStructureBuffers buffers_;
   OpenClBuffer albedo_, lights_, shading_;
+  OpenClPasses passes_ = OpenClPasses::wavefront;
   mutable FrameBuffers frames_;  // a cache: render() is const
 };
 

@@ -118,25 +118,32 @@ void require_same_frames(const std::string& what, const Frame& ref, const Frame&
   CHECK(ref.counters.shaft_fallbacks == ocl.counters.shaft_fallbacks);
 }
 
-// Render with the grid and the line space on both backends and compare; with
-// `camera` (whose primary_rays are `rays`) also the device's frame of the
-// camera, its rays made on the device.
+// The device's frames of `rays` and, with `camera` (whose primary_rays are
+// `rays`), of the camera, its rays made on the device, equal the reference's
+// frame `r`, in both of OpenClPasses' ways.
+void require_device_frames(const std::string& what, const Frame& r, OpenClTracer& ocl, const std::vector<ls_ray>& rays,
+                           const Camera* camera) {
+  for (const OpenClPasses passes : {OpenClPasses::fused, OpenClPasses::wavefront}) {
+    const std::string how = what + (passes == OpenClPasses::fused ? " (fused)" : " (wavefront)");
+    ocl.set_passes(passes);
+    require_same_frames(how, r, ocl.render(rays));
+    if (camera) require_same_frames(how + ", camera rays on the device", r, ocl.render(*camera));
+  }
+}
+
+// Render with the grid and the line space on both backends and compare.
 void check_frames(const std::shared_ptr<OpenClContext>& ctx, const std::string& name, const GridScene& gs,
                   const std::vector<ls_ray>& rays, const Built& built, const Camera* camera = nullptr) {
   {
     const GridTracer ref(gs, built.grid);
-    const OpenClTracer ocl(ctx, gs, built.grid, nullptr);
-    const Frame r = render_frame(gs, rays, ref);
-    require_same_frames(name + " grid frame", r, ocl.render(rays));
-    if (camera) require_same_frames(name + " grid frame, camera rays on the device", r, ocl.render(*camera));
+    OpenClTracer ocl(ctx, gs, built.grid, nullptr);
+    require_device_frames(name + " grid frame", render_frame(gs, rays, ref), ocl, rays, camera);
   }
   {
     const LineSpaceTracer ref(gs, built.grid, built.line_space);
-    const OpenClTracer ocl(ctx, gs, built.grid, &built.line_space);
+    OpenClTracer ocl(ctx, gs, built.grid, &built.line_space);
     const Frame r = render_frame(gs, rays, ref);
-    const Frame o = ocl.render(rays);
-    require_same_frames(name + " line space frame", r, o);
-    if (camera) require_same_frames(name + " line space frame, camera rays on the device", r, ocl.render(*camera));
+    require_device_frames(name + " line space frame", r, ocl, rays, camera);
     // Some hits and shadows, so the comparison means something.
     size_t hits = 0, lit = 0;
     for (size_t p = 0; p < r.ids.size(); ++p) {
@@ -199,16 +206,16 @@ void check_sorts_and_methods(const std::shared_ptr<OpenClContext>& ctx, const st
       if (m.method.method == LS_TRACE_EXACT_EARLY_OUT && sort != SortMethod::none && sort != SortMethod::depth_bound)
         continue;
       const LineSpaceTracer ref(gs, built.grid, built.line_space, lists, m.method);
-      const OpenClTracer ocl(ctx, gs, built.grid, &built.line_space, lists, m.method);
+      OpenClTracer ocl(ctx, gs, built.grid, &built.line_space, lists, m.method);
       const Frame r = render_frame(gs, rays, ref);
-      const Frame o = ocl.render(rays);
-      require_same_frames(sort_name + " " + m.name + " frame", r, o);
+      require_device_frames(sort_name + " " + m.name + " frame", r, ocl, rays, nullptr);
       // Either layout, either backend: the same frame.
       const LineSpaceTracer ref_compact(gs, built.grid, compact, lists != nullptr, compact_back.get(), m.method);
-      const OpenClTracer ocl_compact(ctx, gs, built.grid, compact, lists != nullptr, compact_back.get(), m.method);
+      OpenClTracer ocl_compact(ctx, gs, built.grid, compact, lists != nullptr, compact_back.get(), m.method);
       require_same_frames(sort_name + " " + m.name + " frame, compact layout (reference)", r,
                           render_frame(gs, rays, ref_compact));
-      require_same_frames(sort_name + " " + m.name + " frame, compact layout (OpenCL)", r, ocl_compact.render(rays));
+      require_device_frames(sort_name + " " + m.name + " frame, compact layout (OpenCL)", r, ocl_compact, rays,
+                            nullptr);
       if (m.method.method == LS_TRACE_CLOSEST) {
         closest_tests = r.counters.triangle_tests;
         closest_frame = r;
@@ -321,6 +328,10 @@ TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[op
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 128;
   check_frames(ctx, "cornell", gs, primary_rays(scene.camera, gs), built, &scene.camera);
+  // Without shadow rays (the wavefront's list of shadow rays is empty).
+  GridScene no_shadows = gs;
+  no_shadows.shading.cast_shadows = 0;
+  check_frames(ctx, "cornell, no shadows", no_shadows, primary_rays(scene.camera, no_shadows), built, &scene.camera);
   // Every sort and trace method, at 96 x 96.
   GridScene small = gs;
   small.width = small.height = scene.width = scene.height = 96;
@@ -344,7 +355,9 @@ TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]
 // common/pinhole.h on both sides: the device's camera rays are the host's,
 // bit for bit, for cameras looking in any direction, wide and narrow fields of
 // view and image sizes that are not square; a camera too far from the scene
-// is refused with the host's message.
+// is refused with the host's message. One tracer renders all these frames:
+// its frame buffers, kept between frames, are made again when the size
+// changes.
 TEST_CASE("OpenCL makes the camera rays of the host, bit for bit", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   const Scene scene = load_scene("cornell");
@@ -363,6 +376,7 @@ TEST_CASE("OpenCL makes the camera rays of the host, bit for bit", "[opencl]") {
   } cases[] = {{"scene camera", scene.camera, 128, 128}, {"scene camera", scene.camera, 37, 23},
                {"from below, tilted", below, 64, 48},   {"wide", wide, 33, 65},
                {"narrow", narrow, 50, 50}};
+  OpenClTracer frames(ctx, gs, built.grid, nullptr);  // gs's size changes below
   for (const auto& c : cases) {
     gs.width = c.width;
     gs.height = c.height;
@@ -374,6 +388,7 @@ TEST_CASE("OpenCL makes the camera rays of the host, bit for bit", "[opencl]") {
       INFO(what << ", pixel " << i);
       REQUIRE(std::memcmp(&host[i], &on_device[i], sizeof(ls_ray)) == 0);
     }
+    require_device_frames(what, render_frame(gs, host, GridTracer(gs, built.grid)), frames, host, &c.camera);
   }
   // Far away, the eye leaves float's range in grid space.
   Camera far = scene.camera;
