@@ -28,6 +28,9 @@ TraceCounters summed_counters(const std::vector<uint32_t>& c) {
   return sum;
 }
 
+// Work-groups of sum_counters: enough to keep every compute unit busy.
+constexpr size_t kCounterGroups = 64;
+
 static_assert(sizeof(ls_ray) == 8 * sizeof(float) && std::is_trivially_copyable_v<ls_ray>,
               "trace.cl reads a ray as 8 floats: o, d, tmin, tmax");
 static_assert(sizeof(ls_vec3f) == 3 * sizeof(float) && std::is_trivially_copyable_v<ls_vec3f>,
@@ -229,7 +232,9 @@ OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with
     frames_.depth = ctx_->buffer(4 * pixels, "depth");
     frames_.lit = ctx_->buffer(4 * pixels, "lit lights");
     frames_.counters = ctx_->buffer(16 * pixels, "counters");
+    frames_.counter_sums = ctx_->buffer(4 * kCounterGroups * sizeof(cl_ulong), "counter sums");
     frames_.render_pixels = ctx_->kernel("trace.cl", "render_pixels");
+    frames_.sum_counters = ctx_->kernel("trace.cl", "sum_counters");
   }
   if (with_rays && !frames_.rays.get()) {
     ctx_->require_memory(pixels * sizeof(ls_ray), pixels * sizeof(ls_ray), "uploading the rays of this frame");
@@ -258,17 +263,35 @@ Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinho
   frame.ids = ctx_->read_vector<uint32_t>(b.ids, pixels);
   frame.depth = ctx_->read_vector<float>(b.depth, pixels);
   frame.lit_lights = ctx_->read_vector<uint32_t>(b.lit, pixels);
-  const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(b.counters, 4 * pixels);
+  frame.counters = summed_on_device(b);
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  frame.counters = summed_counters(c);
   return frame;
+}
+
+TraceCounters OpenClTracer::summed_on_device(FrameBuffers& b) const {
+  OpenClKernel& k = b.sum_counters;
+  const size_t local = ctx_->group_size(k, 64);
+  k.args(static_cast<cl_uint>(b.pixels), b.counters, b.counter_sums,
+         OpenClKernel::LocalBytes{4 * local * sizeof(cl_ulong)});
+  ctx_->run(k, kCounterGroups * local, local);
+  const std::vector<cl_ulong> sums = ctx_->read_vector<cl_ulong>(b.counter_sums, 4 * kCounterGroups);
+  TraceCounters total;
+  for (size_t g = 0; g < kCounterGroups; ++g) {
+    total.rays += sums[4 * g + 0];
+    total.triangle_tests += sums[4 * g + 1];
+    total.shaft_lookups += sums[4 * g + 2];
+    total.shaft_fallbacks += sums[4 * g + 3];
+  }
+  return total;
 }
 
 // Work-groups of 64 work-items (or the most the kernel allows): on PoCL's 2
 // CPU threads 8-12% faster than letting the runtime choose (render_pixels,
 // teapot, 850 x 850: kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no
-// local size); 64 is also a common good size on GPUs. The images do not
-// depend on it.
+// local size); for the wavefront's passes no other size was faster on all of
+// cornell, the teapot and the bunny, and no local size 8% slower on the
+// teapot (docs/opencl.md). 64 is also a common good size on GPUs. The
+// images do not depend on it.
 constexpr size_t kGroupSize = 64;
 
 double OpenClTracer::run_fused(FrameBuffers& b, bool with_rays) const {

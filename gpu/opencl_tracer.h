@@ -110,7 +110,8 @@ class OpenClTracer : public Tracer {
     size_t pixels = 0;
     OpenClBuffer rays;  // made at the first frame that comes as rays
     OpenClBuffer camera, bad_pixel, rgb, ids, depth, lit, counters;
-    OpenClKernel render_pixels;
+    OpenClBuffer counter_sums;  // 4 per work-group of sum_counters
+    OpenClKernel render_pixels, sum_counters;
     // The wavefront's: the pixels' states and first shadow slots, made at its
     // first frame; the list of shadow rays (ray, answer, t, counters), grown
     // to the most shadow rays a frame has had.
@@ -128,6 +129,8 @@ class OpenClTracer : public Tracer {
   double run_wavefront(FrameBuffers& b, bool with_rays) const;
   // The wavefront's buffers, made once for the frame size.
   void prepare_wavefront(FrameBuffers& b) const;
+  // The sums of b's per-pixel counters, added up on the device.
+  TraceCounters summed_on_device(FrameBuffers& b) const;
   // Throws the error of primary_rays when the frame's kernel found a camera
   // ray it could not trace (bad_pixel: its least pixel, UINT32_MAX for none).
   void check_camera_rays(const OpenClBuffer& bad_pixel) const;

@@ -22,9 +22,9 @@
 // table, which gpu/opencl_tracer.cpp sets from the same table. The other
 // buffers: rays 8 floats each (o, d, tmin, tmax, as ls_ray); camera one
 // ls_pinhole; bad_pixel one uint (the least pixel whose camera ray cannot be
-// traced, UINT_MAX while there is none); albedo one
-// ls_vec3f per triangle; lights ls_light each (grid-space position, colour);
-// counters 4 per work-item (ls_counts).
+// traced, UINT_MAX while there is none); albedo one ls_vec3f per triangle;
+// lights ls_light each (grid-space position, colour); counters 4 per
+// work-item (ls_counts).
 #include "pinhole.h"
 #include "pixel.h"
 #include "trace_arguments.h"
@@ -160,7 +160,8 @@ __kernel void primary_pass(LS_STRUCTURE_PARAMETERS uint pixel_count, __global co
     ls_pixel_begin(&px, ray, LS_FLOAT_INF, LS_NO_HIT, S.triangles, shading);  // the host refuses the frame
   }
   pixels[p] = px;
-  // Step 2 on a copy, every ray answered "blocked": how many rays it hands out.
+  // Step 2 on the local copy (pixels[p] keeps the state of step 1), every ray
+  // answered "blocked": how many rays it hands out.
   uint count = 0;
   ls_ray shadow;
   while (ls_pixel_next_shadow_ray(&px, lights, light_count, shading, &shadow)) {
@@ -203,6 +204,28 @@ __kernel void shade_pass(uint pixel_count, __global const ls_vec3f* albedo, __gl
   }
   ls_pixel_write(&px, p, albedo, shading, rgb, ids, depth, lit_lights);
   ls_store_counts(counters, p, c);
+}
+
+// The frame's counters summed on the device: the host needs only the sums, so
+// 32 bytes per work-group come back instead of 16 per pixel. Work-item i of
+// the launch adds items i, i + (its size), ...; a work-group (of a power of
+// two work-items) adds up its work-items' sums in `sums` and writes them to
+// partial[4 * group ..]; the host adds the groups'. Integer sums: the same in
+// any order.
+__kernel void sum_counters(uint count, __global const uint* counters, __global ulong* partial, __local ulong* sums) {
+  const uint lid = (uint)get_local_id(0), size = (uint)get_local_size(0);
+  ulong s[4] = {0, 0, 0, 0};
+  for (size_t i = get_global_id(0); i < count; i += get_global_size(0))
+    for (int k = 0; k < 4; ++k) s[k] += counters[4 * i + k];
+  for (int k = 0; k < 4; ++k) sums[4 * lid + k] = s[k];
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (uint apart = size / 2; apart > 0; apart /= 2) {
+    if (lid < apart)
+      for (int k = 0; k < 4; ++k) sums[4 * lid + k] += sums[4 * (lid + apart) + k];
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == 0)
+    for (int k = 0; k < 4; ++k) partial[4 * get_group_id(0) + k] = sums[k];
 }
 
 // Single rays (the Tracer interface, and the wavefront's shadow rays):
