@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/pixel.h"
 #include "common/trace_walk.h"
 
 namespace ls {
@@ -27,12 +28,16 @@ TraceCounters summed_counters(const std::vector<uint32_t>& c) {
   return sum;
 }
 
+// Work-groups of sum_counters: enough to keep every compute unit busy.
+constexpr size_t kCounterGroups = 64;
+
 static_assert(sizeof(ls_ray) == 8 * sizeof(float) && std::is_trivially_copyable_v<ls_ray>,
               "trace.cl reads a ray as 8 floats: o, d, tmin, tmax");
 static_assert(sizeof(ls_vec3f) == 3 * sizeof(float) && std::is_trivially_copyable_v<ls_vec3f>,
               "trace.cl reads vectors as 3 floats (triangles: 9 floats each)");
-static_assert(std::is_trivially_copyable_v<ls_shading> && std::is_trivially_copyable_v<ls_light>,
-              "ls_shading and ls_light are uploaded as bytes");
+static_assert(std::is_trivially_copyable_v<ls_shading> && std::is_trivially_copyable_v<ls_light> &&
+                  std::is_trivially_copyable_v<ls_pinhole>,
+              "ls_shading, ls_light and ls_pinhole are uploaded as bytes");
 
 std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
   std::vector<float> out(8 * rays.size());
@@ -41,6 +46,12 @@ std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
 }
 
 }  // namespace
+
+OpenClPasses parse_opencl_passes(const std::string& name) {
+  if (name == "fused") return OpenClPasses::fused;
+  if (name == "wavefront") return OpenClPasses::wavefront;
+  throw Error("unknown --opencl-passes '" + name + "' (choose fused or wavefront)");
+}
 
 void opencl_prepare_trace(OpenClContext& ctx) {
   const OpenClDeviceInfo& d = ctx.device();
@@ -134,17 +145,18 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
   // The device's layout of what the host uploads as bytes.
   {
     OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
-    const OpenClBuffer out = ctx_->buffer(16, "layout sizes");
+    const OpenClBuffer out = ctx_->buffer(24, "layout sizes");
     sizes.args(out);
     ctx_->run(sizes, 1);
-    uint32_t got[4] = {0, 0, 0, 0};
+    uint32_t got[6] = {0, 0, 0, 0, 0, 0};
     ctx_->read(out, got, sizeof(got));
     if (got[0] != sizeof(ls_shading) || got[1] != sizeof(ls_ray) || got[2] != sizeof(ls_light) ||
-        got[3] != sizeof(ls_vec3f))
+        got[3] != sizeof(ls_vec3f) || got[4] != sizeof(ls_pinhole) || got[5] != sizeof(ls_pixel))
       throw Error(fmt::format("OpenCL device {}: struct layouts differ from the host's (ls_shading {} vs {} bytes, "
-                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {})",
+                              "ls_ray {} vs {}, ls_light {} vs {}, ls_vec3f {} vs {}, ls_pinhole {} vs {}, "
+                              "ls_pixel {} vs {})",
                               d.name, got[0], sizeof(ls_shading), got[1], sizeof(ls_ray), got[2], sizeof(ls_light),
-                              got[3], sizeof(ls_vec3f)));
+                              got[3], sizeof(ls_vec3f), got[4], sizeof(ls_pinhole), got[5], sizeof(ls_pixel)));
   }
   const uint64_t triangle_bytes = scene_.triangle_vertices.size() * sizeof(ls_vec3f);
   const uint64_t bytes = triangle_bytes + scene_.albedo.size() * sizeof(ls_vec3f) +
@@ -190,41 +202,175 @@ OpenClKernel OpenClTracer::kernel_with_structure(const char* name, cl_uint* next
   return k;
 }
 
+Frame OpenClTracer::render(const Camera& camera) const { return render_frame(nullptr, pinhole_camera(camera, scene_)); }
+
 Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
+  const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
+  if (rays.size() != pixels)
+    throw Error(fmt::format("OpenCL render: {} rays for {} pixels", rays.size(), pixels));
+  ls_pinhole size_only{};  // the kernel reads no camera when it has rays
+  size_only.width = scene_.width;
+  size_only.height = scene_.height;
+  return render_frame(&rays, size_only);
+}
+
+void OpenClTracer::check_camera_rays(const OpenClBuffer& bad_pixel) const {
+  cl_uint p = 0;
+  ctx_->read(bad_pixel, &p, sizeof(p));
+  if (p != UINT32_MAX) throw_bad_camera_ray(static_cast<int>(p % scene_.width), static_cast<int>(p / scene_.width));
+}
+
+OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with_rays) const {
+  if (frames_.pixels != pixels) {
+    if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
+    frames_ = FrameBuffers();
+    ctx_->require_memory(pixels * (3 + 4 + 4 + 4 + 16), pixels * 16, "rendering this frame");
+    frames_.pixels = pixels;
+    frames_.camera = ctx_->buffer(sizeof(ls_pinhole), "camera");
+    frames_.bad_pixel = ctx_->buffer(sizeof(cl_uint), "bad pixel");
+    frames_.rgb = ctx_->buffer(3 * pixels, "rgb");
+    frames_.ids = ctx_->buffer(4 * pixels, "ids");
+    frames_.depth = ctx_->buffer(4 * pixels, "depth");
+    frames_.lit = ctx_->buffer(4 * pixels, "lit lights");
+    frames_.counters = ctx_->buffer(16 * pixels, "counters");
+    frames_.counter_sums = ctx_->buffer(4 * kCounterGroups * sizeof(cl_ulong), "counter sums");
+    frames_.render_pixels = ctx_->kernel("trace.cl", "render_pixels");
+    frames_.sum_counters = ctx_->kernel("trace.cl", "sum_counters");
+  }
+  if (with_rays && !frames_.rays.get()) {
+    ctx_->require_memory(pixels * sizeof(ls_ray), pixels * sizeof(ls_ray), "uploading the rays of this frame");
+    frames_.rays = ctx_->buffer(pixels * sizeof(ls_ray), "primary rays");
+  }
+  return frames_;
+}
+
+Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinhole& camera) const {
   Frame frame;
   frame.width = scene_.width;
   frame.height = scene_.height;
   const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
-  if (rays.size() != pixels)
-    throw Error(fmt::format("OpenCL render: {} rays for {} pixels", rays.size(), pixels));
-  if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
-  ctx_->require_memory(pixels * (32 + 3 + 4 + 4 + 4 + 16), pixels * 32, "rendering this frame");
+  FrameBuffers& b = frame_buffers(pixels, rays != nullptr);
 
-  cl_uint next = 0;
-  OpenClKernel k = kernel_with_structure("render_pixels", &next);
   const auto start = std::chrono::steady_clock::now();
-  const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "primary rays");
-  const OpenClBuffer rgb = ctx_->buffer(3 * pixels, "rgb");
-  const OpenClBuffer ids = ctx_->buffer(4 * pixels, "ids");
-  const OpenClBuffer depth = ctx_->buffer(4 * pixels, "depth");
-  const OpenClBuffer lit = ctx_->buffer(4 * pixels, "lit lights");
-  const OpenClBuffer counters = ctx_->buffer(16 * pixels, "counters");
-  const cl_uint pixel_count = static_cast<cl_uint>(pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
-  k.args_from(next, pixel_count, ray_buffer, albedo_, lights_, light_count, shading_, rgb, ids, depth, lit, counters);
-  // Work-groups of 64 pixels (or the most the kernel allows): on PoCL's 2 CPU
-  // threads 8-12% faster than letting the runtime choose (teapot, 850 x 850:
-  // kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no local size); 64 is
-  // also a common good size on GPUs. The images do not depend on it.
-  frame.kernel_ms = ctx_->run_timed(k, pixels, ctx_->group_size(k, 64));
+  // What changes per frame goes to the device: the camera (or the rays), and
+  // "no pixel with a bad camera ray yet".
+  if (rays) ctx_->write(b.rays, rays->data(), pixels * sizeof(ls_ray));
+  else ctx_->write(b.camera, &camera, sizeof(camera));
+  const cl_uint none = UINT32_MAX;
+  ctx_->write(b.bad_pixel, &none, sizeof(none));
+  frame.kernel_ms = passes_ == OpenClPasses::fused ? run_fused(b, rays != nullptr) : run_wavefront(b, rays != nullptr);
 
-  frame.rgb = ctx_->read_vector<uint8_t>(rgb, 3 * pixels);
-  frame.ids = ctx_->read_vector<uint32_t>(ids, pixels);
-  frame.depth = ctx_->read_vector<float>(depth, pixels);
-  frame.lit_lights = ctx_->read_vector<uint32_t>(lit, pixels);
-  const std::vector<uint32_t> c = ctx_->read_vector<uint32_t>(counters, 4 * pixels);
+  frame.rgb = ctx_->read_vector<uint8_t>(b.rgb, 3 * pixels);
+  frame.ids = ctx_->read_vector<uint32_t>(b.ids, pixels);
+  frame.depth = ctx_->read_vector<float>(b.depth, pixels);
+  frame.lit_lights = ctx_->read_vector<uint32_t>(b.lit, pixels);
+  frame.counters = summed_on_device(b);
   frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  frame.counters = summed_counters(c);
   return frame;
+}
+
+TraceCounters OpenClTracer::summed_on_device(FrameBuffers& b) const {
+  OpenClKernel& k = b.sum_counters;
+  const size_t local = ctx_->group_size(k, 64);
+  k.args(static_cast<cl_uint>(b.pixels), b.counters, b.counter_sums,
+         OpenClKernel::LocalBytes{4 * local * sizeof(cl_ulong)});
+  ctx_->run(k, kCounterGroups * local, local);
+  const std::vector<cl_ulong> sums = ctx_->read_vector<cl_ulong>(b.counter_sums, 4 * kCounterGroups);
+  TraceCounters total;
+  for (size_t g = 0; g < kCounterGroups; ++g) {
+    total.rays += sums[4 * g + 0];
+    total.triangle_tests += sums[4 * g + 1];
+    total.shaft_lookups += sums[4 * g + 2];
+    total.shaft_fallbacks += sums[4 * g + 3];
+  }
+  return total;
+}
+
+// Work-groups of 64 work-items (or the most the kernel allows): on PoCL's 2
+// CPU threads 8-12% faster than letting the runtime choose (render_pixels,
+// teapot, 850 x 850: kernel 162 ms at 64, 164 at 8, 166 at 1, 178 with no
+// local size); for the wavefront's passes no other size was faster on all of
+// cornell, the teapot and the bunny, and no local size 8% slower on the
+// teapot (docs/opencl.md). 64 is also a common good size on GPUs. The
+// images do not depend on it.
+constexpr size_t kGroupSize = 64;
+
+double OpenClTracer::run_fused(FrameBuffers& b, bool with_rays) const {
+  OpenClKernel& k = b.render_pixels;
+  const cl_uint next = set_structure_arguments(k, walk_, buffers_);
+  const cl_uint pixel_count = static_cast<cl_uint>(b.pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
+  const OpenClBuffer no_rays;
+  k.args_from(next, pixel_count, with_rays ? b.rays : no_rays, b.camera, b.bad_pixel, albedo_, lights_, light_count,
+              shading_, b.rgb, b.ids, b.depth, b.lit, b.counters);
+  const double ms = ctx_->run_timed(k, b.pixels, ctx_->group_size(k, kGroupSize));
+  check_camera_rays(b.bad_pixel);
+  return ms;
+}
+
+void OpenClTracer::prepare_wavefront(FrameBuffers& b) const {
+  if (b.scan) return;
+  ctx_->require_memory(b.pixels * (sizeof(ls_pixel) + 4), b.pixels * sizeof(ls_pixel), "the wavefront's pixel states");
+  b.pixel_states = ctx_->buffer(b.pixels * sizeof(ls_pixel), "pixel states");
+  b.shadow_start = ctx_->buffer(b.pixels * 4, "first shadow ray of each pixel");
+  b.primary_pass = ctx_->kernel("trace.cl", "primary_pass");
+  b.shadow_rays_pass = ctx_->kernel("trace.cl", "shadow_rays_pass");
+  b.trace_rays = ctx_->kernel("trace.cl", "trace_rays");
+  b.shade_pass = ctx_->kernel("trace.cl", "shade_pass");
+  b.scan = std::make_unique<DeviceScan>(*ctx_);
+}
+
+double OpenClTracer::run_wavefront(FrameBuffers& b, bool with_rays) const {
+  prepare_wavefront(b);
+  const cl_uint pixel_count = static_cast<cl_uint>(b.pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
+  const OpenClBuffer no_rays;
+  // 1. Every pixel's primary hit and state, and how many shadow rays it needs.
+  OpenClKernel& primary = b.primary_pass;
+  const cl_uint next = set_structure_arguments(primary, walk_, buffers_);
+  primary.args_from(next, pixel_count, with_rays ? b.rays : no_rays, b.camera, b.bad_pixel, lights_, light_count,
+                    shading_, b.pixel_states, b.shadow_start, b.counters);
+  double ms = ctx_->run_timed(primary, b.pixels, ctx_->group_size(primary, kGroupSize));
+  check_camera_rays(b.bad_pixel);
+  // 2. The counts become each pixel's first slot in the frame's list of shadow rays.
+  const uint64_t shadow_rays = b.scan->exclusive(b.shadow_start, b.pixels);
+  if (shadow_rays > UINT32_MAX) throw Error("OpenCL render: more than 2^32 shadow rays in one frame");
+  if (shadow_rays > b.shadow_capacity) {
+    ctx_->require_memory(shadow_rays * (sizeof(ls_ray) + 4 + 4 + 16), shadow_rays * sizeof(ls_ray),
+                         "the shadow rays of this frame");
+    for (OpenClBuffer* old : {&b.shadow_rays, &b.blocked, &b.shadow_t, &b.shadow_counters}) *old = OpenClBuffer();
+    b.shadow_rays = ctx_->buffer(shadow_rays * sizeof(ls_ray), "shadow rays");
+    b.blocked = ctx_->buffer(shadow_rays * 4, "shadow ray blocked");
+    b.shadow_t = ctx_->buffer(shadow_rays * 4, "shadow ray t");
+    b.shadow_counters = ctx_->buffer(shadow_rays * 16, "shadow ray counters");
+    b.shadow_capacity = shadow_rays;
+  }
+  // 3. The shadow rays, into the list.
+  b.shadow_rays_pass.args(pixel_count, lights_, light_count, shading_, b.pixel_states, b.shadow_start, b.shadow_rays);
+  ms += ctx_->run_timed(b.shadow_rays_pass, b.pixels, ctx_->group_size(b.shadow_rays_pass, kGroupSize));
+  // 4. Any hit for each.
+  OpenClKernel& shadows = b.trace_rays;
+  const cl_uint shadow_next = set_structure_arguments(shadows, walk_, buffers_);
+  shadows.args_from(shadow_next, static_cast<cl_uint>(shadow_rays), b.shadow_rays, cl_int{1}, b.shadow_t, b.blocked,
+                    b.shadow_counters);
+  ms += ctx_->run_timed(shadows, shadow_rays, ctx_->group_size(shadows, kGroupSize));
+  // 5. Each pixel takes its answers in light order, and writes its outputs.
+  b.shade_pass.args(pixel_count, albedo_, lights_, light_count, shading_, b.pixel_states, b.shadow_start, b.blocked,
+                    b.shadow_counters, b.rgb, b.ids, b.depth, b.lit, b.counters);
+  ms += ctx_->run_timed(b.shade_pass, b.pixels, ctx_->group_size(b.shade_pass, kGroupSize));
+  return ms;
+}
+
+std::vector<ls_ray> OpenClTracer::camera_rays(const Camera& camera) const {
+  const ls_pinhole c = pinhole_camera(camera, scene_);
+  const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
+  OpenClKernel k = ctx_->kernel("trace.cl", "camera_rays");
+  const cl_uint none = UINT32_MAX;
+  const OpenClBuffer camera_buffer = ctx_->buffer(sizeof(c), "camera", &c);
+  const OpenClBuffer bad_pixel = ctx_->buffer(sizeof(none), "bad pixel", &none);
+  const OpenClBuffer out = ctx_->buffer(pixels * sizeof(ls_ray), "camera rays");
+  k.args(static_cast<cl_uint>(pixels), camera_buffer, bad_pixel, out);
+  ctx_->run(k, pixels);
+  check_camera_rays(bad_pixel);
+  return ctx_->read_vector<ls_ray>(out, pixels);
 }
 
 RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit) const {
