@@ -4,7 +4,10 @@
 // without a line space, nothing in an empty voxel), every candidate tested
 // and the hit. It walks with the steps of common/trace_walk.h (ls_dda_*,
 // ls_voxel_candidates, ls_test_candidate, ls_walk_done) and checks that its
-// answer and counters equal ls_trace_closest's on the same ray.
+// answer and counters equal ls_trace_closest's on the same ray. It steps
+// through every voxel, where the tracers jump over cubes of empty voxels
+// (ls_walk_next): the voxels with candidates, and the walk's state in them,
+// are the same either way (common/dda.h, ls_dda_jump).
 #ifndef LINESPACE_APP_EXPLAIN_RAY_WALK_RECORD_H
 #define LINESPACE_APP_EXPLAIN_RAY_WALK_RECORD_H
 
