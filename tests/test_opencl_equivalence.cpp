@@ -7,6 +7,7 @@
 // Without any OpenCL platform the tests warn and pass.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,7 @@
 #include "common/scene_loader.h"
 #include "reference/sort_candidates.h"
 #include "gpu/opencl_build.h"
+#include "gpu/opencl_scan.h"
 #include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
 #include "render_comparison.h"
@@ -403,6 +405,51 @@ TEST_CASE("OpenCL makes the camera rays of the host, bit for bit", "[opencl]") {
   REQUIRE(host_error.find("is not finite in grid space") != std::string::npos);
   REQUIRE_THROWS_WITH(ocl.camera_rays(far), host_error);
   REQUIRE_THROWS_WITH(ocl.render(far), host_error);
+}
+
+// prefix_sum.cl through DeviceScan (the build's counts, the wavefront's
+// shadow rays): the host's sums for lengths around the work-group size and
+// segments shorter and longer than it, and a grand total beyond 2^32.
+TEST_CASE("OpenCL prefix sums equal the host's", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  DeviceScan scan(*ctx);
+  std::mt19937 rng(12);
+  auto host_exclusive = [](const std::vector<uint32_t>& v, size_t seg_len, std::vector<uint64_t>& totals) {
+    std::vector<uint32_t> out(v.size());
+    for (size_t begin = 0; begin < v.size(); begin += seg_len) {
+      uint64_t sum = 0;
+      for (size_t i = begin; i < std::min(v.size(), begin + seg_len); ++i) {
+        out[i] = static_cast<uint32_t>(sum);
+        sum += v[i];
+      }
+      totals.push_back(sum);
+    }
+    return out;
+  };
+  for (const size_t n : {size_t{1}, size_t{5}, size_t{255}, size_t{256}, size_t{257}, size_t{4097}, size_t{100003}}) {
+    std::uniform_int_distribution<uint32_t> value(0, 1000);
+    std::vector<uint32_t> v(n);
+    for (uint32_t& x : v) x = value(rng);
+    std::vector<uint64_t> whole;
+    const std::vector<uint32_t> expected = host_exclusive(v, n, whole);
+    const OpenClBuffer data = ctx->buffer_from(v, "scan test");
+    CHECK(scan.exclusive(data, n) == whole[0]);
+    require_same("exclusive scan of " + std::to_string(n), expected, ctx->read_vector<uint32_t>(data, n));
+    for (const size_t seg_len : {size_t{7}, size_t{240}, size_t{1215}}) {
+      std::vector<uint64_t> totals;
+      const std::vector<uint32_t> segmented = host_exclusive(v, seg_len, totals);
+      const OpenClBuffer d = ctx->buffer_from(v, "segmented scan test");
+      const OpenClBuffer t = ctx->buffer(totals.size() * sizeof(cl_ulong), "segment totals");
+      scan.segmented(d, n, seg_len, t);
+      const std::string what = "segments of " + std::to_string(seg_len) + " of " + std::to_string(n);
+      require_same(what, segmented, ctx->read_vector<uint32_t>(d, n));
+      require_same(what + ", totals", totals, ctx->read_vector<uint64_t>(t, totals.size()));
+    }
+  }
+  // 2^32 and more: the total is exact (the values beyond 2^32 are not meaningful).
+  const std::vector<uint32_t> big(3000, 0x7FFFFFFFu);
+  const OpenClBuffer data = ctx->buffer_from(big, "large scan test");
+  CHECK(scan.exclusive(data, big.size()) == uint64_t{3000} * 0x7FFFFFFFu);
 }
 
 TEST_CASE("OpenCL build and frames equal the reference on random triangle soups", "[opencl]") {

@@ -14,8 +14,12 @@
 //   3. add_segment_base: every value gets its segment's start added.
 // The line space's per-voxel sums (lineSpaces) are step 1 alone with
 // seg_len = 15 N^4, one segment per line space.
-// Within a work-group the scan is Hillis-Steele in local memory over chunks of
-// the group size, with a running carry; all sums are 64-bit.
+// In scan_segments each work-item of a segment's work-group takes one run of
+// consecutive values (a run of ceil(segment / group size)): it adds up its
+// run, the group scans the runs' sums (Hillis-Steele in local memory), and
+// the work-item writes its run's prefix sums from its run's start, reading
+// each value once more. scan_totals is Hillis-Steele over chunks of the group
+// size with a running carry. All sums are 64-bit.
 
 // Inclusive scan of tmp[0 .. L) in local memory; every work-item calls it.
 void ls_local_inclusive_scan(__local ulong* tmp, uint lid, uint L) {
@@ -32,19 +36,24 @@ __kernel void scan_segments(__global uint* data, ulong n, ulong seg_len, __globa
   const uint lid = (uint)get_local_id(0), L = (uint)get_local_size(0);
   const ulong seg = get_group_id(0);
   const ulong begin = seg * seg_len;
-  const ulong end = begin + seg_len < n ? begin + seg_len : n;
-  ulong carry = 0;
-  for (ulong base = begin; base < end; base += L) {
-    const ulong i = base + lid;
-    const ulong x = i < end ? (ulong)data[i] : 0;
-    tmp[lid] = x;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    ls_local_inclusive_scan(tmp, lid, L);
-    if (i < end) data[i] = (uint)(carry + tmp[lid] - x);
-    carry += tmp[L - 1];
-    barrier(CLK_LOCAL_MEM_FENCE);
+  const ulong len = (begin + seg_len < n ? begin + seg_len : n) - begin;
+  // This work-item's run [lo, hi) of the segment.
+  const ulong run = (len + L - 1) / L;
+  const ulong lo = begin + (lid * run < len ? lid * run : len);
+  const ulong hi = begin + ((lid + 1) * run < len ? (lid + 1) * run : len);
+  ulong sum = 0;
+  for (ulong i = lo; i < hi; ++i) sum += data[i];
+  tmp[lid] = sum;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  ls_local_inclusive_scan(tmp, lid, L);
+  // tmp[lid] - sum: the sum of the runs before this one.
+  ulong carry = tmp[lid] - sum;
+  for (ulong i = lo; i < hi; ++i) {
+    const ulong x = data[i];
+    data[i] = (uint)carry;
+    carry += x;
   }
-  if (lid == 0) totals[seg] = carry;
+  if (lid == 0) totals[seg] = tmp[L - 1];
 }
 
 // One work-group: exclusive scan of totals[0 .. count) in place; *grand_total = the sum.
