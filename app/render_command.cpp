@@ -29,7 +29,9 @@ struct RenderArgs {
 
 void run_render(const RenderArgs& args) {
   // Load the scene with the command-line overrides, snap it onto the lattice
-  // and make the rays; build the structure, trace.
+  // and make the rays (a camera that makes none is refused before the build);
+  // build the structure and trace the camera's rays (on the device for
+  // OpenCL, where common/pinhole.h makes the same rays).
   const SceneRays frame_setup = load_scene_rays(args.scene, args.overrides, args.options.line_space);
   const Scene& scene = frame_setup.scene;
   const GridScene& grid_scene = frame_setup.grid_scene;
