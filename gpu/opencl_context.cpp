@@ -292,6 +292,9 @@ OpenClContext::OpenClContext(const std::string& choice) {
 }
 
 OpenClContext::~OpenClContext() {
+  // Nothing may still run once the context goes: a kernel left queued while
+  // the process exits crashed PoCL (its compiler torn down under it).
+  if (queue_) clFinish(queue_);
   for (auto& [file, program] : programs_) clReleaseProgram(program);
   if (queue_) clReleaseCommandQueue(queue_);
   if (context_) clReleaseContext(context_);

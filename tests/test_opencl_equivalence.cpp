@@ -450,8 +450,7 @@ TEST_CASE("OpenCL prefix sums equal the host's", "[opencl]") {
   const std::vector<uint32_t> big(3000, 0x7FFFFFFFu);
   const OpenClBuffer data = ctx->buffer_from(big, "large scan test");
   CHECK(scan.exclusive(data, big.size()) == uint64_t{3000} * 0x7FFFFFFFu);
-  // The values below 2^32 are (and the read waits for the scan's last kernel:
-  // a kernel still queued when the process exits crashes PoCL).
+  // The values below 2^32 are exact too.
   const std::vector<uint32_t> first = ctx->read_vector<uint32_t>(data, 3);
   CHECK(first == std::vector<uint32_t>{0u, 0x7FFFFFFFu, 0xFFFFFFFEu});
 }
