@@ -60,6 +60,15 @@ std::string report_markdown(const std::vector<nlohmann::json>& results, const st
         "trace method, rendered by the single-threaded reference on this machine; render time is the median of "
         "several frames (primary and shadow rays). fps = 1000 / render time. Error columns (which the thesis lacks) "
         "are against Embree: wrong = % pixels with a wrong primitive id.\n\n";
+  // The settings every table was built with (the thesis' own: --layout thesis --line-space all).
+  if (!results.empty()) {
+    const nlohmann::json& first = results.front();
+    md << fmt::format("Built with `--backend {} --layout {} --line-space {}`{}.\n\n", first["backend"].get<std::string>(),
+                      first["layout"].get<std::string>(), first["line_space"].get<std::string>(),
+                      first["layout"] == "thesis" && first["line_space"] == "all"
+                          ? " (the thesis' buffers, a line space in every voxel)"
+                          : "; the thesis' buffers and rule are `--layout thesis --line-space all`");
+  }
   md << "## Table 1: line space initialisation (unsorted)\n\n| Scene | triangles | grid | init ms | memory MB | thesis init ms | thesis MB |\n|---|---:|---|---:|---:|---:|---:|\n";
   for (const auto& r : results) {
     const auto& b = r["builds"][0];

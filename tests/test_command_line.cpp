@@ -314,3 +314,39 @@ TEST_CASE("accuracy refuses a bad ray kind or backend with one line, before any 
   check_refused("accuracy cornell --size 16x16 --frames 1", json_path,
                 {{"--rays glossy", "ray kind"}, {"--rays ao,fog", "ray kind"}, {"--backend vulkan", "backend"}});
 }
+
+TEST_CASE("accuracy and report run with the compact layout by default and the thesis tables with its own", "[cli]") {
+  const fs::path dir = scratch();
+  // accuracy: the compact layout unless told otherwise.
+  const fs::path json_path = dir / "accuracy_default.json";
+  fs::remove(json_path);
+  const Result a = run_linespace("accuracy cornell --size 16x16 --frames 1 --json " + json_path.string());
+  INFO(a.err);
+  REQUIRE(a.status == 0);
+  CHECK(read_json(json_path)["layout"] == "compact");
+
+  // report with the thesis' buffers and rule: every table, and the settings named in report.md.
+  const fs::path out = dir / "report_thesis";
+  fs::remove_all(out);
+  const Result r =
+      run_linespace("report cornell -o " + out.string() + " --frames 1 --size 24x24 --layout thesis --line-space all");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  std::ifstream in(out / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(md, Contains("Built with `--backend reference --layout thesis --line-space all`"));
+  for (const char* table : {"## Table 1", "## Table 2", "## Table 5"}) CHECK_THAT(md, Contains(table));
+  const nlohmann::json j = read_json(out / "cornell.json");
+  CHECK(j["layout"] == "thesis");
+  CHECK(j["line_space"] == "all");
+  CHECK(fs::exists(out / "cornell.csv"));
+
+  // A bad layout is one line, before the folder is made.
+  const fs::path never = dir / "report_never";
+  fs::remove_all(never);
+  const Result bad = run_linespace("report cornell -o " + never.string() + " --layout narrow");
+  CHECK(bad.status == 1);
+  CHECK(line_count(bad.err) == 1);
+  CHECK_THAT(bad.err, Contains("layout"));
+  CHECK_FALSE(fs::exists(never));
+}
