@@ -8,6 +8,10 @@
 // machine, so the numbers can be compared across machines. Speed goals live
 // here, never in tests.
 //
+// --traces adds line-space rows for other trace methods (closest hit by
+// default; exact-early-out sorts by its depth bound, the others read the
+// lists of --sort), each built and timed as a configuration of its own.
+//
 // --rays adds ray kinds beyond the frame (common/secondary_rays.h): the ao and
 // bounce rays of the exact primary hits (the reference grid's frame), made
 // once and traced by every configuration, each a row of its own with its rays
@@ -45,8 +49,29 @@ struct BenchArgs {
   std::string line_space = "auto";
   std::string layout = "compact";
   std::vector<std::string> rays{"primary+shadow"};
+  std::vector<std::string> traces{"closest"};  // the line space's trace methods
+  std::string sort = "none";                   // their lists' sort (exact-early-out: its own)
   int frames = 3;
 };
+
+// One configuration of a backend: its structure and, for the line space, the
+// trace method and the sort its lists get.
+struct BenchConfig {
+  std::string structure, trace = "closest", sort = "none";
+};
+
+// The configurations of `backend`, in the order bench runs them.
+std::vector<BenchConfig> bench_configs(const std::string& backend, const BenchArgs& args) {
+  if (backend == "embree") return {BenchConfig{"bvh"}};
+  std::vector<BenchConfig> configs{BenchConfig{"grid"}};
+  for (const std::string& trace : args.traces) {
+    RenderOptions o;
+    o.trace = trace;
+    o.sort = args.sort;
+    configs.push_back(BenchConfig{"linespace", trace, sort_method_name(sort_for_trace(o))});
+  }
+  return configs;
+}
 
 // Median of a list of timings (sorted in place).
 double median(std::vector<double>& v) {
@@ -54,11 +79,24 @@ double median(std::vector<double>& v) {
   return v[v.size() / 2];
 }
 
+// " (trace, sort)" for a line space traced other than by closest hit on unsorted lists.
+std::string trace_label(const BenchConfig& c) {
+  if (c.trace == "closest" && c.sort == "none") return "";
+  return " (" + c.trace + (c.sort == "none" ? "" : ", " + c.sort + " sort") + ")";
+}
+
 void run_bench(const BenchArgs& args) {
   if (args.frames < 1) throw Error("--frames must be at least 1");
   line_space_min_candidates(args.line_space);  // a bad --line-space or --layout is refused before any work
   parse_layout(args.layout);
   parse_opencl_passes(args.opencl_passes);
+  for (const std::string& trace : args.traces) {  // a bad --traces or --sort, too
+    RenderOptions o;
+    o.trace = trace;
+    o.sort = args.sort;
+    parse_trace_method(o);
+    sort_for_trace(o);
+  }
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
@@ -74,9 +112,8 @@ void run_bench(const BenchArgs& args) {
   for (const std::string& backend : args.backends) {
     if (backend != "embree" && backend != "reference" && backend != "opencl")
       throw Error("unknown backend '" + backend + "' (choose embree, reference or opencl)");
-    const std::vector<std::string> structures =
-        backend == "embree" ? std::vector<std::string>{"bvh"} : std::vector<std::string>{"grid", "linespace"};
-    for (const std::string& structure : structures) {
+    for (const BenchConfig& c : bench_configs(backend, args)) {
+      const std::string& structure = c.structure;
       RenderOptions options;
       options.backend = backend;
       options.structure = structure == "bvh" ? "grid" : structure;
@@ -84,6 +121,8 @@ void run_bench(const BenchArgs& args) {
       options.opencl_passes = args.opencl_passes;
       options.line_space = args.line_space;
       options.layout = args.layout;
+      options.trace = c.trace;
+      options.sort = c.sort;
       BuiltBackend built;
       try {
         built = build_backend(gs, options);
@@ -95,7 +134,7 @@ void run_bench(const BenchArgs& args) {
         break;
       }
       // What describes the configuration in each of its rows.
-      nlohmann::json config = {{"backend", backend}, {"structure", structure}, {"sort", "none"}, {"trace", "closest"},
+      nlohmann::json config = {{"backend", backend}, {"structure", structure}, {"sort", c.sort}, {"trace", c.trace},
                                {"build_ms", built.total_build_ms()}};
       if (backend == "opencl") config["opencl_passes"] = args.opencl_passes;
       if (structure == "linespace") {
@@ -105,8 +144,8 @@ void run_bench(const BenchArgs& args) {
       for (RaySet& set : ray_sets) {
         nlohmann::json row = trace_ray_set(set, *built.tracer, args.frames, backend == "embree");
         row.update(config);
-        std::fprintf(stderr, "bench %s: %s %s, %s rays: %.1f ms, %.2f Mrays/s\n", scene.name.c_str(), backend.c_str(),
-                     structure.c_str(), ray_kind_name(set.kind), row["frame_ms"].get<double>(),
+        std::fprintf(stderr, "bench %s: %s %s%s, %s rays: %.1f ms, %.2f Mrays/s\n", scene.name.c_str(), backend.c_str(),
+                     structure.c_str(), trace_label(c).c_str(), ray_kind_name(set.kind), row["frame_ms"].get<double>(),
                      row["rays_per_s"].get<double>() / 1e6);
         out["runs"].push_back(row);
       }
@@ -125,8 +164,7 @@ void run_bench(const BenchArgs& args) {
       }
       const double frame_ms = median(times);
       if (backend == "embree") embree_frame_ms = frame_ms;
-      // bench times the exact structures (the unsorted lists, closest hit) on
-      // a frame's primary and shadow rays.
+      // The frame: primary and shadow rays, with the configuration's lists and trace method.
       nlohmann::json run = config;
       run.update({{"ray_kind", "primary+shadow"},
                             {"frame_ms", frame_ms},
@@ -150,8 +188,8 @@ void run_bench(const BenchArgs& args) {
       }
       run["bytes_total"] = bytes_total;
       if (embree_frame_ms > 0) run["frame_time_vs_embree"] = frame_ms / embree_frame_ms;
-      std::fprintf(stderr, "bench %s: %s %s: build %.1f ms, frame %.1f ms\n", scene.name.c_str(), backend.c_str(),
-                   structure.c_str(), built.total_build_ms(), frame_ms);
+      std::fprintf(stderr, "bench %s: %s %s%s: build %.1f ms, frame %.1f ms\n", scene.name.c_str(), backend.c_str(),
+                   structure.c_str(), trace_label(c).c_str(), built.total_build_ms(), frame_ms);
       out["runs"].push_back(run);
     }
   }
@@ -174,6 +212,15 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
+  cmd->add_option("--traces", args->traces,
+                  "Line-space trace methods, comma-separated, each a row: closest, first-candidate, first-nk, "
+                  "first-hit, exact-early-out")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--sort", args->sort,
+                  "Sort of the lists those methods read: none | intersection | projection | mean-projection | "
+                  "depth-bound (exact-early-out always sorts by its depth bound)")
+      ->capture_default_str();
   cmd->add_option("--rays", args->rays,
                   "Ray kinds, comma-separated: primary+shadow (the frame), ao, bounce (common/secondary_rays.h)")
       ->delimiter(',')

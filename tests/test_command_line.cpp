@@ -350,3 +350,35 @@ TEST_CASE("accuracy and report run with the compact layout by default and the th
   CHECK_THAT(bad.err, Contains("layout"));
   CHECK_FALSE(fs::exists(never));
 }
+
+TEST_CASE("bench times the line space with each method of --traces on the lists each needs", "[cli]") {
+  const fs::path dir = scratch();
+  const fs::path json_path = dir / "bench_traces.json";
+  fs::remove(json_path);
+  const Result r = run_linespace(
+      "bench cornell --size 32x32 --frames 1 --backends reference --line-space all "
+      "--traces closest,exact-early-out,first-candidate --sort projection --json " +
+      json_path.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const nlohmann::json j = read_json(json_path);
+  std::map<std::string, nlohmann::json> line_space_rows;  // by trace method
+  for (const auto& run : j["runs"]) {
+    CHECK(run.contains("trace"));
+    CHECK(run.contains("sort"));
+    CHECK(run.contains("ray_kind"));
+    if (run["structure"] == "linespace") line_space_rows[run["trace"]] = run;
+    else CHECK(run["trace"] == "closest");
+  }
+  REQUIRE(line_space_rows.size() == 3);
+  CHECK(line_space_rows["closest"]["sort"] == "projection");
+  CHECK(line_space_rows["first-candidate"]["sort"] == "projection");
+  CHECK(line_space_rows["exact-early-out"]["sort"] == "depth-bound");  // whatever --sort says
+  const double closest = line_space_rows["closest"]["triangle_tests_per_ray"];
+  CHECK(line_space_rows["exact-early-out"]["triangle_tests_per_ray"].get<double>() <= closest);
+  CHECK(line_space_rows["first-candidate"]["triangle_tests_per_ray"].get<double>() < closest);
+  CHECK_THAT(r.err, Contains("linespace (exact-early-out, depth-bound sort)"));
+
+  check_refused("bench cornell --size 16x16 --frames 1 --backends reference", json_path,
+                {{"--traces closest,fastest", "trace method"}, {"--sort random", "sort"}});
+}
