@@ -60,7 +60,8 @@ struct BenchConfig {
   std::string structure, trace = "closest", sort = "none";
 };
 
-// The configurations of `backend`, in the order bench runs them.
+// The configurations of `backend`, in the order bench runs them; throws
+// ls::Error for a bad --traces or --sort.
 std::vector<BenchConfig> bench_configs(const std::string& backend, const BenchArgs& args) {
   if (backend == "embree") return {BenchConfig{"bvh"}};
   std::vector<BenchConfig> configs{BenchConfig{"grid"}};
@@ -68,6 +69,7 @@ std::vector<BenchConfig> bench_configs(const std::string& backend, const BenchAr
     RenderOptions o;
     o.trace = trace;
     o.sort = args.sort;
+    parse_trace_method(o);
     configs.push_back(BenchConfig{"linespace", trace, sort_method_name(sort_for_trace(o))});
   }
   return configs;
@@ -90,13 +92,7 @@ void run_bench(const BenchArgs& args) {
   line_space_min_candidates(args.line_space);  // a bad --line-space or --layout is refused before any work
   parse_layout(args.layout);
   parse_opencl_passes(args.opencl_passes);
-  for (const std::string& trace : args.traces) {  // a bad --traces or --sort, too
-    RenderOptions o;
-    o.trace = trace;
-    o.sort = args.sort;
-    parse_trace_method(o);
-    sort_for_trace(o);
-  }
+  bench_configs("reference", args);  // a bad --traces or --sort, too
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
