@@ -174,7 +174,8 @@ LS_FN ls_i32 ls_dda_crossings_before(ls_grid g, const ls_dda* w, int b, ls_i32 m
   const float p = w->o[b] + w->d[b] * t_a;
   ls_i32 j = w->step[b] * ((ls_i32)ls_floorf(p / (float)g.voxel_units) - w->cell[b]);
   j = j < 2 ? 2 : (j > most ? most : j);
-  float t_j = ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j));
+  // (Crossing 2 is the walk's t_after, the same division of the same face.)
+  float t_j = j == 2 ? w->t_after[b] : ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j));
   float t_j1 = ls_dda_face_t(w, b, ls_dda_crossing_face(g, w, b, j + 1));
   while (j < most && ls_dda_crossing_before(t_j1, b, t_a, a)) {
     ++j;

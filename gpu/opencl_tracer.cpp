@@ -15,9 +15,10 @@
 namespace ls {
 namespace {
 
-// The kernels' per-ray counters (4 per work-item: rays, triangle tests, shaft
-// lookups, fallbacks), summed.
-TraceCounters summed_counters(const std::vector<uint32_t>& c) {
+// Records of 4 counters (rays, triangle tests, shaft lookups, fallbacks),
+// summed: the kernels' per-ray counters, or sum_counters' per-group sums.
+template <typename Count>
+TraceCounters summed_counters(const std::vector<Count>& c) {
   TraceCounters sum;
   for (size_t i = 0; i + 3 < c.size(); i += 4) {
     sum.rays += c[i];
@@ -275,15 +276,7 @@ TraceCounters OpenClTracer::summed_on_device(FrameBuffers& b) const {
   k.args(static_cast<cl_uint>(b.pixels), b.counters, b.counter_sums,
          OpenClKernel::LocalBytes{4 * local * sizeof(cl_ulong)});
   ctx_->run(k, kCounterGroups * local, local);
-  const std::vector<cl_ulong> sums = ctx_->read_vector<cl_ulong>(b.counter_sums, 4 * kCounterGroups);
-  TraceCounters total;
-  for (size_t g = 0; g < kCounterGroups; ++g) {
-    total.rays += sums[4 * g + 0];
-    total.triangle_tests += sums[4 * g + 1];
-    total.shaft_lookups += sums[4 * g + 2];
-    total.shaft_fallbacks += sums[4 * g + 3];
-  }
-  return total;
+  return summed_counters(ctx_->read_vector<cl_ulong>(b.counter_sums, 4 * kCounterGroups));
 }
 
 // Work-groups of 64 work-items (or the most the kernel allows): on PoCL's 2

@@ -4,7 +4,8 @@
 // counters) pixel for pixel for the grid, the exact line space and every trace
 // method on every sort, on the Cornell box, the teapot, random triangle soups
 // with degenerate and axis-aligned triangles, and extreme lattice coordinates.
-// Without any OpenCL platform the tests warn and pass.
+// Without any OpenCL platform the tests are reported as skipped (under CI, or
+// with LINESPACE_REQUIRE_ALL=1, they fail: tests/test_inputs.h).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
