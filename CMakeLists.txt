@@ -36,6 +36,7 @@ linespace_require(nlohmann_json nlohmann-json3-dev)
 linespace_require(CLI11 libcli11-dev)
 linespace_require(fmt libfmt-dev)
 linespace_require(Threads libc6-dev)
+linespace_require(ZLIB zlib1g-dev)
 # The viewer (viewer/, `linespace view`): a GLFW window with OpenGL and Dear ImGui.
 linespace_require(glfw3 libglfw3-dev 3.3 CONFIG)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -58,11 +59,16 @@ endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 
 # common/: everything every backend shares (scene, lattice, rays, shading, layouts).
+# write_image and read_image come from OpenImageIO (linespace_images) in the
+# full build and from a PNG writer of our own in the GPU bundle (below).
 file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
+list(REMOVE_ITEM COMMON_SOURCES ${CMAKE_SOURCE_DIR}/common/image_files_oiio.cpp
+     ${CMAKE_SOURCE_DIR}/common/image_files_png.cpp)
 add_library(linespace_common STATIC ${COMMON_SOURCES})
 target_include_directories(linespace_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(linespace_common PUBLIC OpenMeshCore nlohmann_json::nlohmann_json fmt::fmt
-                      OpenImageIO::OpenImageIO)
+target_link_libraries(linespace_common PUBLIC OpenMeshCore nlohmann_json::nlohmann_json fmt::fmt ZLIB::ZLIB)
+add_library(linespace_images STATIC common/image_files_oiio.cpp)
+target_link_libraries(linespace_images PUBLIC linespace_common OpenImageIO::OpenImageIO)
 # The checkout's paths reach only the files that use them (the scene search
 # path, the plot script, the tests), so every other object is the same in any
 # checkout (a compiler cache such as ccache can share it).
@@ -82,8 +88,9 @@ target_link_libraries(linespace_reference PUBLIC linespace_common CGAL::CGAL)
 
 # validation/: Embree ground truth and the comparison of results.
 file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
+list(REMOVE_ITEM VALIDATION_SOURCES ${CMAKE_SOURCE_DIR}/validation/embree_left_out.cpp)
 add_library(linespace_validation STATIC ${VALIDATION_SOURCES})
-target_link_libraries(linespace_validation PUBLIC linespace_common embree)
+target_link_libraries(linespace_validation PUBLIC linespace_images embree)
 
 # gpu/: the OpenCL backend. The kernels and the portable common/ headers they
 # include are embedded into a generated source, so the binary runs anywhere.
@@ -104,11 +111,23 @@ file(GLOB GPU_SOURCES CONFIGURE_DEPENDS gpu/*.cpp)
 add_library(linespace_gpu STATIC ${GPU_SOURCES} ${GPU_EMBEDDED_CPP})
 target_link_libraries(linespace_gpu PUBLIC linespace_common OpenCL::OpenCL)
 
-# app/: the commands of the command line tool (a library, so tests can call them).
+# app/: the commands of the command line tool (libraries, so tests can call them).
+# linespace_app_portable holds the commands that need neither Embree,
+# OpenImageIO nor a window (render, bench, dump, devices, play) with what they
+# use; it leaves validation/embree_backend.h and write_image to the binary that
+# links it. linespace_app holds the rest.
+set(APP_PORTABLE_SOURCES auto_settings backend_factory backend_options bench_command camera_moves camera_path devices_command
+    dump_command layout_option line_space_rule play_command ray_sets render_command scene_options scene_rays
+    scene_summary structure_builder)
+list(TRANSFORM APP_PORTABLE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/app/)
+list(TRANSFORM APP_PORTABLE_SOURCES APPEND .cpp)
+add_library(linespace_app_portable STATIC ${APP_PORTABLE_SOURCES})
+target_link_libraries(linespace_app_portable PUBLIC linespace_reference linespace_gpu CLI11::CLI11)
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp app/explain/*.cpp)
-list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp ${CMAKE_SOURCE_DIR}/app/left_out_commands.cpp
+     ${APP_PORTABLE_SOURCES})
 add_library(linespace_app STATIC ${APP_SOURCES})
-target_link_libraries(linespace_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
+target_link_libraries(linespace_app PUBLIC linespace_app_portable linespace_validation)
 # viewer/: the window of `linespace view`, linked into the linespace binary alone
 # (Debian's libimgui.a holds the GLFW and OpenGL 3 backends; its OpenGL 3
 # backend loads libGL itself).
@@ -116,6 +135,22 @@ file(GLOB VIEWER_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
 add_executable(linespace app/main.cpp ${VIEWER_SOURCES})
 target_include_directories(linespace PRIVATE ${IMGUI_INCLUDE_DIR})
 target_link_libraries(linespace PRIVATE linespace_app ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw OpenGL::GL ${CMAKE_DL_LIBS})
+
+# The GPU bundle's binary (bash build.sh bundle, gpu/bundle/README.md): the
+# same libraries without Embree, OpenImageIO and the viewer, its images written
+# by png_encoder.h. Its shared libraries are found in lib/ beside it, through
+# an RPATH (not RUNPATH: it also applies to the libraries those load).
+option(LINESPACE_BUILD_BUNDLE "Build linespace_bundle, the binary of the GPU bundle" ON)
+if(LINESPACE_BUILD_BUNDLE)
+  add_library(linespace_left_out STATIC app/left_out_commands.cpp validation/embree_left_out.cpp
+              common/image_files_png.cpp)
+  target_link_libraries(linespace_left_out PUBLIC linespace_common CLI11::CLI11)
+  add_executable(linespace_bundle app/main.cpp)
+  target_compile_definitions(linespace_bundle PRIVATE LINESPACE_BUNDLE)
+  target_link_libraries(linespace_bundle PRIVATE linespace_app_portable linespace_left_out)
+  target_link_options(linespace_bundle PRIVATE -Wl,--disable-new-dtags)
+  set_target_properties(linespace_bundle PROPERTIES BUILD_RPATH "\$ORIGIN/lib")
+endif()
 
 # Tests: one Catch2 binary, each TEST_CASE registered with ctest.
 enable_testing()
@@ -129,12 +164,13 @@ include(Catch)
 # A test case that lacks an input (a mesh, an OpenCL device) exits with 77:
 # ctest reports it as skipped, not passed (tests/test_inputs.h).
 catch_discover_tests(linespace_tests PROPERTIES SKIP_RETURN_CODE 77)
-# The GPU run script (issue 12) in its quick mode, on whatever OpenCL device
-# this machine has, so that it keeps working where no GPU is lent.
-add_test(NAME gpu_run_on_device_quick
-         COMMAND bash ${CMAKE_SOURCE_DIR}/gpu/run-on-device.sh --no-build --quick ${CMAKE_BINARY_DIR}/device-run-test)
-set_tests_properties(gpu_run_on_device_quick PROPERTIES SKIP_RETURN_CODE 77
-                     ENVIRONMENT "LINESPACE_BUILD=${CMAKE_BINARY_DIR}")
+# The GPU bundle (gpu/bundle/) made in its quick form and run with `run.sh
+# --quick` in an empty environment on whatever OpenCL device this machine has,
+# so that the GPU run keeps working where no GPU is lent.
+if(LINESPACE_BUILD_BUNDLE)
+  add_test(NAME bundle_quick COMMAND bash ${CMAKE_SOURCE_DIR}/gpu/bundle/test-bundle.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(bundle_quick PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The stress suite alone (issue 6, tests/test_stress.cpp) with only the sources
 # it needs, for the sanitizer run of CI (.ci/run): a sanitizer build of every

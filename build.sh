@@ -4,6 +4,8 @@
 #   bash build.sh          install missing packages (as root) or print the apt-get line, make the
 #                          Python environment build/venv (NVIDIA FLIP from PyPI), configure, build
 #   bash build.sh test     the same, then run every test with ctest
+#   bash build.sh bundle   the same, then make build/bundle, the self-contained OpenCL run for a GPU
+#                          machine (gpu/bundle/README.md; about 10 minutes for the reference's answers)
 #
 # Every package is installed without its recommends, exactly as named here, so this list must hold
 # everything a bare Debian 12 needs (checked by ../shared/tools/fresh-machine-check). Debian 12's
@@ -15,7 +17,7 @@ cd "$(dirname "$0")"
 
 packages=(cmake g++ make libembree-dev libcgal-dev libgmp-dev libmpfr-dev libopenmesh-dev libopenimageio-dev
           openimageio-tools catch2 ocl-icd-opencl-dev opencl-headers pocl-opencl-icd nlohmann-json3-dev
-          libcli11-dev libfmt-dev python3-matplotlib python3-venv
+          libcli11-dev libfmt-dev zlib1g-dev python3-matplotlib python3-venv
           libglfw3-dev libgl-dev libimgui-dev xvfb xauth libgl1-mesa-dri)
 missing=()
 for p in "${packages[@]}"; do
@@ -54,4 +56,6 @@ cmake --build build -j "$jobs"
 
 if [ "${1:-}" = "test" ]; then
   ctest --test-dir build --output-on-failure -j "$jobs"
+elif [ "${1:-}" = "bundle" ]; then
+  bash gpu/bundle/make.sh --build build build/bundle
 fi

@@ -17,7 +17,7 @@
 #include "reference/trace_grid.h"
 #include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
-#include "validation/embree_tracer.h"
+#include "validation/embree_backend.h"
 
 namespace ls {
 namespace {
@@ -187,7 +187,7 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   BuiltBackend built;
   if (options.backend == "embree") {
     const auto start = std::chrono::steady_clock::now();
-    built.tracer = std::make_unique<EmbreeTracer>(scene);
+    built.tracer = make_embree_tracer(scene);
     built.build_ms["embree_bvh"] = ms_since(start);
     return built;
   }

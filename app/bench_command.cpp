@@ -10,7 +10,9 @@
 //
 // --traces adds line-space rows for other trace methods (closest hit by
 // default; exact-early-out sorts by its depth bound, the others read the
-// lists of --sort), each built and timed as a configuration of its own.
+// lists of --sort; NAME+plane is a plane variant), each timed as a
+// configuration of its own. Methods in a row on the same lists share one
+// build (BuiltBackend::switch_method), and report its build time.
 //
 // --rays adds ray kinds beyond the frame (common/secondary_rays.h): the ao and
 // bounce rays of the exact primary hits (the reference grid's frame), made
@@ -21,6 +23,7 @@
 #include <cstdio>
 #include <ctime>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +37,7 @@
 #include "common/error.h"
 #include "common/output_files.h"
 #include "gpu/opencl_tracer.h"
+#include "validation/embree_backend.h"
 #include "scene_options.h"
 #include "scene_summary.h"
 
@@ -43,7 +47,9 @@ namespace {
 struct BenchArgs {
   std::string scene = "cornell";
   SceneOverrides overrides;
-  std::vector<std::string> backends{"embree", "reference", "opencl"};
+  // Embree first for the ratios, where this build has it (the GPU bundle has not).
+  std::vector<std::string> backends = embree_in_build() ? std::vector<std::string>{"embree", "reference", "opencl"}
+                                                        : std::vector<std::string>{"reference", "opencl"};
   std::string device, json;
   std::string opencl_passes = RenderOptions().opencl_passes;
   std::string line_space = "auto";
@@ -58,19 +64,25 @@ struct BenchArgs {
 // trace method and the sort its lists get.
 struct BenchConfig {
   std::string structure, trace = "closest", sort = "none";
+  bool plane = false;  // the plane variant (--traces first-candidate+plane, first-nk+plane)
 };
+
+// The spelling of a --traces entry's plane variant.
+constexpr const char* kPlaneSuffix = "+plane";
 
 // The configurations of `backend`, in the order bench runs them; throws
 // ls::Error for a bad --traces or --sort.
 std::vector<BenchConfig> bench_configs(const std::string& backend, const BenchArgs& args) {
   if (backend == "embree") return {BenchConfig{"bvh"}};
   std::vector<BenchConfig> configs{BenchConfig{"grid"}};
-  for (const std::string& trace : args.traces) {
+  for (const std::string& entry : args.traces) {
     RenderOptions o;
-    o.trace = trace;
+    const size_t suffix = entry.size() > 6 ? entry.size() - 6 : std::string::npos;
+    o.plane = suffix != std::string::npos && entry.compare(suffix, 6, kPlaneSuffix) == 0;
+    o.trace = o.plane ? entry.substr(0, suffix) : entry;
     o.sort = args.sort;
-    parse_trace_method(o);
-    configs.push_back(BenchConfig{"linespace", trace, sort_method_name(sort_for_trace(o))});
+    parse_trace_method(o);  // refuses an unknown method, and +plane on a method without a plane variant
+    configs.push_back(BenchConfig{"linespace", o.trace, sort_method_name(sort_for_trace(o)), o.plane});
   }
   return configs;
 }
@@ -84,7 +96,7 @@ double median(std::vector<double>& v) {
 // " (trace, sort)" for a line space traced other than by closest hit on unsorted lists.
 std::string trace_label(const BenchConfig& c) {
   if (c.trace == "closest" && c.sort == "none") return "";
-  return " (" + c.trace + (c.sort == "none" ? "" : ", " + c.sort + " sort") + ")";
+  return " (" + c.trace + (c.plane ? kPlaneSuffix : "") + (c.sort == "none" ? "" : ", " + c.sort + " sort") + ")";
 }
 
 void run_bench(const BenchArgs& args) {
@@ -108,6 +120,8 @@ void run_bench(const BenchArgs& args) {
   for (const std::string& backend : args.backends) {
     if (backend != "embree" && backend != "reference" && backend != "opencl")
       throw Error("unknown backend '" + backend + "' (choose embree, reference or opencl)");
+    BuiltBackend built;
+    std::optional<BenchConfig> built_for;  // the configuration `built` holds the structure of
     for (const BenchConfig& c : bench_configs(backend, args)) {
       const std::string& structure = c.structure;
       RenderOptions options;
@@ -119,9 +133,15 @@ void run_bench(const BenchArgs& args) {
       options.layout = args.layout;
       options.trace = c.trace;
       options.sort = c.sort;
-      BuiltBackend built;
+      options.plane = c.plane;
       try {
-        built = build_backend(gs, options);
+        // A method on the lists of the previous row is switched to, not built again.
+        if (built_for && built_for->structure == c.structure && built_for->sort == c.sort && built.switch_method) {
+          built.switch_method(built, parse_trace_method(options));
+        } else {
+          built = build_backend(gs, options);
+          built_for = c;
+        }
       } catch (const Error& e) {
         // No OpenCL device here: say so in the output and go on.
         if (backend != "opencl") throw;
@@ -131,7 +151,7 @@ void run_bench(const BenchArgs& args) {
       }
       // What describes the configuration in each of its rows.
       nlohmann::json config = {{"backend", backend}, {"structure", structure}, {"sort", c.sort}, {"trace", c.trace},
-                               {"build_ms", built.total_build_ms()}};
+                               {"plane", c.plane}, {"build_ms", built.total_build_ms()}};
       if (backend == "opencl") config["opencl_passes"] = args.opencl_passes;
       if (structure == "linespace") {
         config["line_space"] = args.line_space;
@@ -210,7 +230,8 @@ void add_bench_command(CLI::App& app) {
   add_layout_option(cmd, args->layout);
   cmd->add_option("--traces", args->traces,
                   "Line-space trace methods, comma-separated, each a row: closest, first-candidate, first-nk, "
-                  "first-hit, exact-early-out")
+                  "first-hit, exact-early-out; first-candidate+plane and first-nk+plane for the plane variants "
+                  "(methods on the same lists share one build)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--sort", args->sort,

@@ -18,6 +18,10 @@ void add_explain_command(CLI::App& app);
 void add_play_command(CLI::App& app);
 void add_view_command(CLI::App& app);
 
+// compare, accuracy, report, stress, explain and view for a build that leaves
+// them out (the GPU bundle): each refuses with one line.
+void add_left_out_commands(CLI::App& app);
+
 }  // namespace ls
 
 #endif

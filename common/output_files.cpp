@@ -1,11 +1,11 @@
-// output_files.cpp: whole-or-nothing writers and the matching readers.
+// output_files.cpp: whole-or-nothing writers and the matching readers (images:
+// image_files_oiio.cpp, or image_files_png.cpp where OpenImageIO is left out).
 #include "output_files.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <OpenImageIO/imageio.h>
+#include <functional>
 
 #include "error.h"
 
@@ -14,9 +14,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Write through `fill(temporary_path)`, then rename onto `path`.
-template <class Fill>
-void write_atomically(const std::string& path, Fill fill) {
+void write_stream(const std::string& path, const void* data, size_t size) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error("cannot open '" + path + "' for writing");
+  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  out.close();
+  if (!out) throw Error("could not write '" + path + "' completely");
+}
+
+}  // namespace
+
+void write_atomically(const std::string& path, const std::function<void(const std::string&)>& fill) {
   const fs::path target(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(folder)) throw Error("cannot write '" + path + "': folder '" + folder.string() + "' does not exist");
@@ -34,40 +42,6 @@ void write_atomically(const std::string& path, Fill fill) {
     fs::remove(temporary, ec);
     throw Error("cannot write '" + path + "': " + ec.message());
   }
-}
-
-void write_stream(const std::string& path, const void* data, size_t size) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error("cannot open '" + path + "' for writing");
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-  out.close();
-  if (!out) throw Error("could not write '" + path + "' completely");
-}
-
-}  // namespace
-
-void write_image(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw Error("cannot write image '" + path + "': no image format for its extension");
-  // The temporary ".tmp-NAME.EXT" keeps the extension, so the format is the same.
-  write_atomically(path, [&](const std::string& tmp) {
-    const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) || !out->close())
-      throw Error("cannot write image '" + path + "': " + out->geterror());
-  });
-}
-
-std::vector<uint8_t> read_image(const std::string& path, int& width, int& height) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error("cannot read image '" + path + "': " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width;
-  height = spec.height;
-  std::vector<uint8_t> rgb(static_cast<size_t>(width) * height * 3);
-  // Read the first three channels (an alpha channel, if any, is dropped).
-  if (!in->read_image(0, 0, 0, std::min(3, spec.nchannels), OIIO::TypeDesc::UINT8, rgb.data(), 3))
-    throw Error("cannot read image '" + path + "': " + in->geterror());
-  return rgb;
 }
 
 void write_ids(const std::string& path, const std::vector<uint32_t>& ids) {

@@ -7,13 +7,15 @@
 #define LINESPACE_OUTPUT_FILES_H
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace ls {
 
 // 8-bit RGB image, row-major from the top-left; the format follows the
-// extension (PNG, or anything else OpenImageIO writes).
+// extension (PNG, or anything else OpenImageIO writes). A build without
+// OpenImageIO (the GPU bundle, CMakeLists.txt) writes PNG only and reads none.
 void write_image(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 
 // Read an 8-bit RGB image (for comparisons); throws on unreadable files.
@@ -26,6 +28,10 @@ std::vector<uint32_t> read_ids(const std::string& path);
 // Raw bytes, written whole or not at all.
 void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
 void write_text(const std::string& path, const std::string& text);
+
+// Write `path` through `fill(temporary)`, a file beside it that is renamed onto
+// `path` once `fill` returns (and removed if it throws).
+void write_atomically(const std::string& path, const std::function<void(const std::string&)>& fill);
 
 }  // namespace ls
 

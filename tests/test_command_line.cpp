@@ -357,7 +357,7 @@ TEST_CASE("bench times the line space with each method of --traces on the lists 
   fs::remove(json_path);
   const Result r = run_linespace(
       "bench cornell --size 32x32 --frames 1 --backends reference --line-space all "
-      "--traces closest,exact-early-out,first-candidate --sort projection --json " +
+      "--traces closest,exact-early-out,first-candidate,first-candidate+plane --sort projection --json " +
       json_path.string());
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -367,10 +367,15 @@ TEST_CASE("bench times the line space with each method of --traces on the lists 
     CHECK(run.contains("trace"));
     CHECK(run.contains("sort"));
     CHECK(run.contains("ray_kind"));
-    if (run["structure"] == "linespace") line_space_rows[run["trace"]] = run;
+    if (run["structure"] == "linespace")
+      line_space_rows[run["trace"].get<std::string>() + (run["plane"].get<bool>() ? "+plane" : "")] = run;
     else CHECK(run["trace"] == "closest");
   }
-  REQUIRE(line_space_rows.size() == 3);
+  REQUIRE(line_space_rows.size() == 4);
+  // The plane variant reads the lists of the row before it: one build for both.
+  CHECK(line_space_rows["first-candidate+plane"]["sort"] == "projection");
+  CHECK(line_space_rows["first-candidate+plane"]["build_ms"] == line_space_rows["first-candidate"]["build_ms"]);
+  CHECK(line_space_rows["first-candidate"]["build_ms"] != line_space_rows["exact-early-out"]["build_ms"]);
   CHECK(line_space_rows["closest"]["sort"] == "projection");
   CHECK(line_space_rows["first-candidate"]["sort"] == "projection");
   CHECK(line_space_rows["exact-early-out"]["sort"] == "depth-bound");  // whatever --sort says
@@ -380,5 +385,6 @@ TEST_CASE("bench times the line space with each method of --traces on the lists 
   CHECK_THAT(r.err, Contains("linespace (exact-early-out, depth-bound sort)"));
 
   check_refused("bench cornell --size 16x16 --frames 1 --backends reference", json_path,
-                {{"--traces closest,fastest", "trace method"}, {"--sort random", "sort"}});
+                {{"--traces closest,fastest", "trace method"}, {"--traces closest+plane", "--plane"},
+                 {"--sort random", "sort"}});
 }

@@ -1,6 +1,8 @@
 // embree_tracer.cpp: build an Embree scene from the grid-space triangles and trace it.
 #include "embree_tracer.h"
 
+#include "embree_backend.h"
+
 #include <cstring>
 
 #include "common/error.h"
@@ -110,5 +112,10 @@ bool EmbreeTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
 std::map<std::string, uint64_t> EmbreeTracer::buffer_bytes() const {
   return {{"embree_vertices", vertex_bytes_}, {"embree_indices", index_bytes_}};
 }
+
+// The factory of embree_backend.h.
+bool embree_in_build() { return true; }
+
+std::unique_ptr<Tracer> make_embree_tracer(const GridScene& scene) { return std::make_unique<EmbreeTracer>(scene); }
 
 }  // namespace ls
