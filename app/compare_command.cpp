@@ -22,6 +22,7 @@ struct CompareArgs {
   std::string a, b;
   std::string judge;  // scene whose primary rays the id maps answer ("" = only count)
   SceneOverrides overrides;
+  std::string line_space;  // the rule the maps were rendered with ("" = auto, render's default)
   std::string json;
 };
 
@@ -42,8 +43,9 @@ void print_class(const char* name, size_t count, const std::vector<size_t>& exam
 void run_compare(const CompareArgs& args) {
   // Options that only mean something with --judge are refused without it.
   const SceneOverrides& o = args.overrides;
-  if (args.judge.empty() && (!o.size.empty() || !o.grid.empty() || !o.patches.empty() || !args.json.empty()))
-    throw Error("compare: --size, --grid, --patches and --json need --judge SCENE");
+  if (args.judge.empty() && (!o.size.empty() || !o.grid.empty() || !o.patches.empty() || !o.camera.empty() ||
+                             o.no_shadows || !args.line_space.empty() || !args.json.empty()))
+    throw Error("compare: --size, --grid, --patches, --camera, --no-shadows, --line-space and --json need --judge SCENE");
 
   const auto a = read_ids(args.a);
   const auto b = read_ids(args.b);
@@ -56,10 +58,9 @@ void run_compare(const CompareArgs& args) {
     return;
   }
 
-  // Rebuild the rays `render SCENE` traced and check the maps answer them.
-  // Automatic settings as `render` chooses them under its default rule (auto);
-  // maps rendered with another --line-space need their --grid and --patches.
-  const SceneRays s = load_scene_rays(args.judge, o, "auto");
+  // Rebuild the rays `render SCENE` traced and check the maps answer them, with
+  // the automatic settings `render` chose under the same --line-space rule.
+  const SceneRays s = load_scene_rays(args.judge, o, args.line_space.empty() ? "auto" : args.line_space);
   const int width = s.scene.width, height = s.scene.height;
   if (a.size() != s.rays.size())
     throw Error("compare: the id maps have " + std::to_string(a.size()) + " pixels, but " + s.scene.name + " at " +
@@ -113,6 +114,9 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--judge", args->judge,
                   "Scene the maps were rendered from (as for render): judge each differing pixel exactly");
   add_scene_options(cmd, args->overrides);
+  cmd->add_option("--line-space", args->line_space,
+                  "With --judge: the --line-space rule the maps were rendered with (default auto; it decides the "
+                  "automatic grid and N)");
   cmd->add_option("--json", args->json, "With --judge: write the counts and example pixels as JSON");
   cmd->callback([args] { run_compare(*args); });
 }

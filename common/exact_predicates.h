@@ -1,8 +1,8 @@
 // exact_predicates.h: exact yes/no decisions on the integer lattice of grid space.
 //
-// Design (see ../shared/design/exactness.md, which this follows):
+// Design (README.md, "Exactness in one paragraph"):
 //   * Every vertex is snapped once, on the host, to an integer lattice point of
-//     grid space (lattice.h). Voxel corners and patch corners are lattice points
+//     grid space (grid_scene.h). Voxel corners and patch corners are lattice points
 //     too, because a voxel is `voxel_units` wide and voxel_units is a multiple of
 //     the patch count N.
 //   * All coordinates lie in [0, 2^20]. A difference of two of them is below 2^20

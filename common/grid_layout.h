@@ -1,8 +1,9 @@
 // grid_layout.h: the voxel grid in grid space and its buffers (thesis §3.2.1, Fig. 8).
 //
-// Grid space: the scene's bounds mapped onto an integer lattice (lattice.h). The
-// grid has res_x * res_y * res_z voxels, each `voxel_units` lattice units wide
-// along every axis, so voxel (x, y, z) is the closed box
+// Grid space: the scene's bounds mapped onto an integer lattice (grid_scene.h,
+// snap_to_lattice). The grid has res_x * res_y * res_z voxels, each
+// `voxel_units` lattice units wide along every axis, so voxel (x, y, z) is the
+// closed box
 //   [x, x+1] * voxel_units  x  [y, y+1] * voxel_units  x  [z, z+1] * voxel_units.
 // Voxels are numbered x fastest, then y, then z.
 //

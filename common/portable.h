@@ -61,7 +61,7 @@ typedef struct {
   float x, y, z;
 } ls_vec3f;
 
-// A point or vector on the integer lattice of grid space (see lattice.h).
+// A point or vector on the integer lattice of grid space (see grid_scene.h).
 typedef struct {
   ls_i64 x, y, z;
 } ls_vec3l;

@@ -1,5 +1,5 @@
 // shaft_predicates.h: exact "does the closed triangle intersect the closed shaft?"
-// with int64 separating axes (design: ../shared/design/exactness.md §4).
+// with int64 separating axes (the bound on the int64 products: exact_predicates.h).
 //
 // Portable: the common subset of C++17 and OpenCL C 1.2 (see portable.h). All
 // pointers point to private memory (OpenCL's default address space).

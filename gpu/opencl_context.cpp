@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -303,7 +302,6 @@ OpenClContext::~OpenClContext() {
 cl_program OpenClContext::program(const std::string& file) {
   auto it = programs_.find(file);
   if (it != programs_.end()) return it->second;
-  const auto start = std::chrono::steady_clock::now();
   const std::string source = expand_embedded_source(file);
   const char* text = source.c_str();
   const size_t length = source.size();
@@ -322,7 +320,6 @@ cl_program OpenClContext::program(const std::string& file) {
                 opencl_error_name(status) + "; build log:\n" + log);
   }
   programs_[file] = program;
-  compile_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return program;
 }
 

@@ -132,8 +132,6 @@ class OpenClContext {
   // Kernel `name` of the embedded program file `file` ("trace.cl"); the program
   // is built on first use and kept. Throws with the build log on failure.
   OpenClKernel kernel(const std::string& file, const std::string& name);
-  // Milliseconds spent building programs so far (kernel compilation).
-  double compile_ms() const { return compile_ms_; }
 
   // A device buffer of `bytes` (at least 1), `what` naming it in errors; with
   // `host` the buffer is initialised from it. Throws ls::Error before
@@ -179,7 +177,6 @@ class OpenClContext {
   cl_context context_ = nullptr;
   cl_command_queue queue_ = nullptr;
   std::map<std::string, cl_program> programs_;
-  double compile_ms_ = 0.0;
 };
 
 // The kernel source of `file` with its `#include "x.h"` lines replaced by the

@@ -161,5 +161,16 @@ TEST_CASE("compare --judge counts and locates planted ties and proven-wrong pixe
     CHECK(std::count(err.begin() + auto_line, err.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(json));
   }
+  // Every option that only --judge reads is refused without it, by name.
+  for (const char* option : {"--size 33x25", "--grid 4", "--patches 2", "--camera c.json", "--no-shadows",
+                                    "--line-space all"}) {
+    INFO(option);
+    CHECK(run_linespace("compare " + pair + " " + std::string(option), err) == 1);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK_THAT(err, Catch::Matchers::Contains("need --judge SCENE"));
+  }
+  // With --judge, --line-space names the rule the maps were rendered with.
+  CHECK(run_linespace("compare " + pair + " --judge " + scene + " --line-space all", err) == 0);
+  CHECK(run_linespace("compare " + pair + " --judge " + scene + " --line-space sometimes", err) == 1);
   fs::remove_all(dir);
 }

@@ -3,7 +3,8 @@
 # most 8 minutes: find the OpenCL driver, check the device's buffers and
 # images against the reference's SHA-256s, then measure the thesis' tables.
 #
-#   bash run.sh [--quick] [--budget SECONDS] [--loader auto|system|bundle] [--device D] [OUT]
+#   bash run.sh [--quick] [--budget SECONDS] [--loader auto|system|bundle] [--device D]
+#               [--steps 2,3,4,5,6] [--scenes bunny,cornell,teapot,sponza,dragon_full] [OUT]
 #
 #   --quick    the quick checks (cornell) and one small bench: proves the bundle
 #              works (on PoCL, here), measures nothing worth reporting
@@ -15,6 +16,9 @@
 #              the system's cannot start it
 #   --device   the OpenCL device (index or name, see devices.json); default:
 #              the first GPU
+#   --steps    which of steps 2-6 below to run (default all; step 1 always runs)
+#   --scenes   the scenes of steps 3, 5 and 6, in this order (default: all five,
+#              the bunny first)
 #   OUT        at most 8 files: summary.json (rewritten after every step, so a
 #              run cut short still leaves one), run.log, a few PNGs. Default:
 #              $OUT, else the folder out/ beside run.sh
@@ -31,14 +35,17 @@ set -uo pipefail
 B=$(cd "$(dirname "$0")" && pwd)
 export PATH=${PATH:-/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin}:/usr/local/nvidia/bin
 start=$(date +%s)
-quick=0 budget="" loader=auto device="" out=${OUT:-$B/out}
+quick=0 budget="" loader=auto device="" steps=2,3,4,5,6 scene_names=bunny,cornell,teapot,sponza,dragon_full
+out=${OUT:-$B/out}
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --budget) budget=$2; shift ;;
     --loader) loader=$2; shift ;;
     --device) device=$2; shift ;;
-    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
+    --steps) steps=$2; shift ;;
+    --scenes) scene_names=$2; shift ;;
+    -h|--help) sed -n '2,36p' "$0"; exit 0 ;;
     -*) echo "run.sh: unknown option $1" >&2; exit 2 ;;
     *) out=$1 ;;
   esac
@@ -46,6 +53,12 @@ while [ $# -gt 0 ]; do
 done
 case "$loader" in auto|system|bundle) ;; *) echo "run.sh: --loader takes auto, system or bundle" >&2; exit 2 ;; esac
 [ -n "$budget" ] || budget=$([ "$quick" = 1 ] && echo 300 || echo 450)
+scenes=()
+for name in ${scene_names//,/ }; do
+  if [ "$name" = cornell ]; then scenes+=(cornell)
+  elif [ -f "$B/scenes/$name.json" ]; then scenes+=("scenes/$name.json")
+  else echo "run.sh: no scene '$name' in this bundle (cornell or scenes/*.json)"; exit 2; fi >&2
+done
 mkdir -p "$out" || { echo "run.sh: cannot make $out" >&2; exit 2; }
 out=$(cd "$out" && pwd)
 tmp=$(mktemp -d)
@@ -108,7 +121,9 @@ seconds_left() {
 step() {
   local name=$1 fn=$2 t0 result
   t0=$(date +%s)
-  if [ "$(seconds_left)" -lt 10 ]; then
+  if [[ ",$steps," != *",${name%%.*},"* ]]; then
+    return 0
+  elif [ "$(seconds_left)" -lt 10 ]; then
     echo "== $name: skipped (the budget of $budget s is spent)"
     add_entry steps "{\"step\": $(json_str "$name"), \"status\": \"skipped: budget spent\"}"
     status=1
@@ -255,7 +270,6 @@ bench_entry() {  # bench_entry PART LABEL SCENE OPTIONS...
   fi
   write_summary
 }
-scenes=(scenes/bunny.json cornell scenes/teapot.json scenes/sponza.json scenes/dragon_full.json)
 name_of() { basename "$1" .json; }
 thesis=(--layout thesis --line-space all)
 defaults=(--grid auto --patches auto)
