@@ -18,7 +18,7 @@
 #              the first GPU
 #   --steps    which of steps 2-6 below to run (default all; step 1 always runs)
 #   --scenes   the scenes of steps 3, 5 and 6, in this order (default: all five,
-#              the bunny first)
+#              the bunny first; --quick: cornell)
 #   OUT        at most 8 files: summary.json (rewritten after every step, so a
 #              run cut short still leaves one), run.log, a few PNGs. Default:
 #              $OUT, else the folder out/ beside run.sh
@@ -35,7 +35,7 @@ set -uo pipefail
 B=$(cd "$(dirname "$0")" && pwd)
 export PATH=${PATH:-/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin}:/usr/local/nvidia/bin
 start=$(date +%s)
-quick=0 budget="" loader=auto device="" steps=2,3,4,5,6 scene_names=bunny,cornell,teapot,sponza,dragon_full
+quick=0 budget="" loader=auto device="" steps=2,3,4,5,6 scene_names=""
 out=${OUT:-$B/out}
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -53,6 +53,7 @@ while [ $# -gt 0 ]; do
 done
 case "$loader" in auto|system|bundle) ;; *) echo "run.sh: --loader takes auto, system or bundle" >&2; exit 2 ;; esac
 [ -n "$budget" ] || budget=$([ "$quick" = 1 ] && echo 300 || echo 450)
+[ -n "$scene_names" ] || scene_names=$([ "$quick" = 1 ] && echo cornell || echo bunny,cornell,teapot,sponza,dragon_full)
 scenes=()
 for name in ${scene_names//,/ }; do
   if [ "$name" = cornell ]; then scenes+=(cornell)
@@ -208,8 +209,12 @@ device_option=()
 machine_json="{\"glibc\": $(json_str "${machine_glibc:-unknown}"), \"ldd\": $(json_str "$glibc_line"), \
 \"loader\": \"$loader\", \"nvidia_smi\": $(json_str "$smi_line"), \"nvidia_opencl_library\": $(json_str "$nvidia_lib"), \
 \"icds\": $(json_str "$(cat "$vendors"/*.icd | tr '\n' ' ')"), \"device_option\": $(json_str "$device")}"
-if ! linespace devices --json "$tmp/devices.json"; then evidence "linespace devices failed"; fi
-grep -q '"name"' "$tmp/devices.json" || evidence "an OpenCL driver but no device"
+if ! linespace devices --json "$tmp/devices.json" || ! grep -q '"name"' "$tmp/devices.json"; then
+  # Why the ICD loader found nothing: ocl-icd's own account of each ICD it tried.
+  echo "-- OCL_ICD_DEBUG=7 linespace devices:"
+  OCL_ICD_DEBUG=7 linespace devices 2>&1 | head -n 40
+  evidence "an OpenCL driver but no platform or device"
+fi
 devices_json=$(cat "$tmp/devices.json")
 write_summary
 
@@ -256,19 +261,24 @@ equivalence_rest() { equivalence rest; }
 
 # ---------------------------------------------------------------------------
 # bench on the device: one entry of PART per run, its JSON as bench wrote it.
+# Why a command failed: its last line, or that the budget cut it off.
+failure() {  # failure STATUS LOG
+  if [ "$1" = 124 ] || [ "$1" = 137 ]; then echo "cut off: the budget of $budget s was spent"; else tail -n 1 "$2"; fi
+}
 bench_entry() {  # bench_entry PART LABEL SCENE OPTIONS...
-  local part=$1 label=$2 scene=$3
+  local part=$1 label=$2 scene=$3 rc=0
   shift 3
-  if (cd "$B" && linespace bench "$scene" --backends opencl "${device_option[@]}" "$@" --json "$tmp/bench.json" \
-        > /dev/null 2> "$tmp/bench.log"); then
+  (cd "$B" && linespace bench "$scene" --backends opencl "${device_option[@]}" "$@" --json "$tmp/bench.json" \
+     > /dev/null 2> "$tmp/bench.log") || rc=$?
+  if [ "$rc" = 0 ]; then
     grep 'frame' "$tmp/bench.log" | sed 's/^/  /'
     add_entry "$part" "{\"label\": $(json_str "$label"), \"bench\": $(cat "$tmp/bench.json")}"
   else
-    echo "  bench $label failed: $(tail -n 1 "$tmp/bench.log")"
-    add_entry "$part" "{\"label\": $(json_str "$label"), \"error\": $(json_str "$(tail -n 1 "$tmp/bench.log")")}"
-    return 1
+    echo "  bench $label failed: $(failure "$rc" "$tmp/bench.log")"
+    add_entry "$part" "{\"label\": $(json_str "$label"), \"error\": $(json_str "$(failure "$rc" "$tmp/bench.log")")}"
   fi
   write_summary
+  return "$rc"
 }
 name_of() { basename "$1" .json; }
 thesis=(--layout thesis --line-space all)
@@ -295,13 +305,15 @@ play_orbits() {
   local scene passes ok=0
   for scene in "${scenes[@]}"; do
     for passes in wavefront fused; do
-      if (cd "$B" && linespace play "$scene" --backend opencl "${device_option[@]}" "${thesis[@]}" --path orbit:36 \
-            --opencl-passes "$passes" --json "$tmp/play.json" > /dev/null 2> "$tmp/play.log"); then
+      local rc=0
+      (cd "$B" && linespace play "$scene" --backend opencl "${device_option[@]}" "${thesis[@]}" --path orbit:36 \
+         --opencl-passes "$passes" --json "$tmp/play.json" > /dev/null 2> "$tmp/play.log") || rc=$?
+      if [ "$rc" = 0 ]; then
         echo "  $(name_of "$scene") $passes: $(tail -n 1 "$tmp/play.log")"
         add_entry play "{\"label\": $(json_str "$(name_of "$scene") $passes"), \"play\": $(cat "$tmp/play.json")}"
       else
-        echo "  play $(name_of "$scene") $passes failed: $(tail -n 1 "$tmp/play.log")"
-        add_entry play "{\"label\": $(json_str "$(name_of "$scene") $passes"), \"error\": $(json_str "$(tail -n 1 "$tmp/play.log")")}"
+        echo "  play $(name_of "$scene") $passes failed: $(failure "$rc" "$tmp/play.log")"
+        add_entry play "{\"label\": $(json_str "$(name_of "$scene") $passes"), \"error\": $(json_str "$(failure "$rc" "$tmp/play.log")")}"
         ok=1
       fi
       write_summary
