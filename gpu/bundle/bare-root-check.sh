@@ -3,7 +3,9 @@
 # 12 root that has nothing installed but pocl-opencl-icd, once with the
 # machine's loader and once with the bundle's own, so that nothing is picked
 # up from the machine that built it; before pocl-opencl-icd is installed, it
-# must exit 3 (no driver) within a minute. Run as root from the project's root:
+# must exit 3 (no driver) within a minute; at the end PoCL's library stands in
+# for NVIDIA's where the container runtime mounts it, without an ICD file.
+# Run as root from the project's root:
 #
 #   bash gpu/bundle/bare-root-check.sh build/bundle-quick     (default: build/bundle)
 #
@@ -53,5 +55,23 @@ for loader in system bundle; do
   fi
   cp -a "$root/out-$loader" "$results/"
 done
+# The driver where NVIDIA's container runtime mounts it, with no ICD file: PoCL's
+# library stands in for libnvidia-opencl.so.1 in /usr/local/nvidia/lib64, and
+# pocl.icd is moved away, so only run.sh's own ICD file can find it. (PoCL
+# finds its device drivers in pocl/ beside its library and its headers in
+# ../../share/pocl from there: links to both.)
+echo "== run.sh --quick with the driver in /usr/local/nvidia/lib64 and no ICD file"
+chroot "$root" /bin/bash -c 'mkdir -p /usr/local/nvidia/lib64 && cp -L "$(ls /usr/lib/x86_64-linux-gnu/libpocl.so.2* | head -n 1)" \
+  /usr/local/nvidia/lib64/libnvidia-opencl.so.1 && ln -s /usr/lib/x86_64-linux-gnu/pocl /usr/local/nvidia/lib64/pocl &&
+  mkdir -p /usr/local/share && ln -s /usr/share/pocl /usr/local/share/pocl && mv /etc/OpenCL/vendors/pocl.icd /root/'
+if chroot "$root" /usr/bin/env -i bash /bundle/run.sh --quick /out-mounted-driver > "$results/mounted-driver.log" 2>&1 &&
+   grep -q "NVIDIA OpenCL library: /usr/local/nvidia/lib64/libnvidia-opencl.so.1" "$results/mounted-driver.log" &&
+   grep -q "ICDs: nvidia.icd -> /usr/local/nvidia/lib64/libnvidia-opencl.so.1;" "$results/mounted-driver.log"; then
+  echo "bare-root-check.sh: the mounted driver was found and used: passed"
+else
+  echo "bare-root-check.sh: the mounted driver: FAILED"; status=1
+fi
+grep -E "^(NVIDIA|ICDs|loader|-- )" "$results/mounted-driver.log"
+cp -a "$root/out-mounted-driver" "$results/" 2>/dev/null || true
 echo "bare-root-check.sh: $([ "$status" = 0 ] && echo PASSED || echo FAILED); outputs in $results"
 exit $status

@@ -161,7 +161,7 @@ nvidia_lib=""
 for candidate in $(ldconfig -p 2>/dev/null | awk '/libnvidia-opencl\.so/ && /x86-64/ {print $NF}') \
                  /usr/local/nvidia/lib64/libnvidia-opencl.so* /usr/local/nvidia/lib/libnvidia-opencl.so* \
                  /usr/lib/x86_64-linux-gnu/libnvidia-opencl.so*; do
-  if [ -f "$candidate" ] && is_elf64 "$candidate"; then nvidia_lib=$(readlink -f "$candidate"); break; fi
+  if [ -f "$candidate" ] && is_elf64 "$candidate"; then nvidia_lib=$candidate; break; fi
 done
 vendors=$tmp/vendors
 mkdir -p "$vendors"
