@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "app/auto_settings.h"
@@ -31,7 +32,11 @@ struct Comparison {
   size_t shadow_first_wrong = 0, shadow_second_wrong = 0;  // ... a side's own shadow ray answered wrong
   size_t rgb_differs = 0;
   std::string non_ties;       // the first differing pixels that are no ties, described
-  double agreement() const { return pixels ? 1.0 - static_cast<double>(id_differs) / pixels : 1.0; }
+  // The share of pixels with the same id; a comparison of no pixels is an error, not agreement.
+  double agreement() const {
+    if (pixels == 0) throw std::logic_error("render comparison of zero pixels");
+    return 1.0 - static_cast<double>(id_differs) / pixels;
+  }
 };
 
 // Exact answer for a traced shadow ray: 0 free, 1 blocked (meets a triangle's

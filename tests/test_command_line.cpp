@@ -22,6 +22,7 @@
 #include "common/output_files.h"
 #include "common/scene_loader.h"
 #include "cli_runner.h"
+#include "test_inputs.h"
 
 namespace {
 
@@ -208,6 +209,19 @@ void check_refused(const std::string& command, const fs::path& json_path,
     CHECK_FALSE(fs::exists(json_path));
   }
 }
+
+// bench skips an OpenCL row where there is no device and says why in the row:
+// the test case is then skipped, or fails where every input is required.
+bool skipped_row(const nlohmann::json& run) {
+  if (!run.contains("skipped")) return false;
+  if (ls::test::inputs_required()) {
+    FAIL_CHECK("bench skipped a row where every input is required: " << run["skipped"].get<std::string>());
+    return true;
+  }
+  ls::test::mark_skipped();
+  WARN("bench skipped a row (test skipped): " << run["skipped"].get<std::string>());
+  return true;
+}
 }  // namespace
 
 TEST_CASE("bench measures every backend and structure and says what the line space kept", "[cli]") {
@@ -227,7 +241,7 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
   REQUIRE(runs.count("reference/linespace"));
   for (const auto& [name, run] : runs) {
     INFO(name);
-    if (run.contains("skipped")) continue;  // an OpenCL run without a device (it says why)
+    if (skipped_row(run)) continue;  // an OpenCL run without a device (it says why)
     CHECK(run["frame_ms"].get<double>() > 0.0);
     CHECK(run["frame_cpu_ms"].get<double>() >= 0.0);
     CHECK(run["rays"].get<uint64_t>() >= 48u * 48u);  // primary rays, then the shadow rays
@@ -256,7 +270,8 @@ TEST_CASE("bench measures every backend and structure and says what the line spa
   CHECK(ls["line_space_voxels"].get<uint64_t>() + ls["voxel_list_voxels"].get<uint64_t>() ==
         ls["nonempty_voxels"].get<uint64_t>());
   CHECK(ls["triangle_tests_per_ray"].get<double>() < runs.at("reference/grid")["triangle_tests_per_ray"].get<double>());
-  if (runs.count("opencl/linespace") && !runs.at("opencl/linespace").contains("skipped")) {
+  REQUIRE(runs.count("opencl/linespace"));  // a row, skipped (above) or measured
+  if (!runs.at("opencl/linespace").contains("skipped")) {
     const nlohmann::json& ocl = runs.at("opencl/linespace");
     for (const char* key : {"line_space_voxels", "voxel_list_voxels", "shafts", "shaft_candidates", "rays",
                             "triangle_tests_per_ray"})
@@ -292,7 +307,7 @@ TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays
   size_t rows = 0;
   const nlohmann::json j = read_json(json_path);
   for (const nlohmann::json& run : j["runs"]) {
-    if (run.contains("skipped")) continue;
+    if (skipped_row(run)) continue;
     ++rows;
     const std::string kind = run["ray_kind"];
     INFO(run["backend"] << "/" << run["structure"] << " " << kind);
@@ -387,4 +402,23 @@ TEST_CASE("bench times the line space with each method of --traces on the lists 
   check_refused("bench cornell --size 16x16 --frames 1 --backends reference", json_path,
                 {{"--traces closest,fastest", "trace method"}, {"--traces closest+plane", "--plane"},
                  {"--sort random", "sort"}});
+}
+
+TEST_CASE("the compact layout takes at most a quarter of the thesis layout's bytes on the teapot", "[cli][compact]") {
+  // The target of issue 11, on a shared scene at its own settings (grid 32 x N 5,
+  // a line space in every non-empty voxel): every buffer of the frame's structure.
+  const std::string teapot = std::string(LINESPACE_SOURCE_DIR) + "/scenes/teapot.json";
+  LS_SKIP_UNLESS(!ls::test::shared_scene_file("teapot.obj").empty(), "teapot.obj under ../shared/scenes");
+  std::map<std::string, uint64_t> bytes;
+  for (const char* layout : {"thesis", "compact"}) {
+    const fs::path json = scratch() / (std::string("bytes_") + layout + ".json");
+    const Result r = run_linespace("render " + teapot + " --size 8x8 --line-space all --layout " + layout +
+                                   " -o " + (scratch() / "bytes.png").string() + " --json " + json.string());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    bytes[layout] = read_json(json)["bytes_total"].get<uint64_t>();
+  }
+  INFO("compact " << bytes["compact"] << " B, thesis " << bytes["thesis"] << " B");
+  CHECK(bytes["compact"] > 0);
+  CHECK(bytes["compact"] * 4 <= bytes["thesis"]);
 }

@@ -130,22 +130,30 @@ TEST_CASE("exact early-out returns what closest returns, ray for ray, with fewer
     const LineSpaceTracer early(s.scene, *s.grid, *s.line_space, &sorted, {LS_TRACE_EXACT_EARLY_OUT, 2, 1, 0});
     std::mt19937 rng(8);
     std::uniform_real_distribution<float> pos(-60.0f, 180.0f);
-    TraceCounters closest_counts, early_counts;
-    size_t differ = 0, hits = 0;
+    TraceCounters closest_counts, early_counts, closest_shadow_counts, early_shadow_counts;
+    size_t differ = 0, hits = 0, shadow_differ = 0, blocked = 0;
     for (int i = 0; i < 20000; ++i) {
       const ls_vec3f o = ls_v3f(pos(rng), pos(rng), pos(rng)), t = ls_v3f(pos(rng), pos(rng), pos(rng));
       const ls_ray r{o, ls_sub(t, o), 0.0f, LS_FLOAT_INF};
       const Hit a = closest.closest_hit(r, closest_counts), b = early.closest_hit(r, early_counts);
       differ += a.primitive != b.primitive || a.t != b.t;
       hits += a.found();
+      // The segment from o to t as a shadow ray.
+      const ls_ray segment{o, ls_sub(t, o), 0.0f, 1.0f};
+      const bool sa = closest.occluded(segment, closest_shadow_counts), sb = early.occluded(segment, early_shadow_counts);
+      shadow_differ += sa != sb;
+      blocked += sa;
     }
     CHECK(differ == 0);
     CHECK(hits > 2000);
     CHECK(early_counts.triangle_tests <= closest_counts.triangle_tests);
     if (scene_kind == 0) CHECK(early_counts.triangle_tests < closest_counts.triangle_tests * 9 / 10);
-    // Shadow rays (any hit) are not changed by it.
-    WARN((scene_kind == 0 ? "layers" : "random soup")
-         << ": triangle tests, closest " << closest_counts.triangle_tests << ", exact early-out "
+    // Shadow rays (any hit) are not changed by it: the same answers from the same tests.
+    CHECK(shadow_differ == 0);
+    CHECK(blocked > 1000);
+    CHECK(early_shadow_counts.triangle_tests == closest_shadow_counts.triangle_tests);
+    WARN((scene_kind == 0 ? "layers" : "random soup") << ": " << blocked << " of 20000 shadow segments blocked"
+         << "; triangle tests, closest " << closest_counts.triangle_tests << ", exact early-out "
          << early_counts.triangle_tests);
   }
 }

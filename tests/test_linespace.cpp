@@ -157,4 +157,7 @@ TEST_CASE("exact line space tracer agrees with the grid on random rays", "[lines
   WARN("random rays: " << hits << " of 20000 hit; " << counters.shaft_fallbacks << " of " << counters.shaft_lookups
                        << " shaft lookups fell back; " << agreement.differ << " differ from the grid ("
                        << agreement.near_ties << " near ties)");
+  // Floors, so that the test cannot pass with every ray missing or no shaft read.
+  CHECK(hits > 2000);
+  CHECK(counters.shaft_lookups > 10000);
 }

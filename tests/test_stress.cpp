@@ -31,7 +31,13 @@ using namespace ls;
 
 namespace {
 
-uint64_t u(const nlohmann::json& row, const char* key) { return row.contains(key) ? row[key].get<uint64_t>() : 0; }
+// A count of a row; a row without it fails the check (a key that goes away must not read as 0).
+uint64_t u(const nlohmann::json& row, const char* key) {
+  if (row.contains(key)) return row[key].get<uint64_t>();
+  FAIL_CHECK("row " << row.value("case", std::string("?")) << " / " << row.value("method", std::string("?"))
+                    << " has no '" << key << "'");
+  return 0;
+}
 
 size_t case_count(const nlohmann::json& result) {
   size_t n = 0;
@@ -183,9 +189,14 @@ TEST_CASE("stress: every exact method survives every hard case, the approximate 
                                (*r)["worst_depth_rel_err_vs_base"].get<double>());
   }
   WARN("transformed scenes (world coordinates are float: at 1e6 they move by up to 1/32 of a unit):" << transformed);
-  // Scaling keeps float's relative precision: no pixel may change.
-  CHECK(u(*find_row(result, "scale_1e-6", "reference", "linespace"), "differ_from_base") <= 2);
-  CHECK(u(*find_row(result, "scale_1e6", "reference", "linespace"), "differ_from_base") <= 2);
+  // Scaling keeps float's relative precision: no pixel may change. The scene is
+  // snapped onto a lattice of 2^20 units over its own bounds, and the scaled
+  // floats' relative rounding (2^-24) could move a vertex to another lattice
+  // point only if it lay within that rounding of the snap's halfway point;
+  // in these fixed, deterministic scenes none does (0 pixels at both scales,
+  // 2026-12-21), so any change is a regression.
+  CHECK(u(*find_row(result, "scale_1e-6", "reference", "linespace"), "differ_from_base") == 0);
+  CHECK(u(*find_row(result, "scale_1e6", "reference", "linespace"), "differ_from_base") == 0);
 }
 
 TEST_CASE("stress: OpenCL buffers and frames equal the reference on every hard case", "[stress][opencl]") {

@@ -141,13 +141,7 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
       {bin + " view cornell --script " + (dir / "value.txt").string(), "line 2: unknown trace method 'nearest'"},
       {bin + " view cornell --script " + (dir / "combination.txt").string(), "line 2: --sort and --trace need"},
   };
-  // A screenshot that cannot be written ends the run in its window.
-  std::ofstream(dir / "nowhere.txt") << "screenshot " << (dir / "no_folder" / "x.png").string() << "\n";
-  if (have_xvfb())
-    cases.push_back({xvfb_run() + bin + " view cornell --size 32x32 --script " +
-                         (dir / "nowhere.txt").string(),
-                     "does not exist"});
-  for (const auto& [command, mentions] : cases) {
+  const auto check_refused = [&dir](const std::string& command, const std::string& mentions) {
     const auto r = run_command(command);
     INFO(command << " -> " << r.err);
     CHECK(r.status == 1);
@@ -156,5 +150,11 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
     CHECK(lines_from(r.err, "linespace: ") == 1);
     CHECK(r.err.find(mentions) != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "never.png"));
-  }
+  };
+  for (const auto& [command, mentions] : cases) check_refused(command, mentions);
+  // A screenshot that cannot be written ends the run in its window (which needs Xvfb).
+  LS_SKIP_UNLESS(have_xvfb(), "xvfb-run (Debian package xvfb)");
+  std::ofstream(dir / "nowhere.txt") << "screenshot " << (dir / "no_folder" / "x.png").string() << "\n";
+  check_refused(xvfb_run() + bin + " view cornell --size 32x32 --script " + (dir / "nowhere.txt").string(),
+                "does not exist");
 }
