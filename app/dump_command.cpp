@@ -52,6 +52,18 @@ struct DumpArgs {
   std::string layout = "compact";
 };
 
+// May dump replace `folder`? When it is a folder of index.json and .bin files
+// only (an earlier dump), or empty.
+bool earlier_dump(const std::string& folder) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return false;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::filesystem::path name = entry.path().filename();
+    if (!entry.is_regular_file() || (name != "index.json" && name.extension() != ".bin")) return false;
+  }
+  return !ec;
+}
+
 // One little-endian float32 per element (the bits as they are).
 void write_floats(const std::string& path, const std::vector<float>& values) {
   static_assert(sizeof(float) == sizeof(uint32_t), "float32");
@@ -70,6 +82,9 @@ void run_dump(const DumpArgs& args) {
   const uint32_t min_candidates = line_space_min_candidates(args.line_space);
   const bool compact = parse_layout(args.layout) == LS_LAYOUT_COMPACT;
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
+  // The buffers go into a folder of their own, put in place once all are
+  // written; an existing DIR is replaced only if it holds an earlier dump.
+  StagedFolder staged(args.folder, earlier_dump, "is not an earlier dump (index.json and .bin files only)");
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
   // Build with the chosen backend, timing each step (OpenCL: the context and
@@ -105,10 +120,6 @@ void run_dump(const DumpArgs& args) {
   const double ms = grid_ms + ls_ms + sort_ms + compact_ms;
 
   // Write the buffers, then the index.
-  std::error_code ec;
-  std::filesystem::create_directories(args.folder, ec);
-  if (!std::filesystem::is_directory(args.folder))
-    throw Error("cannot create output folder '" + args.folder + "'" + (ec ? ": " + ec.message() : ""));
   std::vector<std::pair<std::string, const std::vector<uint32_t>*>> buffers = {
       {"offset_VoxelCandList", &grid.offset_VoxelCandList}, {"voxelCandList", &grid.voxelCandList}};
   std::vector<std::pair<std::string, const std::vector<uint8_t>*>> byte_buffers = {
@@ -150,7 +161,7 @@ void run_dump(const DumpArgs& args) {
   }
   index["sort"] = sort_method_name(sort);
   index["buffers"] = nlohmann::json::array();
-  const std::filesystem::path folder(args.folder);
+  const std::filesystem::path folder(staged.path());
   for (const auto& [name, data] : buffers) {
     write_ids((folder / (name + ".bin")).string(), *data);  // one little-endian uint32 per element
     index["buffers"].push_back(
@@ -166,6 +177,7 @@ void run_dump(const DumpArgs& args) {
     index["buffers"].push_back({{"name", name}, {"file", name + ".bin"}, {"type", "uint8"}, {"count", data->size()}});
   }
   write_text((folder / "index.json").string(), index.dump(2) + "\n");
+  staged.commit();
   std::fprintf(stderr,
                "%s: %s build of %s in %.1f ms (voxel grid %.1f ms, line space %.1f ms, sort %s %.1f ms, %s layout %.1f "
                "ms; setup %.1f ms apart), %zu buffers -> %s\n",
@@ -190,7 +202,8 @@ void add_dump_command(CLI::App& app) {
   cmd->add_option("--sort", args->sort,
                   "none | intersection | projection | mean-projection | depth-bound: also write the sorted lists and distances")
       ->capture_default_str();
-  cmd->add_option("-o,--output", args->folder, "Output folder (created if missing)")->required();
+  cmd->add_option("-o,--output", args->folder, "Output folder (made whole at the end; replaces an earlier dump)")
+      ->required();
   cmd->callback([args] { run_dump(*args); });
 }
 

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -45,27 +44,16 @@ struct ExplainArgs {
   bool no_pictures = false;        // index.md alone (no matplotlib needed)
 };
 
-// May `folder` be replaced? When it does not exist, or holds an earlier
-// walkthrough (an index.md with only PNG files beside it).
-void check_output_folder(const fs::path& folder) {
-  if (!fs::exists(folder)) return;
-  bool earlier = fs::is_directory(folder) && fs::exists(folder / "index.md");
+// May `folder` be replaced? When it holds an earlier walkthrough (an index.md
+// with only PNG files beside it).
+bool earlier_walkthrough(const std::string& folder) {
+  bool earlier = fs::is_directory(folder) && fs::exists(fs::path(folder) / "index.md");
   if (earlier)
     for (const auto& entry : fs::directory_iterator(folder))
       earlier = earlier && entry.is_regular_file() &&
                 (entry.path().filename() == "index.md" || entry.path().extension() == ".png");
-  if (!earlier) throw Error("'" + folder.string() + "' exists and is not an earlier explain walkthrough: choose another -o DIR");
+  return earlier;
 }
-
-// The folder a failed run removes again.
-struct StagingFolder {
-  fs::path path;
-  bool keep = false;
-  ~StagingFolder() {
-    std::error_code ec;
-    if (!keep) fs::remove_all(path, ec);
-  }
-};
 
 std::string index_header(const ExplainInput& in, const ExplainArgs& args) {
   return fmt::format(
@@ -92,7 +80,9 @@ void run_explain(const ExplainArgs& args) {
     throw Error("explain --sort takes intersection, projection or mean-projection");
   const uint32_t min_candidates = line_space_min_candidates(args.line_space);
   const fs::path folder = fs::absolute(args.folder).lexically_normal();
-  check_output_folder(folder);
+  // The walkthrough is written beside DIR and put in place when complete.
+  StagedFolder staged(folder.string(), earlier_walkthrough, "is not an earlier explain walkthrough");
+  const fs::path staging = staged.path();
   in.scene = load_scene_with(args.scene, args.overrides, args.line_space);
   in.gs = snap_to_lattice(in.scene, in.scene.grid, in.scene.patches);
   in.rays = primary_rays(in.scene.camera, in.gs);
@@ -116,25 +106,20 @@ void run_explain(const ExplainArgs& args) {
     markdown += section.markdown + "\n";
     figures.update(section.figures);
   }
-  StagingFolder staging{folder.parent_path() / (folder.filename().string() + ".partial-" + std::to_string(::getpid()))};
-  fs::remove_all(staging.path);
-  fs::create_directories(staging.path);
-  write_text((staging.path / "index.md").string(), markdown);
+  write_text((staging / "index.md").string(), markdown);
   if (!args.no_pictures) {
-    write_image((staging.path / "frame.png").string(), in.frame.width, in.frame.height, in.frame.rgb);
-    write_text((staging.path / "figures.json").string(), figures.dump());
+    write_image((staging / "frame.png").string(), in.frame.width, in.frame.height, in.frame.rgb);
+    write_text((staging / "figures.json").string(), figures.dump());
     if (run_python_script("app/explain/explain_figures.py",
-                          {(staging.path / "figures.json").string(), staging.path.string()}) != 0)
+                          {(staging / "figures.json").string(), staging.string()}) != 0)
       throw Error("the pictures were not drawn: explain needs python3 with matplotlib (apt-get install "
                   "python3-matplotlib; or --no-pictures)");
-    fs::remove(staging.path / "figures.json");
-    fs::remove(staging.path / "frame.png");
+    fs::remove(staging / "figures.json");
+    fs::remove(staging / "frame.png");
   }
 
   // Into place: the earlier walkthrough (if any) out, the new one in.
-  if (fs::exists(folder)) fs::remove_all(folder);
-  fs::rename(staging.path, folder);
-  staging.keep = true;
+  staged.commit();
   std::fprintf(stderr, "%s: walkthrough of voxel (%d, %d, %d), shaft %d, pixel (%d, %d) (%s backend) -> %s\n",
                in.scene.name.c_str(), in.subjects.cell[0], in.subjects.cell[1], in.subjects.cell[2], in.subjects.shaft,
                in.subjects.pixel[0], in.subjects.pixel[1], args.backend.c_str(), (folder / "index.md").c_str());

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <functional>
 
+#include <unistd.h>
+
 #include "error.h"
 
 namespace ls {
@@ -42,6 +44,34 @@ void write_atomically(const std::string& path, const std::function<void(const st
     fs::remove(temporary, ec);
     throw Error("cannot write '" + path + "': " + ec.message());
   }
+}
+
+StagedFolder::StagedFolder(const std::string& folder, const std::function<bool(const std::string&)>& may_replace,
+                           const std::string& refusal) {
+  const fs::path target = fs::absolute(folder).lexically_normal();
+  folder_ = target.string();
+  if (fs::exists(target) && !may_replace(folder_))
+    throw Error("'" + folder + "' exists and " + refusal + ": choose another -o DIR");
+  const fs::path staging = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
+  staging_ = staging.string();
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  fs::create_directories(staging, ec);
+  if (!fs::is_directory(staging))
+    throw Error("cannot create output folder '" + folder + "'" + (ec ? ": " + ec.message() : ""));
+}
+
+StagedFolder::~StagedFolder() {
+  std::error_code ignored;
+  if (!committed_) fs::remove_all(staging_, ignored);
+}
+
+void StagedFolder::commit() {
+  std::error_code ec;
+  if (fs::exists(folder_)) fs::remove_all(folder_, ec);
+  if (!ec) fs::rename(staging_, folder_, ec);
+  if (ec) throw Error("cannot put output folder '" + folder_ + "' in place: " + ec.message());
+  committed_ = true;
 }
 
 void write_ids(const std::string& path, const std::vector<uint32_t>& ids) {

@@ -33,6 +33,32 @@ void write_text(const std::string& path, const std::string& text);
 // `path` once `fill` returns (and removed if it throws).
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& fill);
 
+// A folder written whole or not at all (dump -o, explain -o). Its files go into
+// DIR.partial-PID beside DIR; commit() moves that onto DIR (an earlier DIR out,
+// the new one in), and a StagedFolder gone without commit() removes it. So a
+// run that fails never leaves a DIR, and a killed one at most its .partial-PID
+// folder, never a DIR that looks complete. An existing DIR is replaced only if
+// `may_replace(DIR)` says it is an earlier output of the same command; else the
+// constructor refuses, before any work: "'DIR' exists and <refusal>: choose
+// another -o DIR".
+class StagedFolder {
+ public:
+  StagedFolder(const std::string& folder, const std::function<bool(const std::string&)>& may_replace,
+               const std::string& refusal);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+
+  // Where the files go until commit().
+  const std::string& path() const { return staging_; }
+  // Move the staged folder onto DIR.
+  void commit();
+
+ private:
+  std::string folder_, staging_;
+  bool committed_ = false;
+};
+
 }  // namespace ls
 
 #endif

@@ -422,3 +422,43 @@ TEST_CASE("the compact layout takes at most a quarter of the thesis layout's byt
   CHECK(bytes["compact"] > 0);
   CHECK(bytes["compact"] * 4 <= bytes["thesis"]);
 }
+
+TEST_CASE("dump makes its folder whole or not at all, and replaces only an earlier dump", "[cli]") {
+  const fs::path dir = scratch() / "dump_whole";
+  fs::remove_all(dir);
+  // Killed while it writes its buffers (cornell's thesis layout at N = 5 on a
+  // 24 grid: about 150 MB): as soon as the first buffer file is there, in DIR
+  // or beside it, the process is killed. No DIR is left, at most its
+  // .partial-PID folder.
+  const std::string d = dir.string();
+  const Result killed = ls::test::run_command(
+      "(" + std::string(LINESPACE_BINARY) + " dump cornell --grid 24 --patches 5 --layout thesis --line-space all -o " +
+      d + " & pid=$!; while kill -0 $pid; do if ls " + d + "/*.bin > /dev/null 2>&1 || ls " + d +
+      ".partial-*/*.bin > /dev/null 2>&1; " +
+      "then kill -9 $pid && echo killed; break; fi; sleep 0.005; done; wait $pid) 2> /dev/null");
+  INFO(killed.out);
+  REQUIRE(killed.out.find("killed") != std::string::npos);  // it was still writing
+  CHECK_FALSE(fs::exists(dir));
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    if (entry.path().filename().string().rfind("dump_whole.partial-", 0) == 0) fs::remove_all(entry.path());
+  // Complete: the folder is there; a second dump replaces it.
+  REQUIRE(run_linespace("dump cornell --layout thesis -o " + dir.string()).status == 0);
+  CHECK(fs::exists(dir / "lineSpaces.bin"));
+  REQUIRE(run_linespace("dump cornell --layout compact -o " + dir.string()).status == 0);
+  CHECK(fs::exists(dir / "lsCompact.bin"));
+  CHECK_FALSE(fs::exists(dir / "lineSpaces.bin"));
+  // A folder with anything else in it is refused with one line, and left as it was.
+  std::ofstream(dir / "notes.txt") << "mine\n";
+  const Result refused = run_linespace("dump cornell -o " + dir.string());
+  CHECK(refused.status == 1);
+  CHECK(line_count(refused.err) == 1);
+  CHECK_THAT(refused.err, Contains("is not an earlier dump"));
+  CHECK(fs::exists(dir / "notes.txt"));
+  CHECK(fs::exists(dir / "lsCompact.bin"));
+  // A bad scene makes no folder at all.
+  fs::remove_all(dir);
+  CHECK(run_linespace("dump no_such_scene.json -o " + dir.string()).status == 1);
+  CHECK_FALSE(fs::exists(dir));
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    CHECK(entry.path().filename().string().rfind("dump_whole.partial-", 0) == std::string::npos);
+}
