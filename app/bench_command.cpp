@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <memory>
 #include <optional>
@@ -77,9 +78,9 @@ std::vector<BenchConfig> bench_configs(const std::string& backend, const BenchAr
   std::vector<BenchConfig> configs{BenchConfig{"grid"}};
   for (const std::string& entry : args.traces) {
     RenderOptions o;
-    const size_t suffix = entry.size() > 6 ? entry.size() - 6 : std::string::npos;
-    o.plane = suffix != std::string::npos && entry.compare(suffix, 6, kPlaneSuffix) == 0;
-    o.trace = o.plane ? entry.substr(0, suffix) : entry;
+    const size_t n = std::strlen(kPlaneSuffix);
+    o.plane = entry.size() > n && entry.compare(entry.size() - n, n, kPlaneSuffix) == 0;
+    o.trace = o.plane ? entry.substr(0, entry.size() - n) : entry;
     o.sort = args.sort;
     parse_trace_method(o);  // refuses an unknown method, and +plane on a method without a plane variant
     configs.push_back(BenchConfig{"linespace", o.trace, sort_method_name(sort_for_trace(o)), o.plane});
@@ -139,6 +140,8 @@ void run_bench(const BenchArgs& args) {
         if (built_for && built_for->structure == c.structure && built_for->sort == c.sort && built.switch_method) {
           built.switch_method(built, parse_trace_method(options));
         } else {
+          built = BuiltBackend{};  // the previous structure goes before the next is built
+          built_for.reset();
           built = build_backend(gs, options);
           built_for = c;
         }
