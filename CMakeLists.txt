@@ -96,7 +96,7 @@ target_link_libraries(linespace_validation PUBLIC linespace_images embree)
 # include are embedded into a generated source, so the binary runs anywhere.
 file(GLOB GPU_KERNELS CONFIGURE_DEPENDS gpu/kernels/*.cl gpu/kernels/*.h)
 set(GPU_EMBEDDED ${GPU_KERNELS})
-foreach(_header portable pinhole grid_layout empty_space exact_predicates shaft_index shaft_blocks shaft_predicates linespace_layout compact_layout trace_walk dda ray_triangle shading pixel
+foreach(_header portable pinhole grid_layout empty_space exact_predicates shaft_index opposite_shafts shaft_blocks shaft_predicates linespace_layout compact_layout trace_walk dda ray_triangle shading pixel
                 sort_keys trace_methods early_out)
   list(APPEND GPU_EMBEDDED ${CMAKE_SOURCE_DIR}/common/${_header}.h)
 endforeach()

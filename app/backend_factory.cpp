@@ -215,7 +215,9 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
       build_line_space(scene, *grid, &clip, line_space_min_candidates(options.line_space)));
   built.build_ms["line_space"] = ms_since(ls_start);
   count_line_spaces(*line_space, built.counts);
-  built.counts["clip_pairs"] = clip.pairs;
+  built.counts["clip_pairs"] = clip.pairs;              // shafts decided one by one (adjacent faces)
+  built.counts["clip_block_tests"] = clip.block_tests;  // blocks of shafts decided whole
+  built.counts["opposite_rows"] = clip.opposite_rows;   // rows of opposite faces' shafts decided at once
   built.counts["clip_cgal_runs"] = clip.clipped;
   std::shared_ptr<SortedLineSpace> sorted;
   if (sort != SortMethod::none) {

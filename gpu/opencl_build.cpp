@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/opposite_shafts.h"
 #include "common/shaft_blocks.h"
 #include "opencl_scan.h"
 
@@ -111,13 +112,15 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   OpenClKernel init_blocks = ctx.kernel("linespace_build.cl", "init_block_table");
   OpenClKernel cull = ctx.kernel("linespace_build.cl", "cull_blocks");
   OpenClKernel count = ctx.kernel("linespace_build.cl", "count_shafts");
+  OpenClKernel count_opposite = ctx.kernel("linespace_build.cl", "count_opposite_shafts");
   OpenClKernel fill = ctx.kernel("linespace_build.cl", "fill_shafts");
   OpenClKernel scatter = ctx.kernel("linespace_build.cl", "scatter_totals");
   DeviceScan scan(ctx);
   // One work-group size for the count kernels whatever the chunk (the global
   // sizes are padded; the kernels skip ids past the end): PoCL compiles a
   // kernel once per work-group size, and sizes picked per launch differ.
-  const size_t group = std::min(ctx.group_size(cull, 64), ctx.group_size(count, 64));
+  const size_t group =
+      std::min({ctx.group_size(cull, 64), ctx.group_size(count, 64), ctx.group_size(count_opposite, 64)});
 
   // The voxels that get a line space, in ascending id (host copy for planning the chunks).
   std::vector<uint32_t> nonempty_host;
@@ -164,12 +167,15 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   ctx.run(assign, V);
 
   // The shaft ids by phase, then by id (common/shaft_blocks.h, LINES OF
-  // SHAFTS): count_shafts runs once per phase.
+  // SHAFTS): count_shafts runs once per phase, for the shafts of adjacent
+  // faces (count_opposite_shafts decides the others a row at a time).
   std::vector<cl_uint> phase_order;
   cl_uint phase_first[6] = {0, 0, 0, 0, 0, 0};
   for (int phase = 0; phase <= 4; ++phase) {
     for (cl_uint s = 0; s < S; ++s)
-      if (ls_shaft_phase(static_cast<ls_i32>(s), n) == phase) phase_order.push_back(s);
+      if (ls_shaft_phase(static_cast<ls_i32>(s), n) == phase &&
+          !ls_face_pair_is_opposite(static_cast<ls_i32>(s) / (n * n * n * n)))
+        phase_order.push_back(s);
     phase_first[phase + 1] = static_cast<cl_uint>(phase_order.size());
   }
   const OpenClBuffer phase_shafts = ctx.buffer_from(phase_order, "shafts by phase");
@@ -233,6 +239,9 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
                 parent_first, H, block_table, hull_bases, hull_bits);
       ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k), group);
     }
+    count_opposite.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, bases,
+                        bits, counts);
+    ctx.run(count_opposite, static_cast<size_t>(chunk_voxels) * 3 * (2 * n - 1) * (2 * n - 1) * n, group);
     for (int phase = 0; phase <= 4; ++phase) {
       const cl_uint size = phase_first[phase + 1] - phase_first[phase];
       if (size == 0) continue;

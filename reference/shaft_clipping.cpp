@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/opposite_shafts.h"
 #include "common/shaft_blocks.h"
 #include "common/shaft_index.h"
 
@@ -212,6 +213,8 @@ void ShaftClipper::add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_
 ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), units_(voxel_units) {
   if (patches < 1 || voxel_units % patches != 0 || voxel_units > (int64_t{1} << 20))
     throw std::invalid_argument("ShaftClipper: voxel_units must be a positive multiple of the patch count, <= 2^20");
+  if (patches > LS_OPPOSITE_MAX_PATCHES)
+    throw std::invalid_argument("ShaftClipper: more patches than the opposite pairs' integer bounds allow");
   const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
   // The hulls: the 15 N^4 shafts (hull id = shaft id), then the blocks of
@@ -246,6 +249,8 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
       children_first_[k].push_back(static_cast<int>(children_.size()));
     }
   }
+  opposite_shafts_ = 0;
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) opposite_shafts_ += ls_face_pair_is_opposite(pair) * n_ * n_ * n_ * n_;
   // Each shaft's phase and odd coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
   for (int s = 0; s < count; ++s) {
     Lines l{};
@@ -313,6 +318,42 @@ ShaftClipper::Triangle ShaftClipper::prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c)
   return t;
 }
 
+int ShaftClipper::opposite_pair_shafts(int pair, ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
+                                       ShaftClipStats* stats) const {
+  int fa, fb;
+  ls_face_pair_faces(pair, &fa, &fb);
+  ls_opposite_triangle t;
+  ls_opposite_triangle_init(a, b, c, ls_face_axis(fa), n_, &t);
+  if (!ls_opposite_pair_reached(&t, units_)) return 0;
+  // The conditions on one index: the columns ia of each di, the rows ja of each dj.
+  int col_lo[2 * LS_OPPOSITE_MAX_PATCHES], col_hi[2 * LS_OPPOSITE_MAX_PATCHES];
+  int row_lo[2 * LS_OPPOSITE_MAX_PATCHES], row_hi[2 * LS_OPPOSITE_MAX_PATCHES];
+  for (int d = 1 - n_; d < n_; ++d) {
+    ls_opposite_index_range(&t, t.nu3, n_, units_, d, &col_lo[d + n_], &col_hi[d + n_]);
+    ls_opposite_index_range(&t, t.nv3, n_, units_, d, &row_lo[d + n_], &row_hi[d + n_]);
+  }
+  // Every direction (di, dj) with columns and rows left: its hits, row by row, are runs of ia.
+  int hits = 0;
+  for (int dj = 1 - n_; dj < n_; ++dj) {
+    if (row_lo[dj + n_] > row_hi[dj + n_]) continue;
+    for (int di = 1 - n_; di < n_; ++di) {
+      const int ia_lo = col_lo[di + n_], ia_hi = col_hi[di + n_];
+      if (ia_lo > ia_hi) continue;
+      if (stats) stats->opposite_directions++;
+      ls_opposite_direction d;
+      ls_opposite_direction_init(&t, n_, units_, di, dj, &d);
+      for (int ja = row_lo[dj + n_]; ja <= row_hi[dj + n_]; ++ja) {
+        if (stats) stats->opposite_rows++;
+        int lo, hi;
+        ls_opposite_row(&d, ja, ia_lo, ia_hi, &lo, &hi);
+        for (int ia = lo; ia <= hi; ++ia) out[ls_opposite_shaft_id(pair, n_, ia, ja, di, dj)] = kHit;
+        if (hi >= lo) hits += hi - lo + 1;
+      }
+    }
+  }
+  return hits;
+}
+
 int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out,
                                                ShaftClipStats* stats) const {
   std::fill(out, out + shaft_count(), uint8_t{0});
@@ -332,16 +373,23 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   }
   // Level L's blocks are the 15 face pairs (ids 0..14). The walk leaves the
   // shafts it cannot decide open, listed by phase.
+  // Opposite face pairs are decided a row at a time (opposite_shafts.h:
+  // their shafts are boxes in sheared coordinates), the others by the walk.
   std::vector<int> open[5];
   int block_hits = 0;  // shafts accepted with a covered block
-  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair)
-    block_hits += visit_block(levels_, pair, t, normal, table, out, open, stats);
+  int row_hits = 0;    // shafts accepted a row at a time
+  for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) {
+    if (ls_face_pair_is_opposite(pair))
+      row_hits += opposite_pair_shafts(pair, a, b, c, out, stats);
+    else
+      block_hits += visit_block(levels_, pair, t, normal, table, out, open, stats);
+  }
   // The open shafts, phase after phase (common/shaft_blocks.h, LINES OF
   // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
   // and a miss is a miss; only the others are decided pair by pair. A shaft's
   // lines are read where its coordinate is odd, at the even coordinates:
   // shafts of the phase before, all decided.
-  int tested = 0, hits = block_hits;
+  int tested = 0, hits = block_hits + row_hits;
   for (int phase = 0; phase <= 4; ++phase) {
     for (const int s : open[phase]) {
       ++tested;
@@ -367,7 +415,7 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
   }
   if (stats) {
     stats->block_accepts += block_hits;
-    stats->hull_skips += shaft_count() - tested - block_hits;
+    stats->hull_skips += shaft_count() - tested - block_hits - opposite_shafts_;
   }
   return hits;
 }

@@ -58,6 +58,8 @@ struct ShaftClipStats {
   uint64_t edge_axis_rejects = 0;       // an axis (triangle edge) x (shaft edge) separates
   uint64_t clipped = 0;         // CGAL clipping ran (against the cutting planes only)
   uint64_t clipped_hits = 0;    // ... and something remained
+  uint64_t opposite_directions = 0;  // directions of opposite face pairs prepared (opposite_shafts.h)
+  uint64_t opposite_rows = 0;        // ... and their rows decided
 };
 
 // All 15 N^4 shafts of a voxel, planes precomputed once relative to the voxel's
@@ -112,8 +114,12 @@ class ShaftClipper {
 
   // All shafts of the voxel at once, for one triangle relative to the voxel's
   // lower corner: out[s] = intersects_relative(s, a, b, c) for every s in
-  // [0, shaft_count()); returns how many are set. Output-sensitive: it walks
-  // the blocks of common/shaft_blocks.h from the 15 face pairs down (a block
+  // [0, shaft_count()); returns how many are set. Output-sensitive: the 3
+  // pairs of opposite faces are decided a row at a time (common/
+  // opposite_shafts.h: their shafts are boxes in sheared coordinates, and a
+  // row's hits are one run found by integer comparisons); for the 12 pairs
+  // of adjacent faces it walks
+  // the blocks of common/shaft_blocks.h from the face pairs down (a block
   // = a tile of patches on each face, its hull conv(tile A ∪ tile B) holds
   // all its shafts), and per block
   //   * the triangle disjoint from the hull (ls_triangle_overlaps_shaft_pre,
@@ -167,11 +173,15 @@ class ShaftClipper {
   };
   bool decide(int hull, const Triangle& t, PlaneDistances* table, ShaftClipStats* stats) const;
   int accept_block(int level, int block, uint8_t* out) const;
+  // The shafts of opposite face pair `pair`, a row at a time (common/opposite_shafts.h): out[s] = kHit
+  // for each hit; returns how many.
+  int opposite_pair_shafts(int pair, ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out, ShaftClipStats* stats) const;
   int visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table, uint8_t* out,
                   std::vector<int>* open, ShaftClipStats* stats) const;  // returns the shafts accepted with blocks
 
   int n_;
   int64_t units_;
+  int opposite_shafts_;  // the shafts of the 3 opposite face pairs (3 N^4)
   int levels_;  // L = ls_block_levels(N): level L's blocks are the face pairs
   // Hulls: conv of 8 corners; ids 0 .. 15 N^4 - 1 are the shafts (by shaft
   // id), then the blocks of level k from block_first_[k] (k = 1..L, by block id).

@@ -44,6 +44,7 @@
 // tracing helpers use double; this file's own arithmetic is integer.)
 #include "grid_layout.h"
 #include "linespace_layout.h"
+#include "opposite_shafts.h"
 #include "shaft_blocks.h"
 #include "shaft_index.h"
 #include "shaft_predicates.h"
@@ -162,6 +163,11 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)chunk_voxels * blocks) return;
   const uint k = (uint)(gid / blocks), blk = (uint)(gid % blocks);
+  // The opposite face pairs are decided a row at a time (count_opposite_shafts).
+  {
+    const int t = ls_tiles_per_side(patches, level);
+    if (ls_face_pair_is_opposite((int)blk / (t * t * t * t))) return;
+  }
   ls_vec3l lo;
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
@@ -256,6 +262,71 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
     word_base[(size_t)w * shafts + s] = word;
   }
   counts[(size_t)k * shafts + s] = hits;
+}
+
+// One work-item per (chunk voxel, opposite face pair, direction (di, dj), row
+// ja): the shafts (ia, ja; ia + di, ja + dj) of the 3 pairs of opposite faces,
+// a row at a time, as the reference decides them (common/opposite_shafts.h:
+// such shafts are boxes in sheared coordinates, a row's hits one run of ia).
+// Each shaft belongs to one row, so the work-item writes its shafts' bits and
+// counts alone; count_shafts and cull_blocks leave these pairs out.
+__kernel void count_opposite_shafts(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
+                                    __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
+                                    __global const int* tri, int rx, int ry, int voxel_units, int patches,
+                                    uint shafts, __global const ulong* bit_base, __global uint* bits,
+                                    __global uint* counts) {
+  const int n = patches, sides = 2 * patches - 1;
+  const uint per_voxel = 3u * (uint)(sides * sides * n);
+  const size_t gid = get_global_id(0);
+  if (gid >= (size_t)chunk_voxels * per_voxel) return;
+  const uint k = (uint)(gid / per_voxel);
+  uint rest = (uint)(gid % per_voxel);
+  const int ja = (int)(rest % (uint)n);
+  rest /= (uint)n;
+  const int di = (int)(rest % (uint)sides) - (n - 1);
+  rest /= (uint)sides;
+  const int dj = (int)(rest % (uint)sides) - (n - 1);
+  const int axis = (int)(rest / (uint)sides);  // the pair of faces 2 axis and 2 axis + 1
+  // The row's valid shafts: both ends on their faces.
+  const int ia_first = di < 0 ? -di : 0, ia_last = n - 1 - (di > 0 ? di : 0);
+  if (ja < (dj < 0 ? -dj : 0) || ja > n - 1 - (dj > 0 ? dj : 0)) return;
+  const int pair = ls_face_pair_index(2 * axis, 2 * axis + 1);
+  ls_vec3l lo;
+  uint first, count;
+  ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
+  __global uint* word_base = bits + bit_base[k];
+  uint hits[LS_OPPOSITE_MAX_PATCHES];
+  for (int ia = ia_first; ia <= ia_last; ++ia) hits[ia] = 0;
+  const uint words = (count + 31) / 32;
+  for (uint w = 0; w < words; ++w) {
+    uint word[LS_OPPOSITE_MAX_PATCHES];
+    for (int ia = ia_first; ia <= ia_last; ++ia) word[ia] = 0;
+    const uint end = (w + 1) * 32 < count ? 32 : count - w * 32;
+    for (uint bit = 0; bit < end; ++bit) {  // ascending candidate order
+      __global const int* p = tri + 9 * (size_t)voxelCandList[first + w * 32 + bit];
+      const ls_vec3l a = ls_subl(ls_v3l(p[0], p[1], p[2]), lo);
+      const ls_vec3l b = ls_subl(ls_v3l(p[3], p[4], p[5]), lo);
+      const ls_vec3l c = ls_subl(ls_v3l(p[6], p[7], p[8]), lo);
+      ls_opposite_triangle t;
+      ls_opposite_triangle_init(a, b, c, axis, n, &t);
+      if (!ls_opposite_pair_reached(&t, voxel_units)) continue;
+      int jlo, jhi, ilo, ihi;
+      ls_opposite_index_range(&t, t.nv3, n, voxel_units, dj, &jlo, &jhi);
+      if (ja < jlo || ja > jhi) continue;
+      ls_opposite_index_range(&t, t.nu3, n, voxel_units, di, &ilo, &ihi);
+      if (ilo > ihi) continue;
+      ls_opposite_direction d;
+      ls_opposite_direction_init(&t, n, voxel_units, di, dj, &d);
+      int rlo, rhi;
+      ls_opposite_row(&d, ja, ilo, ihi, &rlo, &rhi);
+      for (int ia = rlo; ia <= rhi; ++ia) word[ia] |= 1u << bit;
+    }
+    for (int ia = ia_first; ia <= ia_last; ++ia) {
+      word_base[(size_t)w * shafts + (uint)ls_opposite_shaft_id(pair, n, ia, ja, di, dj)] = word[ia];
+      hits[ia] += popcount(word[ia]);
+    }
+  }
+  for (int ia = ia_first; ia <= ia_last; ++ia) counts[(size_t)k * shafts + (uint)ls_opposite_shaft_id(pair, n, ia, ja, di, dj)] = hits[ia];
 }
 
 // line_spaces: the chunk's counts after the per-line-space prefix sums;

@@ -1,0 +1,74 @@
+// dump against the buffers of an earlier main: a faster exact build must not
+// change one bit (issue 23). tests/dump_hashes/SCENE-LAYOUT.sha256 holds the
+// SHA-256 of every file `dump scenes/SCENE.json --layout LAYOUT --line-space
+// all` wrote at commit 6bbab1d (before the opposite faces' shafts were
+// decided a row at a time), as `sha256sum` prints them. Both backends must
+// write exactly those files.
+//
+// The Cornell box and the teapot run with the suite; the bunny, the dragon
+// and Sponza take minutes each and run on request:
+//   build/linespace_tests "[dump-history-large]"
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_runner.h"
+#include "test_inputs.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ls::test::read_text_file;
+using ls::test::run_command;
+using ls::test::run_linespace;
+
+// Dump `scene` (scenes/SCENE.json) with `backend` at `layout` and compare
+// the files' SHA-256 with the recorded ones (names and hashes, sorted by name).
+void check_dump(const std::string& scene, const std::string& layout, const std::string& backend) {
+  const fs::path out = ls::test::cli_scratch() / ("history-" + scene + "-" + layout + "-" + backend);
+  fs::remove_all(out);
+  const std::string scene_file = std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + scene + ".json";
+  const ls::test::CliResult dump = run_linespace("dump " + scene_file + " --backend " + backend + " --layout " +
+                                                 layout + " --line-space all -o " + out.string());
+  INFO(scene << ", " << layout << ", " << backend << ": " << dump.err);
+  REQUIRE(dump.status == 0);
+  const ls::test::CliResult hashes = run_command("cd " + out.string() + " && sha256sum * | sort -k2");
+  REQUIRE(hashes.status == 0);
+  const std::string expected =
+      read_text_file(fs::path(LINESPACE_SOURCE_DIR) / "tests" / "dump_hashes" / (scene + "-" + layout + ".sha256"));
+  REQUIRE(!expected.empty());
+  CHECK(hashes.out == expected);
+  fs::remove_all(out);
+}
+
+bool opencl_available() { return run_linespace("devices").status == 0; }
+
+void check_scene(const std::string& scene, const std::string& mesh) {
+  LS_SKIP_UNLESS(mesh.empty() || !ls::test::shared_scene_file(mesh).empty(), mesh + " under ../shared/scenes");
+  LS_SKIP_UNLESS(opencl_available(), "an OpenCL platform and device");
+  for (const char* layout : {"thesis", "compact"})
+    for (const char* backend : {"reference", "opencl"}) check_dump(scene, layout, backend);
+}
+
+}  // namespace
+
+TEST_CASE("dump: the Cornell box's buffers are those of before issue 23", "[dump-history][cli]") {
+  check_scene("cornell", "");
+}
+
+TEST_CASE("dump: the teapot's buffers are those of before issue 23", "[dump-history][cli]") {
+  check_scene("teapot", "teapot.obj");
+}
+
+TEST_CASE("dump: the bunny's buffers are those of before issue 23", "[.][dump-history-large]") {
+  check_scene("bunny", "bun_zipper.ply");
+}
+
+TEST_CASE("dump: the dragon's buffers are those of before issue 23", "[.][dump-history-large]") {
+  check_scene("dragon", "dragon_vrip_res2.ply");
+}
+
+TEST_CASE("dump: Sponza's buffers are those of before issue 23", "[.][dump-history-large]") {
+  check_scene("sponza", "sponza_dabrovic.obj");
+}
