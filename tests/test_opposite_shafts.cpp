@@ -7,7 +7,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -16,18 +15,12 @@
 #include "common/shaft_index.h"
 #include "common/shaft_predicates.h"
 #include "reference/shaft_clipping.h"
+#include "lattice_random.h"
 
 namespace {
 
-ls_vec3l add(ls_vec3l a, ls_vec3l b) { return ls_v3l(a.x + b.x, a.y + b.y, a.z + b.z); }
-
-struct Rng {
-  std::mt19937_64 g;
-  explicit Rng(uint64_t seed) : g(seed) {}
-  ls_i64 in(ls_i64 lo, ls_i64 hi) { return std::uniform_int_distribution<ls_i64>(lo, hi)(g); }
-  ls_vec3l box(ls_i64 lo, ls_i64 hi) { return ls_v3l(in(lo, hi), in(lo, hi), in(lo, hi)); }
-  bool coin() { return in(0, 1) == 1; }
-};
+using Rng = ls::test::LatticeRandom;
+using ls::test::add;
 
 ls_vec3l clamp_to_lattice(ls_vec3l p) {
   auto c = [](ls_i64 x) { return x < 0 ? 0 : (x > LS_LATTICE_MAX_UNITS ? LS_LATTICE_MAX_UNITS : x); };

@@ -16,19 +16,14 @@
 #include "common/shaft_index.h"
 #include "common/shaft_predicates.h"
 #include "reference/shaft_clipping.h"
+#include "lattice_random.h"
 
 namespace {
 
 bool same(const ls_vec3l& a, const ls_vec3l& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
-ls_vec3l add(ls_vec3l a, ls_vec3l b) { return ls_v3l(a.x + b.x, a.y + b.y, a.z + b.z); }
-
-struct Rng {
-  std::mt19937_64 g;
-  explicit Rng(uint64_t seed) : g(seed) {}
-  ls_i64 in(ls_i64 lo, ls_i64 hi) { return std::uniform_int_distribution<ls_i64>(lo, hi)(g); }
-  ls_vec3l box(ls_i64 lo, ls_i64 hi) { return ls_v3l(in(lo, hi), in(lo, hi), in(lo, hi)); }
-};
+using Rng = ls::test::LatticeRandom;
+using ls::test::add;
 
 // A voxel's patches and lattice units, how many random triangles, and full
 // CGAL clipping on every k-th shaft.

@@ -16,10 +16,11 @@
 #include "common/shaft_index.h"
 #include "common/shaft_predicates.h"
 #include "reference/shaft_clipping.h"
+#include "lattice_random.h"
 
 namespace {
 
-ls_vec3l add(ls_vec3l a, ls_vec3l b) { return ls_v3l(a.x + b.x, a.y + b.y, a.z + b.z); }
+using ls::test::add;
 ls_vec3l mul(ls_vec3l a, ls_i64 s) { return ls_v3l(a.x * s, a.y * s, a.z * s); }
 
 std::string str(ls_vec3l p) {
@@ -122,13 +123,7 @@ struct Harness {
   }
 };
 
-struct Rng {
-  std::mt19937_64 g;
-  explicit Rng(uint64_t seed) : g(seed) {}
-  ls_i64 in(ls_i64 lo, ls_i64 hi) { return std::uniform_int_distribution<ls_i64>(lo, hi)(g); }
-  ls_vec3l box(ls_i64 lo, ls_i64 hi) { return ls_v3l(in(lo, hi), in(lo, hi), in(lo, hi)); }
-  bool coin() { return in(0, 1) == 1; }
-};
+using Rng = ls::test::LatticeRandom;
 
 ls_i64 gcd(ls_i64 a, ls_i64 b) { return ls_gcdl(a, b); }
 
