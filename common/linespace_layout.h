@@ -114,7 +114,7 @@ LS_FN ls_i32 ls_patch_of_point(ls_vec3f p, ls_i32 face, ls_vec3f lo, ls_i32 n, f
 // an entry or exit point within the rounding margin of a patch border or voxel
 // edge, or a line that misses or grazes the box.
 //
-// What a chosen shaft guarantees (README, "The exact line space"): the exact
+// What a chosen shaft guarantees (docs/line_space.md): the exact
 // segment of the ray's line inside the closed voxel lies in the closed shaft.
 // The float entry point is within the bound of LS_PATCH_MARGIN of the exact
 // point o + d t on the plane of the entry face, and lies farther than the

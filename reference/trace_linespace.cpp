@@ -8,7 +8,7 @@
 // triangle whose closed geometry meets it, and the closest-hit method tests
 // them all. It can still differ from the grid by a near tie: where the float
 // test reports a triangle the exact ray misses that only the voxel's whole
-// list holds (README, "The exact line space").
+// list holds (docs/line_space.md).
 // Where the float entry or exit point lies within its rounding margin of a
 // patch border, the neighbouring shaft could be the true one; there the
 // voxel's whole list (a superset of every shaft's) is tested instead, and

@@ -2,7 +2,7 @@
 // against the grid on rays aimed at patch borders, patch corners and voxel
 // edges, and on random rays. Where the two report different triangles, the
 // difference is judged exactly (hit_judgement.h): neither may be proven
-// wrong; near ties are allowed and counted (README "The exact line space").
+// wrong; near ties are allowed and counted (docs/line_space.md).
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 // against Embree (99.99%). Against the grid every pixel whose id or shadow
 // state differs is judged exactly (hit_judgement.h): neither side may be
 // proven wrong; near ties (a float hit within float resolution of a
-// triangle's boundary that only the grid tests, README "The exact line
-// space") are allowed and counted.
+// triangle's boundary that only the grid tests, docs/line_space.md) are
+// allowed and counted.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -165,7 +165,7 @@ TEST_CASE("stress: every exact method survives every hard case, the approximate 
     CHECK(u(r, "shaft_lookups") > 0);
   }
   // The far rays past a voxel edge show the gap the line space's proof leaves
-  // (README, "The exact line space"): the grid reports a float hit on a
+  // (docs/line_space.md): the grid reports a float hit on a
   // triangle the exact ray misses, which the line space does not test; judged
   // a near tie, not an error.
   CHECK(u(*find_row(result, "unwalked_neighbour", "reference", "linespace"), "grid_near_ties") >= 1);

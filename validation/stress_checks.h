@@ -37,8 +37,8 @@
 //
 // compare_with_grid compares a line space frame with the grid's frame of the
 // same backend. The line space is proven to test every triangle whose closed
-// geometry meets the exact ray segment inside a voxel (README, "The exact line
-// space"), not to reproduce every answer of the float watertight test: where
+// geometry meets the exact ray segment inside a voxel (docs/line_space.md),
+// not to reproduce every answer of the float watertight test: where
 // that test reports a hit for a triangle the exact ray misses (near its edge),
 // the grid, which tests the voxel's whole list, can report it and the line
 // space not. Each differing pixel is judged exactly (hit_judgement.h): a side

@@ -1,6 +1,6 @@
 // choose_subjects.h: the voxel, shaft and pixel the walkthrough follows:
 // the user's (--voxel, --shaft or --patches, --pixel), checked, or chosen
-// automatically by the rule below (README, "linespace explain").
+// automatically by the rule below (docs/explain.md).
 //
 // Automatic choice, on the primary rays of a lattice of about 10,000 pixels
 // (every k-th pixel along x and y, row-major), each walked exactly
