@@ -117,6 +117,12 @@ LS_FN void ls_restrict_range(ls_i64 c, ls_i64 r, ls_i32* lo, ls_i32* hi) {
     *hi = *lo - 1;
 }
 
+// The valid indices of a patch row for direction d: i and i + d both in [0, n).
+LS_FN void ls_opposite_valid_range(ls_i32 n, ls_i32 d, ls_i32* lo, ls_i32* hi) {
+  *lo = d < 0 ? -d : 0;
+  *hi = n - 1 - (d > 0 ? d : 0);
+}
+
 // floor(a / b) for b > 0 (C and OpenCL C division truncates toward zero).
 LS_FN ls_i64 ls_floor_div(ls_i64 a, ls_i64 b) {
   ls_i64 q = a / b;
@@ -131,8 +137,7 @@ LS_FN ls_i64 ls_floor_div(ls_i64 a, ls_i64 b) {
 // patches on both faces, empty when *lo > *hi).
 LS_FN void ls_opposite_index_range(const ls_opposite_triangle* t, const ls_i64* p3, ls_i32 n, ls_i64 H, ls_i32 d,
                                    ls_i32* lo, ls_i32* hi) {
-  *lo = d < 0 ? -d : 0;
-  *hi = n - 1 - (d > 0 ? d : 0);
+  ls_opposite_valid_range(n, d, lo, hi);
   ls_i64 P[3];
   for (int k = 0; k < 3; ++k) P[k] = p3[k] - d * t->w[k];
   const ls_i64 pmax = ls_max3l(P[0], P[1], P[2]), pmin = ls_min3l(P[0], P[1], P[2]);

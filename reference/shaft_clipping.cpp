@@ -301,9 +301,6 @@ int ShaftClipper::visit_block(int level, int block, const Triangle& t, ls_vec3l 
   return accepted;
 }
 
-// floor(x / s) for s > 0 (C++ division truncates toward zero).
-static int32_t floor_div(ls_i64 x, ls_i64 s) { return static_cast<int32_t>(x >= 0 ? x / s : -((-x + s - 1) / s)); }
-
 ShaftClipper::Triangle ShaftClipper::prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c) const {
   Triangle t;
   t.a = a;
@@ -312,8 +309,8 @@ ShaftClipper::Triangle ShaftClipper::prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c)
   const ls_i64 size = units_ / n_;
   for (int k = 0; k < 3; ++k) {
     const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
-    t.cell_min[k] = -floor_div(-ls_min3l(pa, pb, pc), size);  // ceil(min / s)
-    t.cell_max[k] = floor_div(ls_max3l(pa, pb, pc), size);
+    t.cell_min[k] = static_cast<int32_t>(-ls_floor_div(-ls_min3l(pa, pb, pc), size));  // ceil(min / s)
+    t.cell_max[k] = static_cast<int32_t>(ls_floor_div(ls_max3l(pa, pb, pc), size));
   }
   return t;
 }

@@ -288,8 +288,10 @@ __kernel void count_opposite_shafts(uint chunk_first, uint chunk_voxels, __globa
   const int dj = (int)(rest % (uint)sides) - (n - 1);
   const int axis = (int)(rest / (uint)sides);  // the pair of faces 2 axis and 2 axis + 1
   // The row's valid shafts: both ends on their faces.
-  const int ia_first = di < 0 ? -di : 0, ia_last = n - 1 - (di > 0 ? di : 0);
-  if (ja < (dj < 0 ? -dj : 0) || ja > n - 1 - (dj > 0 ? dj : 0)) return;
+  int ia_first, ia_last, ja_first, ja_last;
+  ls_opposite_valid_range(n, di, &ia_first, &ia_last);
+  ls_opposite_valid_range(n, dj, &ja_first, &ja_last);
+  if (ja < ja_first || ja > ja_last) return;
   const int pair = ls_face_pair_index(2 * axis, 2 * axis + 1);
   ls_vec3l lo;
   uint first, count;
