@@ -58,16 +58,18 @@ foreach(_dir IN LISTS _oiio_includes)
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 
-# common/: everything every backend shares (scene, lattice, rays, shading, layouts).
-# write_image and read_image come from OpenImageIO (linespace_images) in the
+# common/: everything every backend shares (common/README.md): the portable
+# core the kernels compile (common/portable/), the host's scene model and
+# buffers (common/), scene input (common/scene_input/) and outputs
+# (common/outputs/). write_image and read_image come from OpenImageIO (linespace_images) in the
 # full build and from a PNG writer of our own in the GPU bundle (below).
-file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
-list(REMOVE_ITEM COMMON_SOURCES ${CMAKE_SOURCE_DIR}/common/image_files_oiio.cpp
-     ${CMAKE_SOURCE_DIR}/common/image_files_png.cpp)
+file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp common/scene_input/*.cpp common/outputs/*.cpp)
+list(REMOVE_ITEM COMMON_SOURCES ${CMAKE_SOURCE_DIR}/common/outputs/image_files_oiio.cpp
+     ${CMAKE_SOURCE_DIR}/common/outputs/image_files_png.cpp)
 add_library(linespace_common STATIC ${COMMON_SOURCES})
 target_include_directories(linespace_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(linespace_common PUBLIC OpenMeshCore nlohmann_json::nlohmann_json fmt::fmt ZLIB::ZLIB)
-add_library(linespace_images STATIC common/image_files_oiio.cpp)
+add_library(linespace_images STATIC common/outputs/image_files_oiio.cpp)
 target_link_libraries(linespace_images PUBLIC linespace_common OpenImageIO::OpenImageIO)
 # The checkout's paths reach only the files that use them (the scene search
 # path, the plot script, the tests), so every other object is the same in any
@@ -75,7 +77,7 @@ target_link_libraries(linespace_images PUBLIC linespace_common OpenImageIO::Open
 set(LINESPACE_PATH_DEFINITIONS
   LINESPACE_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"
   LINESPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set_source_files_properties(common/scene_loader.cpp app/python_script.cpp
+set_source_files_properties(common/scene_input/scene_loader.cpp app/measure/python_script.cpp
   PROPERTIES COMPILE_DEFINITIONS "${LINESPACE_PATH_DEFINITIONS}")
 # NVIDIA FLIP, installed by build.sh into the build's venv ($LINESPACE_FLIP overrides it).
 set_source_files_properties(validation/flip_metric.cpp
@@ -92,14 +94,12 @@ list(REMOVE_ITEM VALIDATION_SOURCES ${CMAKE_SOURCE_DIR}/validation/embree_left_o
 add_library(linespace_validation STATIC ${VALIDATION_SOURCES})
 target_link_libraries(linespace_validation PUBLIC linespace_images embree)
 
-# gpu/: the OpenCL backend. The kernels and the portable common/ headers they
-# include are embedded into a generated source, so the binary runs anywhere.
+# gpu/: the OpenCL backend. The kernels and the portable headers they include
+# (all of common/portable/, and only those) are embedded into a generated
+# source, so the binary runs anywhere.
 file(GLOB GPU_KERNELS CONFIGURE_DEPENDS gpu/kernels/*.cl gpu/kernels/*.h)
-set(GPU_EMBEDDED ${GPU_KERNELS})
-foreach(_header portable pinhole grid_layout empty_space exact_predicates shaft_index opposite_shafts shaft_blocks shaft_predicates linespace_layout compact_layout trace_walk dda ray_triangle shading pixel
-                sort_keys trace_methods early_out)
-  list(APPEND GPU_EMBEDDED ${CMAKE_SOURCE_DIR}/common/${_header}.h)
-endforeach()
+file(GLOB PORTABLE_HEADERS CONFIGURE_DEPENDS common/portable/*.h)
+set(GPU_EMBEDDED ${GPU_KERNELS} ${PORTABLE_HEADERS})
 string(REPLACE ";" "|" _gpu_embedded_arg "${GPU_EMBEDDED}")
 set(GPU_EMBEDDED_CPP ${CMAKE_BINARY_DIR}/generated/gpu_embedded_sources.cpp)
 add_custom_command(OUTPUT ${GPU_EMBEDDED_CPP}
@@ -116,15 +116,16 @@ target_link_libraries(linespace_gpu PUBLIC linespace_common OpenCL::OpenCL)
 # OpenImageIO nor a window (render, bench, dump, devices, play) with what they
 # use; it leaves validation/embree_backend.h and write_image to the binary that
 # links it. linespace_app holds the rest.
-set(APP_PORTABLE_SOURCES auto_settings backend_factory backend_options bench_command camera_moves camera_path devices_command
-    dump_command layout_option line_space_rule play_command ray_sets render_command scene_options scene_rays
-    scene_summary structure_builder)
+set(APP_PORTABLE_SOURCES structure/auto_settings structure/backend_factory options/backend_options commands/bench_command
+    session/camera_moves session/camera_path commands/devices_command commands/dump_command options/layout_option
+    options/line_space_rule commands/play_command measure/ray_sets commands/render_command options/scene_options
+    measure/scene_rays measure/scene_summary structure/structure_builder)
 list(TRANSFORM APP_PORTABLE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/app/)
 list(TRANSFORM APP_PORTABLE_SOURCES APPEND .cpp)
 add_library(linespace_app_portable STATIC ${APP_PORTABLE_SOURCES})
 target_link_libraries(linespace_app_portable PUBLIC linespace_reference linespace_gpu CLI11::CLI11)
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp app/explain/*.cpp)
-list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp ${CMAKE_SOURCE_DIR}/app/left_out_commands.cpp
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp app/*/*.cpp)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp ${CMAKE_SOURCE_DIR}/app/commands/left_out_commands.cpp
      ${APP_PORTABLE_SOURCES})
 add_library(linespace_app STATIC ${APP_SOURCES})
 target_link_libraries(linespace_app PUBLIC linespace_app_portable linespace_validation)
@@ -142,8 +143,8 @@ target_link_libraries(linespace PRIVATE linespace_app ${IMGUI_LIBRARY} ${STB_LIB
 # an RPATH (not RUNPATH: it also applies to the libraries those load).
 option(LINESPACE_BUILD_BUNDLE "Build linespace_bundle, the binary of the GPU bundle" ON)
 if(LINESPACE_BUILD_BUNDLE)
-  add_library(linespace_left_out STATIC app/left_out_commands.cpp validation/embree_left_out.cpp
-              common/image_files_png.cpp)
+  add_library(linespace_left_out STATIC app/commands/left_out_commands.cpp validation/embree_left_out.cpp
+              common/outputs/image_files_png.cpp)
   target_link_libraries(linespace_left_out PUBLIC linespace_common CLI11::CLI11)
   add_executable(linespace_bundle app/main.cpp)
   target_compile_definitions(linespace_bundle PRIVATE LINESPACE_BUNDLE)
@@ -175,8 +176,8 @@ endif()
 # The stress suite alone (issue 6, tests/test_stress.cpp) with only the sources
 # it needs, for the sanitizer run of CI (.ci/run): a sanitizer build of every
 # test takes too long on 2 cores. Not built by default.
-add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/backend_factory.cpp app/layout_option.cpp app/line_space_rule.cpp
-            app/stress_command.cpp)
+add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/structure/backend_factory.cpp app/options/layout_option.cpp app/options/line_space_rule.cpp
+            app/commands/stress_command.cpp)
 target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
 add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
 target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)

@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "commands.h"
+#include "app/commands/commands.h"
 #include "common/error.h"
 
 int main(int argc, char** argv) {

@@ -1,11 +1,11 @@
 // camera_rays.cpp: pinhole camera rays in grid space.
-#include "camera_rays.h"
+#include "common/camera_rays.h"
 
 #include <cmath>
 #include <string>
 #include <utility>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ls {
 namespace {

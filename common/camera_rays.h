@@ -12,9 +12,9 @@
 #include <array>
 #include <vector>
 
-#include "grid_scene.h"
-#include "pinhole.h"
-#include "ray_triangle.h"
+#include "common/grid_scene.h"
+#include "common/portable/pinhole.h"
+#include "common/portable/ray_triangle.h"
 
 namespace ls {
 

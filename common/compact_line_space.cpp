@@ -9,14 +9,14 @@
 //   3. write the record: header, list numbers, list starts, entries.
 // The result depends only on the buffers it reads, so the reference and the
 // OpenCL backend, whose thesis buffers are byte-identical, get the same bytes.
-#include "compact_line_space.h"
+#include "common/compact_line_space.h"
 
 #include <algorithm>
 #include <string>
 #include <unordered_map>
 #include <utility>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ls {
 namespace {

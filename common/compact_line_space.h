@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "compact_layout.h"
-#include "linespace_buffers.h"
-#include "voxel_grid_buffers.h"
+#include "common/portable/compact_layout.h"
+#include "common/linespace_buffers.h"
+#include "common/voxel_grid_buffers.h"
 
 namespace ls {
 

@@ -1,10 +1,10 @@
 // frame.cpp: the host render loop shared by the reference and Embree backends.
-#include "frame.h"
+#include "common/frame.h"
 
 #include <chrono>
 #include <type_traits>
 
-#include "pixel.h"
+#include "common/portable/pixel.h"
 
 namespace ls {
 
@@ -27,7 +27,7 @@ Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, cons
 
   const auto start = std::chrono::steady_clock::now();
   for (size_t p = 0; p < pixels; ++p) {
-    // The pixel's steps (common/pixel.h; trace.cl's render_pixels runs the same).
+    // The pixel's steps (common/portable/pixel.h; trace.cl's render_pixels runs the same).
     // 1. The primary ray's closest hit.
     const ls_ray& ray = rays[p];
     const Hit hit = tracer.closest_hit(ray, frame.counters);

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "grid_scene.h"
-#include "tracer.h"
+#include "common/grid_scene.h"
+#include "common/tracer.h"
 
 namespace ls {
 

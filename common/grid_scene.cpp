@@ -1,13 +1,13 @@
 // grid_scene.cpp: choose the lattice of grid space and snap the scene onto it.
-#include "grid_scene.h"
+#include "common/grid_scene.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "error.h"
-#include "exact_predicates.h"
+#include "common/error.h"
+#include "common/portable/exact_predicates.h"
 
 namespace ls {
 

@@ -18,9 +18,9 @@
 #include <array>
 #include <vector>
 
-#include "grid_layout.h"
-#include "scene.h"
-#include "shading.h"
+#include "common/portable/grid_layout.h"
+#include "common/scene.h"
+#include "common/portable/shading.h"
 
 namespace ls {
 
@@ -52,7 +52,7 @@ struct GridScene {
 
 // Resolve the grid resolution, choose the lattice and snap the scene onto it.
 // Throws ls::Error on impossible requests, and on "auto" grid or patches: those
-// are chosen first by app/auto_settings.h (resolve_auto_settings).
+// are chosen first by app/structure/auto_settings.h (resolve_auto_settings).
 GridScene snap_to_lattice(const Scene& scene, const GridRequest& grid, int patches);
 
 // Voxels per axis of a grid of cubic voxels with `longest_axis` voxels along

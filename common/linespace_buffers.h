@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "linespace_layout.h"
+#include "common/portable/linespace_layout.h"
 
 namespace ls {
 

@@ -7,7 +7,7 @@
 // max of floats are floats.
 #include <algorithm>
 
-#include "scene.h"
+#include "common/scene.h"
 
 namespace ls {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "load_warning.h"
-#include "portable.h"
+#include "common/load_warning.h"
+#include "common/portable/portable.h"
 
 namespace ls {
 
@@ -30,7 +30,7 @@ struct PointLight {
 
 // Grid resolution as requested: either voxels along the longest axis of the
 // scene bounds (cubic voxels), or an explicit count per axis. 0 means "auto":
-// chosen by the cost model of app/auto_settings.h before the scene is snapped.
+// chosen by the cost model of app/structure/auto_settings.h before the scene is snapped.
 struct GridRequest {
   int longest_axis = 0;
   std::array<int, 3> per_axis{0, 0, 0};
@@ -38,11 +38,11 @@ struct GridRequest {
   bool is_automatic() const { return longest_axis == 0 && !is_per_axis(); }
 };
 
-// Patches per voxel face edge "auto": chosen with the grid (app/auto_settings.h).
+// Patches per voxel face edge "auto": chosen with the grid (app/structure/auto_settings.h).
 constexpr int kAutoPatches = -1;
 
 // What the automatic settings chose and what their cost model expects of it
-// (app/auto_settings.h); `grid_auto` and `patches_auto` both false when the
+// (app/structure/auto_settings.h); `grid_auto` and `patches_auto` both false when the
 // scene gave its settings explicitly.
 struct AutoSettingsChoice {
   bool grid_auto = false, patches_auto = false;

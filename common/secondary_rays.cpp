@@ -1,11 +1,11 @@
 // secondary_rays.cpp: the ao and bounce rays of secondary_rays.h.
-#include "secondary_rays.h"
+#include "common/secondary_rays.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "error.h"
-#include "shading.h"
+#include "common/error.h"
+#include "common/portable/shading.h"
 
 namespace ls {
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "frame.h"
-#include "grid_scene.h"
-#include "ray_triangle.h"
+#include "common/frame.h"
+#include "common/grid_scene.h"
+#include "common/portable/ray_triangle.h"
 
 namespace ls {
 

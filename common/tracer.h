@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "ray_triangle.h"
+#include "common/portable/ray_triangle.h"
 
 namespace ls {
 

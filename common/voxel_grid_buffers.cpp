@@ -1,9 +1,9 @@
 // voxel_grid_buffers.cpp: the exclusive prefix sum that turns counts into offsets.
-#include "voxel_grid_buffers.h"
+#include "common/voxel_grid_buffers.h"
 
 #include <fmt/format.h>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ls {
 

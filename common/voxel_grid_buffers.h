@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "grid_layout.h"
+#include "common/portable/grid_layout.h"
 
 namespace ls {
 

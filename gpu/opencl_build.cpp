@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
-#include "common/opposite_shafts.h"
-#include "common/shaft_blocks.h"
+#include "common/portable/opposite_shafts.h"
+#include "common/portable/shaft_blocks.h"
 #include "opencl_scan.h"
 
 namespace ls {
@@ -96,7 +96,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   const int n = g.patches;
   const cl_uint S = static_cast<cl_uint>(ls_shaft_count(n));
   const cl_uint V = static_cast<cl_uint>(ls_voxel_count(g));
-  // The blocks of levels 1..L (common/shaft_blocks.h), level after level.
+  // The blocks of levels 1..L (common/portable/shaft_blocks.h), level after level.
   const int levels = ls_block_levels(n);
   std::vector<cl_uint> level_first(levels + 2, 0);
   for (int k = 1; k <= levels; ++k) level_first[k + 1] = level_first[k] + ls_block_count(n, k);
@@ -166,7 +166,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   assign.args(offV, index, V, S, options.min_candidates, offset_LS, nonempty_voxels);
   ctx.run(assign, V);
 
-  // The shaft ids by phase, then by id (common/shaft_blocks.h, LINES OF
+  // The shaft ids by phase, then by id (common/portable/shaft_blocks.h, LINES OF
   // SHAFTS): count_shafts runs once per phase, for the shafts of adjacent
   // faces (count_opposite_shafts decides the others a row at a time).
   std::vector<cl_uint> phase_order;

@@ -30,7 +30,7 @@ cl_int device_method(SortMethod method) {
 void opencl_prepare_sort(OpenClContext& ctx) {
   if (!ctx.device().fp64)
     throw Error("OpenCL device " + ctx.device().name +
-                " does not support double precision (cl_khr_fp64), which the sort keys (common/sort_keys.h) need; "
+                " does not support double precision (cl_khr_fp64), which the sort keys (common/portable/sort_keys.h) need; "
                 "choose another --device");
   // Compile, and launch each kernel once on no work with the local size of the
   // real launches: PoCL finishes compiling a kernel for a work-group size at
@@ -68,7 +68,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   }
   if (!ctx.device().fp64)
     throw Error("OpenCL device " + ctx.device().name +
-                " does not support double precision (cl_khr_fp64), which the sort keys (common/sort_keys.h) need; "
+                " does not support double precision (cl_khr_fp64), which the sort keys (common/portable/sort_keys.h) need; "
                 "choose another --device");
   const bool two_lists = has_back_lists(method);
   const uint32_t S = static_cast<uint32_t>(ls.shafts_per_voxel);

@@ -3,7 +3,7 @@
 // sort_line_space() makes (reference/sort_candidates.h), bit for bit: the
 // sorted lsCandList, the float distances, and for the projection sort the
 // second list and its distances (kernels in gpu/kernels/sort_candidates.cl,
-// keys from common/sort_keys.h).
+// keys from common/portable/sort_keys.h).
 #ifndef LINESPACE_GPU_OPENCL_SORT_H
 #define LINESPACE_GPU_OPENCL_SORT_H
 
@@ -12,7 +12,7 @@
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
 #include "gpu/opencl_context.h"
-#include "reference/sort_candidates.h"
+#include "common/sorted_line_space.h"
 
 namespace ls {
 

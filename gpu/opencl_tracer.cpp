@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
-#include "common/pixel.h"
-#include "common/trace_walk.h"
+#include "common/portable/pixel.h"
+#include "common/portable/trace_walk.h"
 
 namespace ls {
 namespace {
@@ -59,7 +59,7 @@ void opencl_prepare_trace(OpenClContext& ctx) {
   if (!d.fp64)
     throw Error("OpenCL device " + d.name +
                 " does not support double precision (cl_khr_fp64), which the watertight ray-triangle test "
-                "(common/ray_triangle.h) needs for its exact fallback; choose another --device");
+                "(common/portable/ray_triangle.h) needs for its exact fallback; choose another --device");
   if (!d.correctly_rounded_sqrt)
     throw Error("OpenCL device " + d.name +
                 " has no correctly rounded float division and sqrt (CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT), so its "

@@ -15,14 +15,14 @@
 #include "common/frame.h"
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
-#include "common/trace_methods.h"
-#include "common/trace_walk.h"
+#include "common/portable/trace_methods.h"
+#include "common/portable/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
 #include "gpu/kernels/trace_arguments.h"
 #include "gpu/opencl_context.h"
 #include "gpu/opencl_scan.h"
-#include "reference/sort_candidates.h"
+#include "common/sorted_line_space.h"
 
 namespace ls {
 
@@ -71,7 +71,7 @@ class OpenClTracer : public Tracer {
                ls_trace_method method);
 
   // The whole frame of `camera`, run as set_passes says, its rays made on
-  // the device by common/pinhole.h (the rays primary_rays makes on the
+  // the device by common/portable/pinhole.h (the rays primary_rays makes on the
   // host); render_ms covers handing over the camera, the kernels and reading
   // the results back. Throws ls::Error as primary_rays does for a camera that
   // makes no image or a ray that cannot be traced.

@@ -5,13 +5,13 @@
 //      shaft entries each (empty voxels get none: the tracer never reads them).
 //      A build may leave out the voxels with fewer than `min_candidates`
 //      candidates, where testing the whole voxel list costs less than the
-//      shaft lookup (ls_voxel_gets_line_space, common/linespace_layout.h);
+//      shaft lookup (ls_voxel_gets_line_space, common/portable/linespace_layout.h);
 //      they are marked LS_VOXEL_LIST and get no shafts;
 //   2. count: for each shaft of a line space, how many of the voxel's candidates
 //      intersect it (exact: int64 shortcuts, CGAL clipping where they leave a
 //      pair open), into lineSpaces; output-sensitive: per candidate a walk
 //      over blocks of shafts rejects or accepts whole blocks where that is
-//      proven (ShaftClipper::intersecting_shafts_relative, common/shaft_blocks.h);
+//      proven (ShaftClipper::intersecting_shafts_relative, common/portable/shaft_blocks.h);
 //   3. prefix sums: lineSpaces becomes the prefix sums of the counts within its
 //      line space; offset_LSCandList the prefix sums of whole line spaces;
 //   4. fill: each shaft's candidates, in ascending triangle index.

@@ -12,9 +12,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "common/opposite_shafts.h"
-#include "common/shaft_blocks.h"
-#include "common/shaft_index.h"
+#include "common/portable/opposite_shafts.h"
+#include "common/portable/shaft_blocks.h"
+#include "common/portable/shaft_index.h"
 
 namespace ls {
 namespace {
@@ -218,7 +218,7 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
   const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
   // The hulls: the 15 N^4 shafts (hull id = shaft id), then the blocks of
-  // levels 1..L (common/shaft_blocks.h; level 0's blocks are the shafts).
+  // levels 1..L (common/portable/shaft_blocks.h; level 0's blocks are the shafts).
   levels_ = ls_block_levels(patches);
   std::map<std::tuple<ls_i64, ls_i64, ls_i64, ls_i64>, int> distinct_ids;
   for (int s = 0; s < count; ++s) {
@@ -251,7 +251,7 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
   }
   opposite_shafts_ = 0;
   for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) opposite_shafts_ += ls_face_pair_is_opposite(pair) * n_ * n_ * n_ * n_;
-  // Each shaft's phase and odd coordinates (common/shaft_blocks.h, LINES OF SHAFTS).
+  // Each shaft's phase and odd coordinates (common/portable/shaft_blocks.h, LINES OF SHAFTS).
   for (int s = 0; s < count; ++s) {
     Lines l{};
     int coord[4];
@@ -381,7 +381,7 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
     else
       block_hits += visit_block(levels_, pair, t, normal, table, out, open, stats);
   }
-  // The open shafts, phase after phase (common/shaft_blocks.h, LINES OF
+  // The open shafts, phase after phase (common/portable/shaft_blocks.h, LINES OF
   // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
   // and a miss is a miss; only the others are decided pair by pair. A shaft's
   // lines are read where its coordinate is odd, at the even coordinates:

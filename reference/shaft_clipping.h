@@ -29,9 +29,9 @@
 #include <tuple>
 #include <vector>
 
-#include "common/portable.h"
-#include "common/shaft_index.h"
-#include "common/shaft_predicates.h"
+#include "common/portable/portable.h"
+#include "common/portable/shaft_index.h"
+#include "common/portable/shaft_predicates.h"
 
 namespace ls {
 
@@ -81,7 +81,7 @@ struct ShaftClipStats {
 //     compared as fractions by exact 128-bit products);
 //   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
 //   * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
-//     (ls_edge_axes_separate, common/shaft_predicates.h: int64, exact; on the
+//     (ls_edge_axes_separate, common/portable/shaft_predicates.h: int64, exact; on the
 //     teapot this decided all of the 5.5 million pairs that went to CGAL
 //     before, every one of them a miss);
 //   * a segment between two shaft corners crosses the closed triangle -> yes;
@@ -119,16 +119,16 @@ class ShaftClipper {
   // opposite_shafts.h: their shafts are boxes in sheared coordinates, and a
   // row's hits are one run found by integer comparisons); for the 12 pairs
   // of adjacent faces it walks
-  // the blocks of common/shaft_blocks.h from the face pairs down (a block
+  // the blocks of common/portable/shaft_blocks.h from the face pairs down (a block
   // = a tile of patches on each face, its hull conv(tile A ∪ tile B) holds
   // all its shafts), and per block
   //   * the triangle disjoint from the hull (ls_triangle_overlaps_shaft_pre,
   //     the exact separating-axis test) -> every shaft of the block is a miss;
   //   * the triangle covers the block (ls_triangle_covers_block, proof in
-  //     common/shaft_blocks.h) -> every shaft of the block is a hit;
+  //     common/portable/shaft_blocks.h) -> every shaft of the block is a hit;
   //   * otherwise its children are visited; a shaft (level 0) is left open.
   // Then the open shafts are decided phase after phase (LINES OF SHAFTS in
-  // common/shaft_blocks.h): along each of its 4 patch coordinates, a shaft
+  // common/portable/shaft_blocks.h): along each of its 4 patch coordinates, a shaft
   // between two hits is a hit, one beyond a hit and then a miss is a miss;
   // the others are decided by intersects_relative.
   // All these decisions are proofs, so out[] is the per-pair answer.
@@ -173,7 +173,7 @@ class ShaftClipper {
   };
   bool decide(int hull, const Triangle& t, PlaneDistances* table, ShaftClipStats* stats) const;
   int accept_block(int level, int block, uint8_t* out) const;
-  // The shafts of opposite face pair `pair`, a row at a time (common/opposite_shafts.h): out[s] = kHit
+  // The shafts of opposite face pair `pair`, a row at a time (common/portable/opposite_shafts.h): out[s] = kHit
   // for each hit; returns how many.
   int opposite_pair_shafts(int pair, ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out, ShaftClipStats* stats) const;
   int visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table, uint8_t* out,
@@ -209,7 +209,7 @@ class ShaftClipper {
   std::vector<uint8_t> corners_;
   void corners(int hull, ls_vec3l out[8]) const;
   std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
-  struct Lines {  // a shaft's phase and its odd coordinates among (ia, ja, ib, jb), common/shaft_blocks.h
+  struct Lines {  // a shaft's phase and its odd coordinates among (ia, ja, ib, jb), common/portable/shaft_blocks.h
     uint8_t phase;              // how many of the 4 coordinates are odd
     uint8_t coord[4];           // coord[0 .. phase): the odd coordinates' values
     int32_t stride[4];          // ... and the strides of the shaft id along their axes

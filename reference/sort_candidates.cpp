@@ -22,11 +22,11 @@
 //      distances instead of the smallest (Fig. 13); one list serves both
 //      directions.
 //   4. Not the thesis': the depth bound of the exact early-out, a front and a
-//      back list, common/early_out.h.
+//      back list, common/portable/early_out.h.
 // The thesis sorts with selection sort, "absteigend" (descending); here the
 // order is ascending distance from the front (nearest first, the order a
 // tracer needs), with any deterministic sort. The exact definitions - rays,
-// front and back, formulas, fallbacks, tie order - are in common/sort_keys.h,
+// front and back, formulas, fallbacks, tie order - are in common/portable/sort_keys.h,
 // which the OpenCL backend includes as well.
 //
 // Reference algorithm, line space by line space:
@@ -43,52 +43,11 @@
 #include <utility>
 
 #include "common/error.h"
-#include "common/early_out.h"
-#include "common/trace_methods.h"
-#include "common/sort_keys.h"
+#include "common/portable/early_out.h"
+#include "common/portable/trace_methods.h"
+#include "common/portable/sort_keys.h"
 
 namespace ls {
-
-SortMethod parse_sort_method(const std::string& name) {
-  if (name == "none") return SortMethod::none;
-  if (name == "intersection") return SortMethod::intersection;
-  if (name == "projection") return SortMethod::projection;
-  if (name == "mean-projection") return SortMethod::mean_projection;
-  if (name == "depth-bound") return SortMethod::depth_bound;
-  throw Error("unknown sort method '" + name +
-              "' (expected none, intersection, projection, mean-projection or depth-bound)");
-}
-
-const char* sort_method_name(SortMethod method) {
-  switch (method) {
-    case SortMethod::none: return "none";
-    case SortMethod::intersection: return "intersection";
-    case SortMethod::projection: return "projection";
-    case SortMethod::mean_projection: return "mean-projection";
-    case SortMethod::depth_bound: return "depth-bound";
-  }
-  return "none";
-}
-
-bool has_back_lists(SortMethod method) {
-  return method == SortMethod::projection || method == SortMethod::depth_bound;
-}
-
-void require_lists_of_method(int trace_method, const SortedLineSpace* sorted) {
-  if (trace_method == LS_TRACE_EXACT_EARLY_OUT && sorted && sorted->method != SortMethod::depth_bound)
-    throw Error(std::string("the exact early-out needs depth-bound sorted lists, not ") + sort_method_name(sorted->method));
-}
-
-std::map<std::string, uint64_t> SortedLineSpace::buffer_bytes() const {
-  std::map<std::string, uint64_t> bytes;
-  bytes["lsCandList"] = lsCandList.size() * sizeof(uint32_t);
-  if (method != SortMethod::none) bytes["distances"] = distances.size() * sizeof(float);
-  if (has_back_lists(method)) {
-    bytes["lsCandListBack"] = lsCandListBack.size() * sizeof(uint32_t);
-    bytes["distancesBack"] = distancesBack.size() * sizeof(float);
-  }
-  return bytes;
-}
 
 namespace {
 

@@ -1,7 +1,7 @@
 // trace_grid.cpp: thesis §3.3.1 on the grid alone: walk the voxel grid with
 // 3D-DDA and test each voxel's whole candidate list.
 //
-// The walk is common/trace_walk.h (ls_trace_closest, ls_trace_occluded), the
+// The walk is common/portable/trace_walk.h (ls_trace_closest, ls_trace_occluded), the
 // same code the OpenCL kernels run; for the grid it selects, in every voxel,
 // the voxel's list. Closest hit: a candidate can be hit beyond the voxel
 // being walked (it reaches into later voxels). Such a hit is real, so it is

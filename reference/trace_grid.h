@@ -3,7 +3,7 @@
 #define LINESPACE_REFERENCE_TRACE_GRID_H
 
 #include "common/grid_scene.h"
-#include "common/trace_walk.h"
+#include "common/portable/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
 
@@ -19,7 +19,7 @@ class GridTracer : public Tracer {
  private:
   const GridScene& scene_;
   const VoxelGridBuffers& grid_;
-  ls_structure walk_;  // the buffers as common/trace_walk.h reads them
+  ls_structure walk_;  // the buffers as common/portable/trace_walk.h reads them
 };
 
 }  // namespace ls

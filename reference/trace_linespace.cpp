@@ -3,7 +3,7 @@
 //
 // In each non-empty voxel the ray's entry and exit points give the entry and
 // exit patches, hence the shaft and the direction it is walked in
-// (ls_choose_shaft_between in common/linespace_layout.h). The exact segment of the
+// (ls_choose_shaft_between in common/portable/linespace_layout.h). The exact segment of the
 // ray inside the voxel lies in that shaft, so the shaft's list holds every
 // triangle whose closed geometry meets it, and the closest-hit method tests
 // them all. It can still differ from the grid by a near tie: where the float
@@ -15,12 +15,12 @@
 // counted as a fallback. A voxel the build left without a line space (fewer
 // candidates than its min_candidates: LS_VOXEL_LIST) is tested whole too, as
 // the grid tests it. Closest hit and termination follow the grid tracer
-// (trace_grid.cpp). The approximate methods of §3.3.2 (common/trace_methods.h)
+// (trace_grid.cpp). The approximate methods of §3.3.2 (common/portable/trace_methods.h)
 // test only part of a sorted shaft list, or stop at the first hit.
-// The walk itself is common/trace_walk.h (ls_voxel_candidates selects each
+// The walk itself is common/portable/trace_walk.h (ls_voxel_candidates selects each
 // voxel's candidates), the code the OpenCL kernels run too; this class hands
 // it the buffers. The lists come from the thesis layout or from the compact layout
-// (common/compact_layout.h: distinct lists once per voxel, local indices);
+// (common/portable/compact_layout.h: distinct lists once per voxel, local indices);
 // both give the same candidates in the same order.
 #include "trace_linespace.h"
 
@@ -42,7 +42,7 @@ LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers&
 LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers& grid, const CompactLineSpace& lists,
                                  bool sorted_lists, const CompactLineSpace* back, ls_trace_method method)
     : scene_(scene), grid_(grid), compact_(&lists), compact_back_(back), walk_(grid_walk_structure(scene, grid)) {
-  // The compact layout's records (common/compact_layout.h).
+  // The compact layout's records (common/portable/compact_layout.h).
   walk_.structure = any_line_space(lists.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
   walk_.layout = LS_LAYOUT_COMPACT;
   walk_.shafts = ls_shaft_count(scene.grid.patches);

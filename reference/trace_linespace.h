@@ -5,8 +5,8 @@
 #include "common/compact_line_space.h"
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
-#include "common/trace_methods.h"
-#include "common/trace_walk.h"
+#include "common/portable/trace_methods.h"
+#include "common/portable/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
 #include "sort_candidates.h"
@@ -37,7 +37,7 @@ class LineSpaceTracer : public Tracer {
   const SortedLineSpace* sorted_ = nullptr;
   const CompactLineSpace* compact_ = nullptr;  // compact layout
   const CompactLineSpace* compact_back_ = nullptr;
-  ls_structure walk_;  // the buffers as common/trace_walk.h reads them
+  ls_structure walk_;  // the buffers as common/portable/trace_walk.h reads them
 };
 
 }  // namespace ls

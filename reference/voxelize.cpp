@@ -2,14 +2,14 @@
 //
 // The thesis voxelizes by conservative rasterization on the GPU; the reference
 // decides each (triangle, voxel) pair with the exact triangle-box test of
-// common/exact_predicates.h instead, which gives the same set without holes:
+// common/portable/exact_predicates.h instead, which gives the same set without holes:
 // a triangle belongs to every closed voxel box it touches, even in one point.
 #include "voxelize.h"
 
 #include <algorithm>
 
-#include "common/empty_space.h"
-#include "common/exact_predicates.h"
+#include "common/portable/empty_space.h"
+#include "common/portable/exact_predicates.h"
 
 namespace ls {
 namespace {

@@ -9,7 +9,7 @@ namespace ls {
 
 // Two passes over the triangles: count the voxels each one overlaps, take the
 // prefix sums, then fill the candidate list. Overlap is exact (closed sets).
-// A third pass gives every voxel its empty distance (common/empty_space.h).
+// A third pass gives every voxel its empty distance (common/portable/empty_space.h).
 VoxelGridBuffers voxelize(const GridScene& scene);
 
 // The empty distance of every voxel of grid g whose candidate counts are the

@@ -1,4 +1,4 @@
-// walk_structure.h: the reference tracers' side of common/trace_walk.h, the
+// walk_structure.h: the reference tracers' side of common/portable/trace_walk.h, the
 // walk every backend shares: the host buffers as an ls_structure, and the
 // walk's hit and counters in the host's types (common/tracer.h).
 #ifndef LINESPACE_REFERENCE_WALK_STRUCTURE_H
@@ -8,7 +8,7 @@
 
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
-#include "common/trace_walk.h"
+#include "common/portable/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
 #include "sort_candidates.h"

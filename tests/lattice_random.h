@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-#include "common/portable.h"
+#include "common/portable/portable.h"
 
 namespace ls::test {
 

@@ -7,13 +7,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "app/auto_settings.h"
-#include "app/backend_factory.h"
-#include "app/line_space_rule.h"
+#include "app/structure/auto_settings.h"
+#include "app/structure/backend_factory.h"
+#include "app/options/line_space_rule.h"
 #include "common/camera_rays.h"
 #include "common/frame.h"
-#include "common/shading.h"
-#include "common/scene_loader.h"
+#include "common/portable/shading.h"
+#include "common/scene_input/scene_loader.h"
 #include "validation/exact_ray_check.h"
 #include "validation/frame_judgement.h"
 

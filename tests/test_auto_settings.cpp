@@ -1,4 +1,4 @@
-// The automatic settings (app/auto_settings.h): "auto" parses on the command
+// The automatic settings (app/structure/auto_settings.h): "auto" parses on the command
 // line and in scene files, bad values are refused with one line, the choice
 // keeps the model's bounds and budgets, is printed and in render --json,
 // depends on the mesh (a tight cluster and a spread-out soup get different
@@ -12,12 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/auto_settings.h"
-#include "app/line_space_rule.h"
-#include "app/scene_options.h"
+#include "app/structure/auto_settings.h"
+#include "app/options/line_space_rule.h"
+#include "app/options/scene_options.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
-#include "common/scene_loader.h"
+#include "common/scene_input/scene_loader.h"
 #include "cli_runner.h"
 
 namespace {

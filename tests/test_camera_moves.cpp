@@ -1,15 +1,15 @@
 // The camera moves of the viewer and the camera paths of play: where each
-// move puts the eye and target (app/camera_moves.h), and the cameras of the
-// orbit and of interpolated keyframes (app/camera_path.h).
+// move puts the eye and target (app/session/camera_moves.h), and the cameras of the
+// orbit and of interpolated keyframes (app/session/camera_path.h).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "app/camera_moves.h"
-#include "app/camera_path.h"
-#include "common/scene_loader.h"
+#include "app/session/camera_moves.h"
+#include "app/session/camera_path.h"
+#include "common/scene_input/scene_loader.h"
 
 namespace {
 

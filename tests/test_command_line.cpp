@@ -17,10 +17,10 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "app/backend_factory.h"
+#include "app/structure/backend_factory.h"
 #include "common/camera_rays.h"
-#include "common/output_files.h"
-#include "common/scene_loader.h"
+#include "common/outputs/output_files.h"
+#include "common/scene_input/scene_loader.h"
 #include "cli_runner.h"
 #include "test_inputs.h"
 

@@ -1,4 +1,4 @@
-// Tests of the compact layout (common/compact_layout.h): every shaft decodes to
+// Tests of the compact layout (common/portable/compact_layout.h): every shaft decodes to
 // exactly its thesis list, in order, at every width the encoding can choose;
 // distinct lists are stored once; and a tracer on the compact layout returns
 // the same hits as on the thesis layout.

@@ -17,8 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "app/scene_rays.h"
-#include "common/output_files.h"
+#include "app/measure/scene_rays.h"
+#include "common/outputs/output_files.h"
 #include "cli_runner.h"
 #include "validation/exact_ray_check.h"
 

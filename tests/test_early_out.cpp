@@ -1,4 +1,4 @@
-// Tests of the exact early-out (common/early_out.h): its depth function, its
+// Tests of the exact early-out (common/portable/early_out.h): its depth function, its
 // keys and always-tested triangles, the depth-bound sort, and that the trace
 // returns exactly what closest returns. The OpenCL side (the same sort and the
 // same frames on the device) is in test_opencl_equivalence.cpp, the stress
@@ -7,8 +7,8 @@
 
 #include <random>
 
-#include "common/early_out.h"
-#include "common/trace_walk.h"
+#include "common/portable/early_out.h"
+#include "common/portable/trace_walk.h"
 #include "reference/sort_candidates.h"
 #include "test_scenes.h"
 

@@ -1,4 +1,4 @@
-// Tests of the empty distance (common/empty_space.h): its values, and that the
+// Tests of the empty distance (common/portable/empty_space.h): its values, and that the
 // walk which steps over empty voxels with it takes the same steps as before.
 #include <algorithm>
 #include <catch2/catch.hpp>

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "cli_runner.h"
-#include "common/linespace_layout.h"
-#include "common/output_files.h"
+#include "common/portable/linespace_layout.h"
+#include "common/outputs/output_files.h"
 #include "gpu/opencl_context.h"
 #include "test_inputs.h"
 

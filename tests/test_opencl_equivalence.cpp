@@ -23,7 +23,7 @@
 #include "common/error.h"
 #include "common/secondary_rays.h"
 #include "common/frame.h"
-#include "common/scene_loader.h"
+#include "common/scene_input/scene_loader.h"
 #include "reference/sort_candidates.h"
 #include "gpu/opencl_build.h"
 #include "gpu/opencl_scan.h"
@@ -165,7 +165,7 @@ void check_frames(const std::shared_ptr<OpenClContext>& ctx, const std::string& 
   }
 }
 
-// The trace methods of common/trace_methods.h the accuracy command runs (k = 2, min-candidates 1).
+// The trace methods of common/portable/trace_methods.h the accuracy command runs (k = 2, min-candidates 1).
 struct NamedMethod {
   const char* name;
   ls_trace_method method;
@@ -356,7 +356,7 @@ TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]
   check_sorts_and_methods(ctx, "teapot", small, primary_rays(scene.camera, small), built);
 }
 
-// common/pinhole.h on both sides: the device's camera rays are the host's,
+// common/portable/pinhole.h on both sides: the device's camera rays are the host's,
 // bit for bit, for cameras looking in any direction, wide and narrow fields of
 // view and image sizes that are not square; a camera too far from the scene
 // is refused with the host's message. One tracer renders all these frames:

@@ -1,6 +1,6 @@
 // The shafts between opposite faces decided a row at a time
-// (common/opposite_shafts.h) against the pair-by-pair separating-axis test
-// (ls_triangle_overlaps_shaft, common/shaft_predicates.h) and, on a sample,
+// (common/portable/opposite_shafts.h) against the pair-by-pair separating-axis test
+// (ls_triangle_overlaps_shaft, common/portable/shaft_predicates.h) and, on a sample,
 // CGAL's exact clipping: every shaft of the three opposite face pairs, for
 // triangles of every kind, at N from 1 to 24 and at the lattice's extremes.
 #include <catch2/catch.hpp>
@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "common/exact_predicates.h"
-#include "common/opposite_shafts.h"
-#include "common/shaft_index.h"
-#include "common/shaft_predicates.h"
+#include "common/portable/exact_predicates.h"
+#include "common/portable/opposite_shafts.h"
+#include "common/portable/shaft_index.h"
+#include "common/portable/shaft_predicates.h"
 #include "reference/shaft_clipping.h"
 #include "lattice_random.h"
 

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "common/output_files.h"
+#include "common/outputs/output_files.h"
 #include "gpu/opencl_context.h"
 #include "test_inputs.h"
 

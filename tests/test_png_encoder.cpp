@@ -1,4 +1,4 @@
-// test_png_encoder.cpp: the GPU bundle's PNG writer (common/png_encoder.h)
+// test_png_encoder.cpp: the GPU bundle's PNG writer (common/outputs/png_encoder.h)
 // gives files that OpenImageIO reads back as the same pixels.
 #include <filesystem>
 #include <random>
@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "common/error.h"
-#include "common/output_files.h"
-#include "common/png_encoder.h"
+#include "common/outputs/output_files.h"
+#include "common/outputs/png_encoder.h"
 
 namespace fs = std::filesystem;
 

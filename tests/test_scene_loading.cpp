@@ -24,7 +24,7 @@
 
 #include "common/error.h"
 #include "common/scene.h"
-#include "common/scene_loader.h"
+#include "common/scene_input/scene_loader.h"
 #include "test_inputs.h"
 
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include "common/camera_rays.h"
 #include "common/error.h"
 #include "common/frame.h"
-#include "common/scene_loader.h"
+#include "common/scene_input/scene_loader.h"
 #include "common/secondary_rays.h"
 #include "reference/linespace_build.h"
 #include "reference/trace_grid.h"

@@ -1,4 +1,4 @@
-// The output-sensitive line space build (common/shaft_blocks.h and
+// The output-sensitive line space build (common/portable/shaft_blocks.h and
 // ShaftClipper::intersecting_shafts_relative): the block hierarchy is a
 // partition of the shafts, and the block walk gives, bit for bit, the answer
 // of the per-pair decisions (the ShaftClipper's, the simple int64
@@ -11,10 +11,10 @@
 #include <random>
 #include <vector>
 
-#include "common/exact_predicates.h"
-#include "common/shaft_blocks.h"
-#include "common/shaft_index.h"
-#include "common/shaft_predicates.h"
+#include "common/portable/exact_predicates.h"
+#include "common/portable/shaft_blocks.h"
+#include "common/portable/shaft_index.h"
+#include "common/portable/shaft_predicates.h"
 #include "reference/shaft_clipping.h"
 #include "lattice_random.h"
 
@@ -248,7 +248,7 @@ TEST_CASE("shaft blocks: bounding boxes in patch units at patch lines and one un
   CHECK(counts.hits < counts.pairs);
 }
 
-// LINES OF SHAFTS (common/shaft_blocks.h): along each of a shaft's 4 patch
+// LINES OF SHAFTS (common/portable/shaft_blocks.h): along each of a shaft's 4 patch
 // coordinates the hits are consecutive, and the walk's line decisions (a hit
 // between two hits, a miss beyond a hit and a miss) equal the per-pair int64
 // test and CGAL's clipping, on random and adversarial triangles: degenerate

@@ -1,9 +1,9 @@
-// The shaft numbering of common/shaft_index.h, enumerated completely.
+// The shaft numbering of common/portable/shaft_index.h, enumerated completely.
 #include <catch2/catch.hpp>
 
 #include <vector>
 
-#include "common/shaft_index.h"
+#include "common/portable/shaft_index.h"
 
 TEST_CASE("face pair index: the 15 unordered face pairs in lexicographic order", "[shaft]") {
   int expected = 0;

@@ -1,5 +1,5 @@
 // Triangle-vs-shaft membership: the int64 separating-axis test
-// (common/shaft_predicates.h, simple and precomputed) against the CGAL exact
+// (common/portable/shaft_predicates.h, simple and precomputed) against the CGAL exact
 // clipping (reference/shaft_clipping.h, full clipping and the ShaftClipper).
 // Two independent exact formulations must agree on every case.
 #include <catch2/catch.hpp>
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "common/exact_predicates.h"
-#include "common/shaft_index.h"
-#include "common/shaft_predicates.h"
+#include "common/portable/exact_predicates.h"
+#include "common/portable/shaft_index.h"
+#include "common/portable/shaft_predicates.h"
 #include "reference/shaft_clipping.h"
 #include "lattice_random.h"
 

@@ -1,4 +1,4 @@
-// Tests of the sort keys (common/sort_keys.h) and the reference sorting of the
+// Tests of the sort keys (common/portable/sort_keys.h) and the reference sorting of the
 // shaft candidate lists (reference/sort_candidates.h), thesis §3.2.3.
 //
 // The hand-computed cases use one voxel of U = 12 lattice units. With N = 1 the
@@ -18,9 +18,9 @@
 #include <string>
 
 #include "common/error.h"
-#include "common/scene_loader.h"
-#include "common/early_out.h"
-#include "common/sort_keys.h"
+#include "common/scene_input/scene_loader.h"
+#include "common/portable/early_out.h"
+#include "common/portable/sort_keys.h"
 #include "reference/sort_candidates.h"
 #include "test_scenes.h"
 

@@ -18,7 +18,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include "app/stress.h"
+#include "app/measure/stress.h"
 #include "common/error.h"
 #include "gpu/opencl_context.h"
 #include "reference/trace_grid.h"

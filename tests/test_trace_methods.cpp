@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "common/trace_methods.h"
+#include "common/portable/trace_methods.h"
 #include "test_scenes.h"
 #include "validation/flip_metric.h"
 #include "validation/frame_metrics.h"
@@ -104,8 +104,8 @@ TEST_CASE("accuracy metrics on a tiny frame with a known answer", "[trace][accur
   CHECK(same.rmse == 0.0);
 }
 
-#include "app/accuracy.h"
-#include "common/scene_loader.h"
+#include "app/measure/accuracy.h"
+#include "common/scene_input/scene_loader.h"
 #include "gpu/opencl_context.h"
 #include "test_inputs.h"
 

@@ -8,7 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
-#include "common/exact_predicates.h"
+#include "common/portable/exact_predicates.h"
 
 namespace {
 

@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "common/dda.h"
+#include "common/portable/dda.h"
 #include "common/error.h"
-#include "common/exact_predicates.h"
+#include "common/portable/exact_predicates.h"
 #include "common/voxel_grid_buffers.h"
 #include "test_scenes.h"
 

@@ -16,7 +16,7 @@
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/scene.h"
-#include "common/scene_loader.h"
+#include "common/scene_input/scene_loader.h"
 
 namespace ls {
 

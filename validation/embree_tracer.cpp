@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "common/error.h"
-#include "common/ray_triangle.h"
+#include "common/portable/ray_triangle.h"
 
 namespace ls {
 namespace {

@@ -7,7 +7,7 @@
 //
 // The distance of a hit is Embree's own by default. With
 // EmbreeHitDistance::plane it is taken from the hit triangle's plane, as every
-// tracer of this project takes it (common/ray_triangle.h ls_plane_distance):
+// tracer of this project takes it (common/portable/ray_triangle.h ls_plane_distance):
 // the truth then differs from an exact method only where the choice of the
 // hit differs, not by the last bit of t (which moves a shaded pixel by one
 // 8-bit level). The accuracy report compares against that truth.

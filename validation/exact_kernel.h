@@ -9,7 +9,7 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
-#include "common/ray_triangle.h"
+#include "common/portable/ray_triangle.h"
 
 namespace ls::exact {
 

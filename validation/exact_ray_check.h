@@ -8,7 +8,7 @@
 #ifndef LINESPACE_VALIDATION_EXACT_RAY_CHECK_H
 #define LINESPACE_VALIDATION_EXACT_RAY_CHECK_H
 
-#include "common/ray_triangle.h"
+#include "common/portable/ray_triangle.h"
 
 namespace ls {
 

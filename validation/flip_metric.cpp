@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "common/error.h"
-#include "common/output_files.h"
+#include "common/outputs/output_files.h"
 
 namespace ls {
 namespace {

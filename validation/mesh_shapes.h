@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "common/portable.h"
+#include "common/portable/portable.h"
 
 namespace ls {
 

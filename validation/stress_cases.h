@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "common/grid_scene.h"
-#include "common/ray_triangle.h"
+#include "common/portable/ray_triangle.h"
 #include "common/scene.h"
 
 namespace ls {

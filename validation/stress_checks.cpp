@@ -18,7 +18,7 @@
 
 #include <fmt/format.h>
 
-#include "common/shading.h"
+#include "common/portable/shading.h"
 #include "validation/exact_kernel.h"
 #include "validation/exact_ray_check.h"
 #include "validation/hit_judgement.h"

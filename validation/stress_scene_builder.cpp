@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "common/camera_rays.h"
-#include "common/exact_predicates.h"
+#include "common/portable/exact_predicates.h"
 #include "validation/bad_inputs.h"
 #include "validation/mesh_shapes.h"
 

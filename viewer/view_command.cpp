@@ -2,7 +2,7 @@
 // again whenever the camera or a setting changes.
 //
 // The loop: collect the input (the script's next step, or the mouse, keys and
-// panel), apply it to the session (camera moves from app/camera_moves.h,
+// panel), apply it to the session (camera moves from app/session/camera_moves.h,
 // settings through ViewSession::set), trace if anything changed, show the
 // frame and the panel, and take what was asked of the drawn frame
 // (screenshots read back from the window, the camera as a camera file).
@@ -17,15 +17,15 @@
 
 #include <fmt/format.h>
 
-#include "app/backend_options.h"
-#include "app/camera_moves.h"
-#include "app/commands.h"
-#include "app/scene_options.h"
-#include "app/view_script.h"
-#include "app/view_session.h"
-#include "common/camera_file.h"
+#include "app/options/backend_options.h"
+#include "app/session/camera_moves.h"
+#include "app/commands/commands.h"
+#include "app/options/scene_options.h"
+#include "app/session/view_script.h"
+#include "app/session/view_session.h"
+#include "common/scene_input/camera_file.h"
 #include "common/error.h"
-#include "common/output_files.h"
+#include "common/outputs/output_files.h"
 #include "view_panel.h"
 #include "viewer_window.h"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <utility>
 
-#include "app/view_session.h"
+#include "app/session/view_session.h"
 #include "viewer_window.h"
 
 namespace ls {

@@ -17,7 +17,7 @@
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
 #include "common/scene.h"
-#include "common/trace_walk.h"
+#include "common/portable/trace_walk.h"
 #include "common/voxel_grid_buffers.h"
 #include "reference/sort_candidates.h"
 

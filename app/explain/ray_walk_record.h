@@ -2,19 +2,19 @@
 // `explain` shows it (thesis §3.3.1): the voxels the 3D-DDA visits, what each
 // selects (a shaft, the fallback to the voxel's list, the list of a voxel
 // without a line space, nothing in an empty voxel), every candidate tested
-// and the hit. It walks with the steps of common/trace_walk.h (ls_dda_*,
+// and the hit. It walks with the steps of common/portable/trace_walk.h (ls_dda_*,
 // ls_voxel_candidates, ls_test_candidate, ls_walk_done) and checks that its
 // answer and counters equal ls_trace_closest's on the same ray. It steps
 // through every voxel, where the tracers jump over cubes of empty voxels
 // (ls_walk_next): the voxels with candidates, and the walk's state in them,
-// are the same either way (common/dda.h, ls_dda_jump).
+// are the same either way (common/portable/dda.h, ls_dda_jump).
 #ifndef LINESPACE_APP_EXPLAIN_RAY_WALK_RECORD_H
 #define LINESPACE_APP_EXPLAIN_RAY_WALK_RECORD_H
 
 #include <cstdint>
 #include <vector>
 
-#include "common/trace_walk.h"
+#include "common/portable/trace_walk.h"
 
 namespace ls {
 

@@ -1,14 +1,14 @@
 // shaft_geometry.h: the geometry `explain` draws for a shaft of the subject
 // voxel, relative to the voxel's lower corner: its 8 corners, its five sort
 // rays, and a candidate clipped by the voxel box and the shaft (the
-// double-precision plane sequence of common/sort_keys.h, the polygon the
+// double-precision plane sequence of common/portable/sort_keys.h, the polygon the
 // projection keys are taken from).
 #ifndef LINESPACE_APP_EXPLAIN_SHAFT_GEOMETRY_H
 #define LINESPACE_APP_EXPLAIN_SHAFT_GEOMETRY_H
 
 #include <nlohmann/json.hpp>
 
-#include "common/sort_keys.h"
+#include "common/portable/sort_keys.h"
 #include "explain_input.h"
 
 namespace ls {

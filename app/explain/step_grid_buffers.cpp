@@ -52,7 +52,7 @@ ExplainSection explain_grid_buffers(const ExplainInput& in) {
       "The grid is built in two passes (thesis §3.2.1): count each voxel's candidates, take the exclusive prefix "
       "sums of the counts (`offset_VoxelCandList`, one more entry than voxels), then fill the flat array "
       "`voxelCandList`: the candidates of voxel v are `voxelCandList[offset_VoxelCandList[v] .. "
-      "offset_VoxelCandList[v+1])`, in ascending triangle id (common/grid_layout.h; the thesis' Figures 7 and 8). "
+      "offset_VoxelCandList[v+1])`, in ascending triangle id (common/portable/grid_layout.h; the thesis' Figures 7 and 8). "
       "Below, the subject voxel and its neighbours along x (voxel ids run x fastest, so their slices are adjacent).\n\n"
       "![the grid's buffers for these voxels](step2_grid_buffers.png)\n\n{}\n"
       "The buffers' values ({} of the subject's {} candidates listed):\n\n{}\n",

@@ -1,7 +1,7 @@
 // step_line_space_buffers.cpp: step 8, the subject voxel's line space in its
 // buffers, with real values: the thesis layout (§3.2.2, Figure 9:
 // offset_LS, lineSpaces, offset_LSCandList, lsCandList) beside the compact
-// layout (common/compact_layout.h: one record per voxel in lsCompact).
+// layout (common/portable/compact_layout.h: one record per voxel in lsCompact).
 #include <fmt/format.h>
 
 #include "explain_steps.h"
@@ -100,7 +100,7 @@ ExplainSection explain_line_space_buffers(const ExplainInput& in) {
       "The thesis layout (§3.2.2, Figure 9) gives every voxel with a line space 15 N^4 entries in `lineSpaces` "
       "(the prefix sums of its shafts' counts, starting at `offset_LS[v]`) and its shafts' lists one after the other "
       "in `lsCandList` (from `offset_LSCandList[v]`). The compact layout (the default, `--layout compact`; "
-      "common/compact_layout.h, docs/compact_layout.md) stores the same lists in one record per voxel: each distinct "
+      "common/portable/compact_layout.h, docs/compact_layout.md) stores the same lists in one record per voxel: each distinct "
       "list once, as positions in the voxel's list, every number only as wide as the voxel needs. Both hand the ray "
       "the same candidates in the same order. Shown: shafts {} to {} around the subject shaft {}.\n\n"
       "![the two layouts side by side](step8_buffers.png)\n\n"

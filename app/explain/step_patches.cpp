@@ -1,5 +1,5 @@
 // step_patches.cpp: step 3, one voxel's patches (thesis §2.3.1,
-// common/shaft_index.h): its 6 faces, each split into N x N patches, with the
+// common/portable/shaft_index.h): its 6 faces, each split into N x N patches, with the
 // patch ids the shaft numbering uses.
 #include <fmt/format.h>
 
@@ -45,7 +45,7 @@ ExplainSection explain_patches(const ExplainInput& in) {
       "## 3. One voxel's patches\n\n"
       "Each of the voxel's 6 faces (face f = 2 axis + side) is split into N x N = {} x {} patches; patch (i, j) "
       "of face f has the id f N^2 + j N + i, so the voxel has 6 N^2 = {} patches (thesis §2.3.1; the numbering "
-      "is common/shaft_index.h's, which every backend uses). i runs along the face's u axis, j along its v axis. "
+      "is common/portable/shaft_index.h's, which every backend uses). i runs along the face's u axis, j along its v axis. "
       "The voxel {} spans lattice units {} .. {} along each axis from its lower corner ({}, {}, {}).\n\n"
       "![the 6 faces unfolded, with their patch ids](step3_patches.png)\n\n{}\n"
       "The shaft this walkthrough follows (step 5) joins {} (its front, patch a) and {} (patch b); both are marked "

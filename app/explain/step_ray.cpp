@@ -92,12 +92,12 @@ ExplainSection explain_ray(const ExplainInput& in) {
   const ls_hit& h = walk.hit;
   section.markdown = fmt::format(
       "## 7. One ray: the primary ray of pixel ({}, {})\n\n"
-      "The tracer walks the grid with the 3D-DDA (thesis §3.3.1; common/dda.h). In each voxel with a line space "
+      "The tracer walks the grid with the 3D-DDA (thesis §3.3.1; common/portable/dda.h). In each voxel with a line space "
       "the ray's line meets the voxel's box in an entry and an exit point; their patches give the shaft and "
-      "whether it is walked from its front or its back (common/linespace_layout.h, `ls_choose_shaft_between`). Where "
+      "whether it is walked from its front or its back (common/portable/linespace_layout.h, `ls_choose_shaft_between`). Where "
       "either point lies within its rounding margin of a patch border the shaft is not certain, and the voxel's "
       "whole list is tested instead (the fallback). The walk stops after a voxel once its best hit lies within that "
-      "voxel. These are the steps of common/trace_walk.h, the code both backends run, recorded on the way.\n\n"
+      "voxel. These are the steps of common/portable/trace_walk.h, the code both backends run, recorded on the way.\n\n"
       "![the voxels the ray visits](step7_ray.png)\n\n"
       "Ray (grid space): origin ({}, {}, {}), direction ({}, {}, {}). It {}; {} voxels visited, {} triangle tests, "
       "{} shaft lookups, {} fallbacks; hit: {} (the frame's id at this pixel is the same).\n\n{}\n"

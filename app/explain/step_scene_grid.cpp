@@ -1,7 +1,7 @@
 // step_scene_grid.cpp: step 1, the scene and its voxel grid (thesis §2.2.2,
 // §3.2.1): the frame with the non-empty voxels outlined, a slice of the
 // candidate counts, and which voxels got a line space under the
-// --line-space rule (app/line_space_rule.h) and which kept their list.
+// --line-space rule (app/options/line_space_rule.h) and which kept their list.
 #include <set>
 #include <tuple>
 
@@ -123,7 +123,7 @@ ExplainSection explain_scene_and_grid(const ExplainInput& in) {
       "![frame with the non-empty voxels](step1_scene.png)\n![candidates per voxel, slice {} = {}](step1_slice.png)\n\n"
       "{}\n"
       "Which voxels got a line space: a non-empty voxel gets one when it holds at least {} candidates "
-      "(`--line-space {}`, app/line_space_rule.h; `all` is the thesis' rule, every non-empty voxel). {} voxels "
+      "(`--line-space {}`, app/options/line_space_rule.h; `all` is the thesis' rule, every non-empty voxel). {} voxels "
       "reach that and got one; {} non-empty voxels hold fewer, keep only their voxel list and are traced as the "
       "grid traces them, since there the shaft lookup costs more than it saves (docs/line_space_rule.md); {} "
       "voxels are empty and are skipped.\n\n"

@@ -70,7 +70,7 @@ ExplainSection explain_shaft(const ExplainInput& in) {
       "The picture shows the shaft's two patches (a: green, b: orange) joined by the lines of their "
       "corresponding corners, zoomed to the shaft (black: the voxel's edges), and the part of each candidate inside "
       "the shaft (coloured, the legend names the triangle): the polygon of the double-precision plane sequence of "
-      "common/sort_keys.h, from which the projection sort keys of step 6 are taken.\n\n"
+      "common/portable/sort_keys.h, from which the projection sort keys of step 6 are taken.\n\n"
       "![the shaft and its candidates](step5_shaft.png)\n\n{}\n"
       "Its slice of the buffers (thesis layout, §3.2.2: the shaft's candidates are `lsCandList[offset_LSCandList[v] + "
       "lineSpaces[offset_LS[v] + s]]` up to the next shaft's start):\n\n{}\n"

@@ -1,6 +1,6 @@
 // step_sort_keys.cpp: step 6, the sort keys of the subject shaft's
 // candidates for each sort method (thesis §3.2.3, Figures 10-13), read from
-// the sorted buffers (reference/sort_candidates.h; keys: common/sort_keys.h).
+// the sorted buffers (reference/sort_candidates.h; keys: common/portable/sort_keys.h).
 #include <fmt/format.h>
 
 #include "explain_steps.h"
@@ -60,7 +60,7 @@ ExplainSection explain_sort_keys(const ExplainInput& in) {
       "## 6. The sort keys of the shaft\n\n"
       "Each sort (thesis §3.2.3) orders a shaft's candidates by a distance from the shaft's front (patch a), "
       "measured along five rays: the centre ray between the patches' centres and the four corner rays between "
-      "corresponding corners (the picture; common/sort_keys.h defines them). *intersection*: the mean of the five "
+      "corresponding corners (the picture; common/portable/sort_keys.h defines them). *intersection*: the mean of the five "
       "distances at which the rays' lines meet the candidate's plane (thesis Fig. 10); *projection*: the candidate "
       "clipped to the shaft (step 5), its vertices projected onto each ray, the smallest distance, averaged "
       "(Fig. 11); it differs seen from the back (Fig. 12), so it keeps a second list sorted by the distance from "

@@ -8,16 +8,16 @@
 //      non-empty voxels LS_VOXEL_LIST, empty voxels LS_NO_LINESPACE;
 //   2. count (cull_blocks, count_shafts), output-sensitive, the reference's
 //      block walk (ShaftClipper::intersecting_shafts_relative, blocks of
-//      common/shaft_blocks.h) done level by level: cull_blocks(k), one
+//      common/portable/shaft_blocks.h) done level by level: cull_blocks(k), one
 //      work-item per (non-empty voxel, block of level k), for k = L down to 1,
 //      takes the candidates its parent block (level k + 1; all candidates at
 //      level L) left open and tests each against the block's hull with the
-//      exact int64 separating-axis test of common/shaft_predicates.h: a miss
+//      exact int64 separating-axis test of common/portable/shaft_predicates.h: a miss
 //      drops the candidate for every shaft of the block; a hit that covers the
 //      block (ls_triangle_covers_block) is a sure hit for every shaft of it.
 //      Candidates sure in the parent stay sure without a test. count_shafts,
 //      one work-item per (non-empty voxel, shaft), launched once per phase
-//      (common/shaft_blocks.h, LINES OF SHAFTS), takes the sure candidates of
+//      (common/portable/shaft_blocks.h, LINES OF SHAFTS), takes the sure candidates of
 //      its level-1 block as hits, decides the open ones from the shaft's lines
 //      where that is proven (a hit between two hits, a miss beyond a hit and a
 //      miss) and tests the others in ascending order against its shaft (ls_triangle_overlaps_shaft_pre, equal to
@@ -206,7 +206,7 @@ __kernel void cull_blocks(uint chunk_first, uint chunk_voxels, __global const ui
 
 // One work-item per (chunk voxel, shaft of phase `phase`): the shafts
 // phase_order[phase_first .. phase_first + phase_size) (by phase, then by id;
-// common/shaft_blocks.h, LINES OF SHAFTS). The candidates its level-1 block
+// common/portable/shaft_blocks.h, LINES OF SHAFTS). The candidates its level-1 block
 // left open are decided from the shaft's 4 lines where that is proven (their
 // shafts of even coordinate were decided in the launches of earlier phases)
 // and tested otherwise, as the reference does.
@@ -266,7 +266,7 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
 
 // One work-item per (chunk voxel, opposite face pair, direction (di, dj), row
 // ja): the shafts (ia, ja; ia + di, ja + dj) of the 3 pairs of opposite faces,
-// a row at a time, as the reference decides them (common/opposite_shafts.h:
+// a row at a time, as the reference decides them (common/portable/opposite_shafts.h:
 // such shafts are boxes in sheared coordinates, a row's hits one run of ia).
 // Each shaft belongs to one row, so the work-item writes its shafts' bits and
 // counts alone; count_shafts and cull_blocks leave these pairs out.

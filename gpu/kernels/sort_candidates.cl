@@ -7,14 +7,14 @@
 //     five rays and the facet planes), once for all voxels, as the reference;
 //   * sort_shafts: one work-item per (non-empty voxel, shaft) of a chunk
 //     computes the double key of each of its candidates with the formulas of
-//     common/sort_keys.h (ls_sort_key_intersection; ls_sort_clipped_polygon then
+//     common/portable/sort_keys.h (ls_sort_key_intersection; ls_sort_clipped_polygon then
 //     ls_sort_keys_projection or ls_sort_key_mean_projection; the reference
 //     clips by the voxel box once per voxel and copies that polygon, which is
 //     the same sequence of operations, so the same bits), the triangle
 //     translated by -voxel_lo in int64 exactly as the reference; then sorts
 //     its slice in place by (double key, triangle index) ascending and stores
 //     each key as float (one rounding of the double). Projection and the
-//     depth bound (common/early_out.h) sort a second copy of the slice by the
+//     depth bound (common/portable/early_out.h) sort a second copy of the slice by the
 //     back key into lsCandListBack / distancesBack.
 // (key, triangle index) is a strict total order on a slice (its triangle
 // indices are distinct and every key is finite, see sort_keys.h), so the
@@ -39,7 +39,7 @@
 #define LS_SORT_KEY_INTERSECTION 1
 #define LS_SORT_KEY_PROJECTION 2
 #define LS_SORT_KEY_MEAN_PROJECTION 3
-#define LS_SORT_KEY_DEPTH_BOUND 4  // the exact early-out's (common/early_out.h)
+#define LS_SORT_KEY_DEPTH_BOUND 4  // the exact early-out's (common/portable/early_out.h)
 
 // The bytes of ls_sort_shaft on this device (the host sizes the table with it).
 __kernel void sort_shaft_size(__global uint* out) { out[0] = (uint)sizeof(ls_sort_shaft); }

@@ -4,16 +4,16 @@
 // space, one work-item per pixel (or per ray). Everything a work-item computes
 // is a common/ portable function that the host runs too, with the same float
 // operations in the same order:
-//   * the pixel (render_pixels): common/pixel.h's steps, as common/frame.cpp
+//   * the pixel (render_pixels): common/portable/pixel.h's steps, as common/frame.cpp
 //     runs them on the host (primary ray, one shadow ray per light facing the
 //     surface, 8-bit output);
-//   * the walk of each ray: common/trace_walk.h, as the reference tracers
+//   * the walk of each ray: common/portable/trace_walk.h, as the reference tracers
 //     (reference/trace_grid.cpp, trace_linespace.cpp) call it: the grid, the
 //     line space in either layout, and the trace methods of
-//     common/trace_methods.h on the sorted lists (with the DDA of dda.h, the
+//     common/portable/trace_methods.h on the sorted lists (with the DDA of dda.h, the
 //     shaft choice of linespace_layout.h and the watertight ray-triangle test
 //     of ray_triangle.h, whose double fallback needs cl_khr_fp64).
-//   * the primary rays: common/pinhole.h's ls_pinhole_ray, from the camera
+//   * the primary rays: common/portable/pinhole.h's ls_pinhole_ray, from the camera
 //     the host hands over (camera_rays.cpp runs the same function), or the
 //     rays of a frame the host made otherwise (the tests' random rays).
 //
@@ -94,7 +94,7 @@ void ls_add_counts(ls_counts* c, __global const uint* counters, uint i) {
   c->shaft_fallbacks += counters[4 * (size_t)i + 3];
 }
 
-// One pixel of the frame: common/pixel.h's steps, as common/frame.cpp's
+// One pixel of the frame: common/portable/pixel.h's steps, as common/frame.cpp's
 // render_frame runs them.
 __kernel void render_pixels(LS_STRUCTURE_PARAMETERS uint pixel_count, __global const float* rays,
                             __constant ls_pinhole* camera, __global uint* bad_pixel, __global const ls_vec3f* albedo,

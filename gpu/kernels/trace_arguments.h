@@ -1,7 +1,7 @@
 // trace_arguments.h: the kernel arguments of the structure a trace kernel
 // walks, described once.
 //
-// Every kernel of trace.cl walks an ls_structure (common/trace_walk.h). Its
+// Every kernel of trace.cl walks an ls_structure (common/portable/trace_walk.h). Its
 // fields reach the kernel as arguments, and this table is the one place that
 // says which, in which order and of which type. It is an X-macro: each user
 // passes one macro per kind of row and the table expands them in order:
@@ -17,7 +17,7 @@
 // So the host and the kernels cannot disagree on order or types.
 //
 // Adding a buffer to the structure (say a per-voxel `uint` buffer `voxelInfo`):
-//   1. add the field to ls_structure (common/trace_walk.h):
+//   1. add the field to ls_structure (common/portable/trace_walk.h):
 //        LS_GLOBAL const ls_u32* voxelInfo;
 //   2. add one row here, anywhere in the table:
 //        BUFFER(ls_u32, voxelInfo)

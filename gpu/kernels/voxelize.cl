@@ -3,7 +3,7 @@
 // parallel; mirrors reference/voxelize.cpp.
 //
 //   count_voxels      one work-item per triangle: for every voxel it overlaps
-//                     (exact int64 test of common/exact_predicates.h, over the
+//                     (exact int64 test of common/portable/exact_predicates.h, over the
 //                     same voxel range as the reference) one atomic increment;
 //   (prefix_sum.cl)   exclusive prefix sums of the counts: offset_VoxelCandList;
 //   fill_voxels       one work-item per triangle again, each overlapped voxel's
@@ -13,7 +13,7 @@
 //                     voxel" whatever order the atomics handed out the slots;
 //   empty_distance_seed, empty_distance_pass
 //                     one work-item per voxel: its empty distance
-//                     (common/empty_space.h), seeded from the counts, then one
+//                     (common/portable/empty_space.h), seeded from the counts, then one
 //                     pass along each axis.
 // Triangles come as 9 lattice integers each (int32, absolute grid space).
 #include "empty_space.h"

@@ -1,0 +1,76 @@
+// backend_factory.h: build the acceleration structure a command asked for.
+//
+// One place maps (backend, structure) to a ready Tracer, timing each build
+// step and keeping the buffers alive as long as the tracer.
+#ifndef LINESPACE_APP_BACKEND_FACTORY_H
+#define LINESPACE_APP_BACKEND_FACTORY_H
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/frame.h"
+#include "common/grid_scene.h"
+#include "common/portable/trace_methods.h"
+#include "common/tracer.h"
+#include "reference/sort_candidates.h"
+
+namespace ls {
+
+struct RenderOptions {
+  std::string backend = "reference";   // reference | embree | opencl
+  std::string structure = "linespace";  // grid | linespace
+  std::string line_space = "auto";      // auto | all | none | N: which voxels get one (line_space_rule.h)
+  std::string layout = "compact";       // compact | thesis: the line space's buffers (common/portable/compact_layout.h)
+  std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
+  std::string opencl_passes = "wavefront";  // opencl: wavefront | fused (gpu/opencl_tracer.h: OpenClPasses)
+  std::string sort = "none";            // none | intersection | projection | mean-projection | depth-bound
+  std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit | exact-early-out
+  int k = 2;                            // first-nk
+  int min_candidates = 1;               // first-nk
+  bool plane = false;                   // plane variant of first-candidate and first-nk
+};
+
+// The trace method named by the options; throws ls::Error for unknown names.
+ls_trace_method parse_trace_method(const RenderOptions& options);
+// The sort the build makes: --sort's, except that exact-early-out always takes
+// its depth-bound sort (build_backend notes on stderr when --sort named another).
+SortMethod sort_for_trace(const RenderOptions& options);
+
+struct BuiltBackend {
+  std::unique_ptr<Tracer> tracer;
+  std::shared_ptr<void> buffers;            // whatever the tracer reads
+  std::map<std::string, double> build_ms;   // per build step
+  std::map<std::string, uint64_t> counts;   // structure statistics for --json
+  // Set by backends that render a whole frame at once (opencl): the frame of
+  // a camera (its rays made where the frame is traced) and the frame of given
+  // rays; else null and common/frame.h's render_frame drives the tracer.
+  std::function<Frame(const Camera&)> camera_renderer;
+  std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
+  // Where the structure serves every trace method (the line space: a method
+  // only chooses which candidates of its lists are tested), this replaces
+  // the tracer (and the frame renderer) by one for another method, without
+  // building anything again; null where there is one method only (the grid,
+  // Embree).
+  std::function<void(BuiltBackend&, ls_trace_method)> switch_method;
+  double total_build_ms() const;
+  // One frame of `camera` (primary_rays' rays): the backend's own renderer,
+  // or render_frame with the tracer over primary_rays (made inside, so the
+  // frame's CPU time includes them on every backend).
+  Frame render(const GridScene& scene, const Camera& camera) const;
+  // One frame of given rays (one per pixel), as above.
+  Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
+};
+
+// ls::Error for an unknown backend, structure, line-space rule, layout, sort or
+// trace method, or a combination no backend builds; nothing is built.
+void check_render_options(const RenderOptions& options);
+
+// check_render_options, then the build.
+BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options);
+
+}  // namespace ls
+
+#endif
