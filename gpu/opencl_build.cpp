@@ -50,7 +50,15 @@ VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
   const cl_int rx = g.res[0], ry = g.res[1], rz = g.res[2], units = g.voxel_units, n = g.patches;
 
   // Pass 1: count, one work-item per triangle.
-  count.args(tri, T, rx, ry, rz, units, n, offsets);
+  count
+      .arg("tri", tri)
+      .arg("triangle_count", T)
+      .arg("rx", rx)
+      .arg("ry", ry)
+      .arg("rz", rz)
+      .arg("voxel_units", units)
+      .arg("patches", n)
+      .arg("counts", offsets);
   ctx.run(count, T);
 
   // Exclusive prefix sums on the device: the start of each voxel's slice.
@@ -66,19 +74,42 @@ VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
                                nullptr),
            "clEnqueueCopyBuffer");
   const OpenClBuffer list = ctx.buffer(static_cast<size_t>(total) * 4, "voxelCandList");
-  fill.args(tri, T, rx, ry, rz, units, n, cursor, list);
+  fill
+      .arg("tri", tri)
+      .arg("triangle_count", T)
+      .arg("rx", rx)
+      .arg("ry", ry)
+      .arg("rz", rz)
+      .arg("voxel_units", units)
+      .arg("patches", n)
+      .arg("cursor", cursor)
+      .arg("voxelCandList", list);
   ctx.run(fill, T);
-  sort.args(offsets, V, list);
+  sort
+      .arg("offset_VoxelCandList", offsets)
+      .arg("voxel_count", V)
+      .arg("voxelCandList", list);
   ctx.run(sort, V);
 
   // Pass 3: the empty distances, seeded from the counts, one pass per axis.
   OpenClKernel seed = ctx.kernel("voxelize.cl", "empty_distance_seed");
   OpenClKernel pass = ctx.kernel("voxelize.cl", "empty_distance_pass");
   OpenClBuffer distance[2] = {ctx.buffer(V, "emptyDistance"), ctx.buffer(V, "emptyDistance (pass)")};
-  seed.args(offsets, V, distance[0]);
+  seed
+      .arg("offset_VoxelCandList", offsets)
+      .arg("voxel_count", V)
+      .arg("emptyDistance", distance[0]);
   ctx.run(seed, V);
   for (cl_int axis = 0; axis < 3; ++axis) {
-    pass.args(rx, ry, rz, units, n, axis, distance[axis % 2], distance[(axis + 1) % 2]);
+    pass
+        .arg("rx", rx)
+        .arg("ry", ry)
+        .arg("rz", rz)
+        .arg("voxel_units", units)
+        .arg("patches", n)
+        .arg("axis", axis)
+        .arg("in", distance[axis % 2])
+        .arg("out", distance[(axis + 1) % 2]);
     ctx.run(pass, V);
   }
 
@@ -157,13 +188,24 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
 
   // Pass 1: offset_LS from the prefix sums of the flags of the voxels that get a line space.
   const OpenClBuffer index = ctx.buffer(static_cast<size_t>(V) * 4, "line space flags");
-  mark.args(offV, V, options.min_candidates, index);
+  mark
+      .arg("offset_VoxelCandList", offV)
+      .arg("voxel_count", V)
+      .arg("min_candidates", options.min_candidates)
+      .arg("flags", index);
   ctx.run(mark, V);
   const uint64_t counted = scan.exclusive(index, V);
   if (counted != nonempty) throw Error("OpenCL line space build: the count of voxels with a line space differs from the host's");
   const OpenClBuffer offset_LS = ctx.buffer(static_cast<size_t>(V) * 4, "offset_LS");
   const OpenClBuffer nonempty_voxels = ctx.buffer(std::max<size_t>(nonempty, 1) * 4, "non-empty voxel ids");
-  assign.args(offV, index, V, S, options.min_candidates, offset_LS, nonempty_voxels);
+  assign
+      .arg("offset_VoxelCandList", offV)
+      .arg("index", index)
+      .arg("voxel_count", V)
+      .arg("shafts", S)
+      .arg("min_candidates", options.min_candidates)
+      .arg("offset_LS", offset_LS)
+      .arg("nonempty_voxels", nonempty_voxels);
   ctx.run(assign, V);
 
   // The shaft ids by phase, then by id (common/portable/shaft_blocks.h, LINES OF
@@ -182,11 +224,18 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
 
   // The shafts relative to a voxel's corner, prepared once.
   const OpenClBuffer table = ctx.buffer(static_cast<size_t>(S) * sat_bytes, "shaft table");
-  init_table.args(patches, units, table);
+  init_table
+      .arg("patches", patches)
+      .arg("voxel_units", units)
+      .arg("table", table);
   ctx.run(init_table, S);
   const OpenClBuffer block_table = ctx.buffer(std::max<size_t>(H, 1) * sat_bytes, "block table");
   if (H > 0) {
-    init_blocks.args(patches, units, H, block_table);
+    init_blocks
+        .arg("patches", patches)
+        .arg("voxel_units", units)
+        .arg("blocks_total", H)
+        .arg("table", block_table);
     ctx.run(init_blocks, H);
   }
 
@@ -231,22 +280,42 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     const OpenClBuffer hull_bits = ctx.buffer(std::max<uint64_t>(hull_words, 1) * 4, "block bits");
     const OpenClBuffer counts = ctx.buffer(static_cast<size_t>(chunk_voxels) * S * 4, "lineSpaces (chunk)");
     const auto count_start = std::chrono::steady_clock::now();
+    // The arguments the count kernels share: the chunk's voxels, their
+    // candidates and the grid (an argument keeps its value between launches).
+    for (OpenClKernel* k : {&cull, &count_opposite, &count})
+      k->arg("chunk_first", chunk_first)
+          .arg("chunk_voxels", chunk_voxels)
+          .arg("nonempty_voxels", nonempty_voxels)
+          .arg("offset_VoxelCandList", offV)
+          .arg("voxelCandList", cand)
+          .arg("tri", tri)
+          .arg("rx", rx)
+          .arg("ry", ry)
+          .arg("voxel_units", units)
+          .arg("patches", patches);
     // The blocks from the face pairs (level L) down to level 1, then the shafts.
+    cull.arg("blocks_total", H).arg("block_table", block_table).arg("hull_base", hull_bases).arg("hull_bits", hull_bits);
     for (int k = levels; k >= 1; --k) {
       const cl_int level = k;
       const cl_uint first_k = level_first[k], parent_first = k < levels ? level_first[k + 1] : 0;
-      cull.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, level, first_k,
-                parent_first, H, block_table, hull_bases, hull_bits);
+      cull.arg("level", level).arg("level_first", first_k).arg("parent_first", parent_first);
       ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k), group);
     }
-    count_opposite.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S, bases,
-                        bits, counts);
+    count_opposite.arg("shafts", S).arg("bit_base", bases).arg("bits", bits).arg("counts", counts);
     ctx.run(count_opposite, static_cast<size_t>(chunk_voxels) * 3 * (2 * n - 1) * (2 * n - 1) * n, group);
+    count.arg("shafts", S)
+        .arg("phase_order", phase_shafts)
+        .arg("blocks_total", H)
+        .arg("table", table)
+        .arg("hull_base", hull_bases)
+        .arg("hull_bits", hull_bits)
+        .arg("bit_base", bases)
+        .arg("bits", bits)
+        .arg("counts", counts);
     for (int phase = 0; phase <= 4; ++phase) {
       const cl_uint size = phase_first[phase + 1] - phase_first[phase];
       if (size == 0) continue;
-      count.args(chunk_first, chunk_voxels, nonempty_voxels, offV, cand, tri, rx, ry, units, patches, S,
-                 phase_first[phase], size, phase_shafts, H, table, hull_bases, hull_bits, bases, bits, counts);
+      count.arg("phase_first", phase_first[phase]).arg("phase_size", size);
       ctx.run(count, static_cast<size_t>(chunk_voxels) * size, group);
     }
     ctx.finish();
@@ -256,7 +325,12 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     // Pass 3: prefix sums within each line space, then of the line spaces.
     const OpenClBuffer totals = ctx.buffer((static_cast<size_t>(chunk_voxels) + 1) * 8, "line space totals");
     scan.segmented(counts, static_cast<uint64_t>(chunk_voxels) * S, S, totals);
-    scatter.args(chunk_first, chunk_voxels, nonempty_voxels, totals, voxel_totals);
+    scatter
+        .arg("chunk_first", chunk_first)
+        .arg("chunk_voxels", chunk_voxels)
+        .arg("nonempty_voxels", nonempty_voxels)
+        .arg("totals", totals)
+        .arg("voxel_totals", voxel_totals);
     ctx.run(scatter, chunk_voxels);
     const uint64_t chunk_total = scan.totals(totals, chunk_voxels);
     if (list_total + chunk_total > UINT32_MAX)
@@ -272,8 +346,19 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
       while (b < chunk_voxels && (list_base[b + 1] - list_base[a]) * 4 <= std::min(budget, ctx.device().max_alloc)) ++b;
       const uint64_t piece = list_base[b] - list_base[a];
       const OpenClBuffer part = ctx.buffer(piece * 4, "lsCandList (chunk)");
-      fill.args(chunk_first, static_cast<cl_uint>(a), static_cast<cl_uint>(b), nonempty_voxels, offV, cand, S, bases,
-                bits, counts, totals, part);
+      fill
+          .arg("chunk_first", chunk_first)
+          .arg("k_begin", static_cast<cl_uint>(a))
+          .arg("k_end", static_cast<cl_uint>(b))
+          .arg("nonempty_voxels", nonempty_voxels)
+          .arg("offset_VoxelCandList", offV)
+          .arg("voxelCandList", cand)
+          .arg("shafts", S)
+          .arg("bit_base", bases)
+          .arg("bits", bits)
+          .arg("line_spaces", counts)
+          .arg("list_base", totals)
+          .arg("out", part);
       ctx.run(fill, static_cast<size_t>(b - a) * S);
       ctx.read(part, out.lsCandList.data() + list_total + list_base[a], piece * 4);
       ++local_stats.fill_chunks;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -22,7 +23,10 @@ namespace {
 // -cl-unsafe-math-optimizations). Contraction is switched off by
 // `#pragma OPENCL FP_CONTRACT OFF` at the top of every kernel file.
 std::string build_options(const OpenClDeviceInfo& d) {
-  return d.correctly_rounded_sqrt ? "-cl-std=CL1.2 -cl-fp32-correctly-rounded-divide-sqrt" : "-cl-std=CL1.2";
+  // -cl-kernel-arg-info: the parameters' names and types, which OpenClKernel
+  // sets its arguments by.
+  return d.correctly_rounded_sqrt ? "-cl-std=CL1.2 -cl-kernel-arg-info -cl-fp32-correctly-rounded-divide-sqrt"
+                                  : "-cl-std=CL1.2 -cl-kernel-arg-info";
 }
 
 std::string device_string(cl_device_id d, cl_device_info what) {
@@ -222,11 +226,35 @@ OpenClBuffer::~OpenClBuffer() {
   if (mem_) clReleaseMemObject(mem_);
 }
 
+OpenClKernel::OpenClKernel(cl_kernel kernel, std::string name) : kernel_(kernel), name_(std::move(name)) {
+  // The kernel's parameters as its source declares them.
+  cl_uint count = 0;
+  cl_check(clGetKernelInfo(kernel_, CL_KERNEL_NUM_ARGS, sizeof(count), &count, nullptr),
+           "clGetKernelInfo(" + name_ + ", CL_KERNEL_NUM_ARGS)");
+  auto text = [&](cl_uint index, cl_kernel_arg_info what) {
+    size_t size = 0;
+    cl_check(clGetKernelArgInfo(kernel_, index, what, 0, nullptr, &size), "clGetKernelArgInfo(" + name_ + ")");
+    std::string value(size, '\0');
+    cl_check(clGetKernelArgInfo(kernel_, index, what, size, value.data(), nullptr), "clGetKernelArgInfo(" + name_ + ")");
+    value.resize(std::strlen(value.c_str()));
+    return value;
+  };
+  parameters_.resize(count);
+  for (cl_uint i = 0; i < count; ++i) {
+    Parameter& p = parameters_[i];
+    p.name = text(i, CL_KERNEL_ARG_NAME);
+    p.type = text(i, CL_KERNEL_ARG_TYPE_NAME);
+    cl_check(clGetKernelArgInfo(kernel_, i, CL_KERNEL_ARG_ADDRESS_QUALIFIER, sizeof(p.address), &p.address, nullptr),
+             "clGetKernelArgInfo(" + name_ + ")");
+  }
+}
+
 OpenClKernel& OpenClKernel::operator=(OpenClKernel&& other) noexcept {
   if (this != &other) {
     if (kernel_) clReleaseKernel(kernel_);
     kernel_ = other.kernel_;
     name_ = std::move(other.name_);
+    parameters_ = std::move(other.parameters_);
     other.kernel_ = nullptr;
   }
   return *this;
@@ -236,8 +264,54 @@ OpenClKernel::~OpenClKernel() {
   if (kernel_) clReleaseKernel(kernel_);
 }
 
+OpenClKernel::Parameter& OpenClKernel::parameter(const std::string& name, cl_uint* index) {
+  for (cl_uint i = 0; i < parameters_.size(); ++i)
+    if (parameters_[i].name == name) {
+      *index = i;
+      return parameters_[i];
+    }
+  throw Error(fmt::format("OpenCL kernel {} has no parameter '{}'", name_, name));
+}
+
+OpenClKernel& OpenClKernel::arg(const std::string& name, const OpenClBuffer& b) {
+  cl_uint index = 0;
+  Parameter& p = parameter(name, &index);
+  if (p.address != CL_KERNEL_ARG_ADDRESS_GLOBAL && p.address != CL_KERNEL_ARG_ADDRESS_CONSTANT)
+    throw Error(fmt::format("OpenCL kernel {}: parameter '{}' ({}) is not a __global or __constant buffer", name_, name,
+                            p.type));
+  cl_mem m = b.get();
+  set_raw(index, sizeof(cl_mem), &m);
+  p.set = true;
+  return *this;
+}
+
+OpenClKernel& OpenClKernel::arg(const std::string& name, LocalBytes l) {
+  cl_uint index = 0;
+  Parameter& p = parameter(name, &index);
+  if (p.address != CL_KERNEL_ARG_ADDRESS_LOCAL)
+    throw Error(fmt::format("OpenCL kernel {}: parameter '{}' ({}) is not __local", name_, name, p.type));
+  set_raw(index, l.bytes, nullptr);
+  p.set = true;
+  return *this;
+}
+
+OpenClKernel& OpenClKernel::set_scalar(const std::string& name, const char* host_type, size_t size, const void* value) {
+  cl_uint index = 0;
+  Parameter& p = parameter(name, &index);
+  if (p.address != CL_KERNEL_ARG_ADDRESS_PRIVATE || p.type != host_type)
+    throw Error(fmt::format("OpenCL kernel {}: parameter '{}' is {}, not the host's {}", name_, name, p.type, host_type));
+  set_raw(index, size, value);
+  p.set = true;
+  return *this;
+}
+
+void OpenClKernel::require_all_set() const {
+  for (const Parameter& p : parameters_)
+    if (!p.set) throw Error(fmt::format("OpenCL kernel {}: parameter '{}' was not set", name_, p.name));
+}
+
 void OpenClKernel::set_raw(cl_uint index, size_t size, const void* value) {
-  cl_check(clSetKernelArg(kernel_, index, size, value), fmt::format("clSetKernelArg({}, argument {})", name_, index));
+  cl_check(clSetKernelArg(kernel_, index, size, value), fmt::format("clSetKernelArg({}, {})", name_, parameters_[index].name));
 }
 
 std::string expand_embedded_source(const std::string& file) {
@@ -332,7 +406,7 @@ OpenClKernel OpenClContext::kernel(const std::string& file, const std::string& n
 
 cl_uint OpenClContext::run_for_value(OpenClKernel& k) {
   const OpenClBuffer out = buffer(sizeof(cl_uint), k.name() + " result");
-  k.args(out);
+  k.arg("out", out);
   run(k, 1);
   cl_uint value = 0;
   read(out, &value, sizeof value);
@@ -391,6 +465,7 @@ void OpenClContext::fill_zero(const OpenClBuffer& b) {
 }
 
 void OpenClContext::run(const OpenClKernel& k, size_t global, size_t local) {
+  k.require_all_set();
   if (global == 0) return;
   if (local) global = (global + local - 1) / local * local;
   cl_check(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, nullptr),
@@ -398,6 +473,7 @@ void OpenClContext::run(const OpenClKernel& k, size_t global, size_t local) {
 }
 
 double OpenClContext::run_timed(const OpenClKernel& k, size_t global, size_t local) {
+  k.require_all_set();
   if (global == 0) return 0.0;
   if (local) global = (global + local - 1) / local * local;
   cl_event done = nullptr;

@@ -72,11 +72,19 @@ class OpenClBuffer {
   size_t bytes_ = 0;
 };
 
-// Owns one cl_kernel; arguments are set in order with args(...).
+// Owns one cl_kernel. Its arguments are set by name, as the kernel's source
+// names its parameters: arg("offset_LS", buffer), arg("patches", cl_int{n}).
+// The names, kinds and scalar types come from the kernel itself (the program
+// is built with -cl-kernel-arg-info; clGetKernelArgInfo), so the host cannot
+// pass an argument in the wrong place: an unknown name, a buffer for a
+// scalar (or the reverse), a scalar of another type (cl_int for a `uint`
+// parameter, say) or a run with an argument left unset is an ls::Error that
+// names the kernel and the argument.
 class OpenClKernel {
  public:
   OpenClKernel() = default;
-  OpenClKernel(cl_kernel kernel, std::string name) : kernel_(kernel), name_(std::move(name)) {}
+  // Reads the kernel's parameter names and types.
+  OpenClKernel(cl_kernel kernel, std::string name);
   OpenClKernel(OpenClKernel&& other) noexcept { *this = std::move(other); }
   OpenClKernel& operator=(OpenClKernel&& other) noexcept;
   OpenClKernel(const OpenClKernel&) = delete;
@@ -85,36 +93,46 @@ class OpenClKernel {
   cl_kernel get() const { return kernel_; }
   const std::string& name() const { return name_; }
 
-  // Buffers, scalars (by value, their exact host type) and LocalBytes, as
-  // the arguments from index 0 (args) or from index `first` (args_from) on.
-  // A buffer that holds no cl_mem is passed as NULL.
-  template <class... Args>
-  OpenClKernel& args(const Args&... a) {
-    return args_from(0, a...);
-  }
-  template <class... Args>
-  OpenClKernel& args_from(cl_uint first, const Args&... a) {
-    cl_uint i = first;
-    (set(i++, a), ...);
-    return *this;
-  }
   struct LocalBytes {
     size_t bytes;
   };
+  // A `__global` or `__constant` pointer parameter; a buffer that holds no
+  // cl_mem is passed as NULL.
+  OpenClKernel& arg(const std::string& parameter, const OpenClBuffer& b);
+  // A `__local` pointer parameter of `bytes`.
+  OpenClKernel& arg(const std::string& parameter, LocalBytes l);
+  // A scalar parameter, by value, of exactly the host type of its OpenCL
+  // type (cl_int for int, cl_uint for uint, cl_ulong for ulong, ...).
+  template <class T, class = std::enable_if_t<std::is_arithmetic_v<T>>>
+  OpenClKernel& arg(const std::string& parameter, T value) {
+    return set_scalar(parameter, opencl_scalar_name<T>(), sizeof(T), &value);
+  }
+  // Throws ls::Error naming the first parameter that no arg() has set.
+  void require_all_set() const;
 
  private:
+  struct Parameter {
+    std::string name;
+    std::string type;  // the OpenCL type name: "uint", "float*", ...
+    cl_kernel_arg_address_qualifier address = CL_KERNEL_ARG_ADDRESS_PRIVATE;
+    bool set = false;
+  };
+  template <class T>
+  static constexpr const char* opencl_scalar_name() {
+    if constexpr (std::is_same_v<T, cl_int>) return "int";
+    else if constexpr (std::is_same_v<T, cl_uint>) return "uint";
+    else if constexpr (std::is_same_v<T, cl_long>) return "long";
+    else if constexpr (std::is_same_v<T, cl_ulong>) return "ulong";
+    else if constexpr (std::is_same_v<T, cl_float>) return "float";
+    else static_assert(sizeof(T) == 0, "a kernel scalar is cl_int, cl_uint, cl_long, cl_ulong or cl_float");
+  }
+  // The parameter called `name`; ls::Error when the kernel has none.
+  Parameter& parameter(const std::string& name, cl_uint* index);
+  OpenClKernel& set_scalar(const std::string& name, const char* host_type, size_t size, const void* value);
   void set_raw(cl_uint index, size_t size, const void* value);
-  void set(cl_uint index, const OpenClBuffer& b) {
-    cl_mem m = b.get();
-    set_raw(index, sizeof(cl_mem), &m);
-  }
-  void set(cl_uint index, const LocalBytes& l) { set_raw(index, l.bytes, nullptr); }
-  template <class T, class = std::enable_if_t<std::is_arithmetic_v<T>>>
-  void set(cl_uint index, const T& value) {
-    set_raw(index, sizeof(T), &value);
-  }
   cl_kernel kernel_ = nullptr;
   std::string name_;
+  std::vector<Parameter> parameters_;
 };
 
 class OpenClContext {

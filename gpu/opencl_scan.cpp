@@ -18,14 +18,23 @@ void DeviceScan::segmented(const OpenClBuffer& data, uint64_t n, uint64_t seg_le
   if (n == 0) return;
   const uint64_t segments = (n + seg_len - 1) / seg_len;
   const cl_ulong n_arg = n, len_arg = seg_len;
-  segments_.args(data, n_arg, len_arg, totals, OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
+  segments_
+      .arg("data", data)
+      .arg("n", n_arg)
+      .arg("seg_len", len_arg)
+      .arg("totals", totals)
+      .arg("tmp", OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
   ctx_.run(segments_, segments * group_, group_);
 }
 
 uint64_t DeviceScan::totals(const OpenClBuffer& totals, uint64_t count) {
   const OpenClBuffer grand = ctx_.buffer(sizeof(cl_ulong), "scan total");
   const cl_ulong count_arg = count;
-  totals_.args(totals, count_arg, grand, OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
+  totals_
+      .arg("totals", totals)
+      .arg("count", count_arg)
+      .arg("grand_total", grand)
+      .arg("tmp", OpenClKernel::LocalBytes{group_ * sizeof(cl_ulong)});
   ctx_.run(totals_, group_, group_);
   cl_ulong sum = 0;
   ctx_.read(grand, &sum, sizeof(sum));
@@ -40,7 +49,11 @@ uint64_t DeviceScan::exclusive(const OpenClBuffer& data, uint64_t n) {
   segmented(data, n, seg_len, bases);
   const uint64_t total = totals(bases, segments);
   const cl_ulong n_arg = n, len_arg = seg_len;
-  add_.args(data, n_arg, len_arg, bases);
+  add_
+      .arg("data", data)
+      .arg("n", n_arg)
+      .arg("seg_len", len_arg)
+      .arg("bases", bases);
   ctx_.run(add_, n);
   return total;
 }

@@ -38,11 +38,32 @@ void opencl_prepare_sort(OpenClContext& ctx) {
   OpenClKernel init = ctx.kernel("sort_candidates.cl", "init_sort_shafts");
   OpenClKernel sort = ctx.kernel("sort_candidates.cl", "sort_shafts");
   const OpenClBuffer dummy = ctx.buffer(8, "sort warm-up");
-  init.args(cl_int{1}, cl_int{1}, cl_uint{0}, dummy);
+  init
+      .arg("patches", cl_int{1})
+      .arg("voxel_units", cl_int{1})
+      .arg("shafts", cl_uint{0})
+      .arg("geometry", dummy);
   const size_t init_group = ctx.group_size(init, kSortGroupCap), sort_group = ctx.group_size(sort, kSortGroupCap);
   ctx.run(init, init_group, init_group);
-  sort.args(cl_uint{0}, dummy, dummy, dummy, cl_uint{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1}, cl_int{1},
-            dummy, dummy, dummy, dummy, dummy, dummy, dummy, dummy);
+  sort
+      .arg("chunk_voxels", cl_uint{0})
+      .arg("voxel_ids", dummy)
+      .arg("list_offset", dummy)
+      .arg("line_spaces", dummy)
+      .arg("shafts", cl_uint{1})
+      .arg("rx", cl_int{1})
+      .arg("ry", cl_int{1})
+      .arg("voxel_units", cl_int{1})
+      .arg("patches", cl_int{1})
+      .arg("method", cl_int{1})
+      .arg("tri", dummy)
+      .arg("geometry", dummy)
+      .arg("list", dummy)
+      .arg("keys", dummy)
+      .arg("distances", dummy)
+      .arg("list_back", dummy)
+      .arg("keys_back", dummy)
+      .arg("distances_back", dummy);
   ctx.run(sort, sort_group, sort_group);
   ctx.finish();
 }
@@ -111,7 +132,11 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   const OpenClBuffer geometry = ctx.buffer(static_cast<size_t>(S) * shaft_bytes, "sort shaft geometry");
   const cl_int patches = g.patches, units = g.voxel_units, rx = g.res[0], ry = g.res[1];
   const cl_int device_sort = device_method(method);
-  init.args(patches, units, cl_uint{S}, geometry);
+  init
+      .arg("patches", patches)
+      .arg("voxel_units", units)
+      .arg("shafts", cl_uint{S})
+      .arg("geometry", geometry);
   ctx.run(init, S, ctx.group_size(init, kSortGroupCap));
 
   const size_t entries = ls.lsCandList.size();
@@ -161,8 +186,25 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
     const OpenClBuffer back_b = ctx.buffer(two_lists ? n_entries * 4 : 8, "lsCandListBack (chunk)");
     const OpenClBuffer back_keys_b = ctx.buffer(two_lists ? n_entries * 8 : 8, "back sort keys (chunk)");
     const OpenClBuffer back_dist_b = ctx.buffer(two_lists ? n_entries * 4 : 8, "distancesBack (chunk)");
-    sort.args(chunk_voxels, ids_b, offset_b, spaces_b, cl_uint{S}, rx, ry, units, patches, device_sort, tri, geometry, list_b,
-              keys_b, dist_b, back_b, back_keys_b, back_dist_b);
+    sort
+        .arg("chunk_voxels", chunk_voxels)
+        .arg("voxel_ids", ids_b)
+        .arg("list_offset", offset_b)
+        .arg("line_spaces", spaces_b)
+        .arg("shafts", cl_uint{S})
+        .arg("rx", rx)
+        .arg("ry", ry)
+        .arg("voxel_units", units)
+        .arg("patches", patches)
+        .arg("method", device_sort)
+        .arg("tri", tri)
+        .arg("geometry", geometry)
+        .arg("list", list_b)
+        .arg("keys", keys_b)
+        .arg("distances", dist_b)
+        .arg("list_back", back_b)
+        .arg("keys_back", back_keys_b)
+        .arg("distances_back", back_dist_b);
     ctx.run(sort, static_cast<size_t>(chunk_voxels) * S, group);
     ctx.read(list_b, sorted.lsCandList.data() + first_entry, n_entries * 4);
     ctx.read(dist_b, sorted.distances.data() + first_entry, n_entries * 4);

@@ -147,7 +147,8 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
   {
     OpenClKernel sizes = ctx_->kernel("trace.cl", "layout_sizes");
     const OpenClBuffer out = ctx_->buffer(24, "layout sizes");
-    sizes.args(out);
+    sizes
+        .arg("out", out);
     ctx_->run(sizes, 1);
     uint32_t got[6] = {0, 0, 0, 0, 0, 0};
     ctx_->read(out, got, sizeof(got));
@@ -177,29 +178,27 @@ void OpenClTracer::upload_scene_and_grid(uint64_t structure_bytes, uint64_t larg
 
 namespace {
 
-// Sets the structure's kernel arguments in the order of trace_arguments.h's
-// table: the scalars from the walk's ls_structure, the buffers from
-// OpenClStructureBuffers. Returns the index of the kernel's next argument.
-cl_uint set_structure_arguments(OpenClKernel& k, const ls_structure& S, const OpenClStructureBuffers& b) {
-  cl_uint i = 0;
+// Sets the structure's kernel arguments, the rows of trace_arguments.h's
+// table by name: the scalars from the walk's ls_structure, the buffers from
+// OpenClStructureBuffers.
+void set_structure_arguments(OpenClKernel& k, const ls_structure& S, const OpenClStructureBuffers& b) {
 #define LS_SET_SCALAR(name, field)                                                                      \
   static_assert(std::is_same_v<std::remove_cv_t<std::remove_reference_t<decltype(S.field)>>, ls_i32>, \
                 #name ": an ls_i32 field");                                                           \
-  k.args_from(i++, cl_int{S.field});
+  k.arg(#name, cl_int{S.field});
 #define LS_SET_BUFFER(type, name)                                                                     \
   static_assert(std::is_same_v<decltype(S.name), const type*>, #name ": the field's type is the row's"); \
-  k.args_from(i++, b.name);
+  k.arg(#name, b.name);
   LS_TRACE_STRUCTURE(LS_SET_SCALAR, LS_SET_BUFFER)
 #undef LS_SET_SCALAR
 #undef LS_SET_BUFFER
-  return i;
 }
 
 }  // namespace
 
-OpenClKernel OpenClTracer::kernel_with_structure(const char* name, cl_uint* next) const {
+OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
   OpenClKernel k = ctx_->kernel("trace.cl", name);
-  *next = set_structure_arguments(k, walk_, buffers_);
+  set_structure_arguments(k, walk_, buffers_);
   return k;
 }
 
@@ -273,8 +272,11 @@ Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinho
 TraceCounters OpenClTracer::summed_on_device(FrameBuffers& b) const {
   OpenClKernel& k = b.sum_counters;
   const size_t local = ctx_->group_size(k, 64);
-  k.args(static_cast<cl_uint>(b.pixels), b.counters, b.counter_sums,
-         OpenClKernel::LocalBytes{4 * local * sizeof(cl_ulong)});
+  k
+      .arg("count", static_cast<cl_uint>(b.pixels))
+      .arg("counters", b.counters)
+      .arg("partial", b.counter_sums)
+      .arg("sums", OpenClKernel::LocalBytes{4 * local * sizeof(cl_ulong)});
   ctx_->run(k, kCounterGroups * local, local);
   return summed_counters(ctx_->read_vector<cl_ulong>(b.counter_sums, 4 * kCounterGroups));
 }
@@ -290,11 +292,23 @@ constexpr size_t kGroupSize = 64;
 
 double OpenClTracer::run_fused(FrameBuffers& b, bool with_rays) const {
   OpenClKernel& k = b.render_pixels;
-  const cl_uint next = set_structure_arguments(k, walk_, buffers_);
+  set_structure_arguments(k, walk_, buffers_);
   const cl_uint pixel_count = static_cast<cl_uint>(b.pixels), light_count = static_cast<cl_uint>(scene_.lights.size());
   const OpenClBuffer no_rays;
-  k.args_from(next, pixel_count, with_rays ? b.rays : no_rays, b.camera, b.bad_pixel, albedo_, lights_, light_count,
-              shading_, b.rgb, b.ids, b.depth, b.lit, b.counters);
+  k
+      .arg("pixel_count", pixel_count)
+      .arg("rays", with_rays ? b.rays : no_rays)
+      .arg("camera", b.camera)
+      .arg("bad_pixel", b.bad_pixel)
+      .arg("albedo", albedo_)
+      .arg("lights", lights_)
+      .arg("light_count", light_count)
+      .arg("shading", shading_)
+      .arg("rgb", b.rgb)
+      .arg("ids", b.ids)
+      .arg("depth", b.depth)
+      .arg("lit_lights", b.lit)
+      .arg("counters", b.counters);
   const double ms = ctx_->run_timed(k, b.pixels, ctx_->group_size(k, kGroupSize));
   check_camera_rays(b.bad_pixel);
   return ms;
@@ -318,9 +332,18 @@ double OpenClTracer::run_wavefront(FrameBuffers& b, bool with_rays) const {
   const OpenClBuffer no_rays;
   // 1. Every pixel's primary hit and state, and how many shadow rays it needs.
   OpenClKernel& primary = b.primary_pass;
-  const cl_uint next = set_structure_arguments(primary, walk_, buffers_);
-  primary.args_from(next, pixel_count, with_rays ? b.rays : no_rays, b.camera, b.bad_pixel, lights_, light_count,
-                    shading_, b.pixel_states, b.shadow_start, b.counters);
+  set_structure_arguments(primary, walk_, buffers_);
+  primary
+      .arg("pixel_count", pixel_count)
+      .arg("rays", with_rays ? b.rays : no_rays)
+      .arg("camera", b.camera)
+      .arg("bad_pixel", b.bad_pixel)
+      .arg("lights", lights_)
+      .arg("light_count", light_count)
+      .arg("shading", shading_)
+      .arg("pixels", b.pixel_states)
+      .arg("shadow_start", b.shadow_start)
+      .arg("counters", b.counters);
   double ms = ctx_->run_timed(primary, b.pixels, ctx_->group_size(primary, kGroupSize));
   check_camera_rays(b.bad_pixel);
   // 2. The counts become each pixel's first slot in the frame's list of shadow rays.
@@ -337,17 +360,42 @@ double OpenClTracer::run_wavefront(FrameBuffers& b, bool with_rays) const {
     b.shadow_capacity = shadow_rays;
   }
   // 3. The shadow rays, into the list.
-  b.shadow_rays_pass.args(pixel_count, lights_, light_count, shading_, b.pixel_states, b.shadow_start, b.shadow_rays);
+  b.shadow_rays_pass
+      .arg("pixel_count", pixel_count)
+      .arg("lights", lights_)
+      .arg("light_count", light_count)
+      .arg("shading", shading_)
+      .arg("pixels", b.pixel_states)
+      .arg("shadow_start", b.shadow_start)
+      .arg("shadow_rays", b.shadow_rays);
   ms += ctx_->run_timed(b.shadow_rays_pass, b.pixels, ctx_->group_size(b.shadow_rays_pass, kGroupSize));
   // 4. Any hit for each.
   OpenClKernel& shadows = b.trace_rays;
-  const cl_uint shadow_next = set_structure_arguments(shadows, walk_, buffers_);
-  shadows.args_from(shadow_next, static_cast<cl_uint>(shadow_rays), b.shadow_rays, cl_int{1}, b.shadow_t, b.blocked,
-                    b.shadow_counters);
+  set_structure_arguments(shadows, walk_, buffers_);
+  shadows
+      .arg("ray_count", static_cast<cl_uint>(shadow_rays))
+      .arg("rays", b.shadow_rays)
+      .arg("occluded", cl_int{1})
+      .arg("t_out", b.shadow_t)
+      .arg("primitive_out", b.blocked)
+      .arg("counters", b.shadow_counters);
   ms += ctx_->run_timed(shadows, shadow_rays, ctx_->group_size(shadows, kGroupSize));
   // 5. Each pixel takes its answers in light order, and writes its outputs.
-  b.shade_pass.args(pixel_count, albedo_, lights_, light_count, shading_, b.pixel_states, b.shadow_start, b.blocked,
-                    b.shadow_counters, b.rgb, b.ids, b.depth, b.lit, b.counters);
+  b.shade_pass
+      .arg("pixel_count", pixel_count)
+      .arg("albedo", albedo_)
+      .arg("lights", lights_)
+      .arg("light_count", light_count)
+      .arg("shading", shading_)
+      .arg("pixels", b.pixel_states)
+      .arg("shadow_start", b.shadow_start)
+      .arg("blocked", b.blocked)
+      .arg("shadow_counters", b.shadow_counters)
+      .arg("rgb", b.rgb)
+      .arg("ids", b.ids)
+      .arg("depth", b.depth)
+      .arg("lit_lights", b.lit)
+      .arg("counters", b.counters);
   ms += ctx_->run_timed(b.shade_pass, b.pixels, ctx_->group_size(b.shade_pass, kGroupSize));
   return ms;
 }
@@ -360,7 +408,11 @@ std::vector<ls_ray> OpenClTracer::camera_rays(const Camera& camera) const {
   const OpenClBuffer camera_buffer = ctx_->buffer(sizeof(c), "camera", &c);
   const OpenClBuffer bad_pixel = ctx_->buffer(sizeof(none), "bad pixel", &none);
   const OpenClBuffer out = ctx_->buffer(pixels * sizeof(ls_ray), "camera rays");
-  k.args(static_cast<cl_uint>(pixels), camera_buffer, bad_pixel, out);
+  k
+      .arg("pixel_count", static_cast<cl_uint>(pixels))
+      .arg("camera", camera_buffer)
+      .arg("bad_pixel", bad_pixel)
+      .arg("rays", out);
   ctx_->run(k, pixels);
   check_camera_rays(bad_pixel);
   return ctx_->read_vector<ls_ray>(out, pixels);
@@ -369,8 +421,7 @@ std::vector<ls_ray> OpenClTracer::camera_rays(const Camera& camera) const {
 RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit) const {
   RayBatch batch;
   if (rays.empty()) return batch;
-  cl_uint next = 0;
-  OpenClKernel k = kernel_with_structure("trace_rays", &next);
+  OpenClKernel k = kernel_with_structure("trace_rays");
   const size_t n = rays.size();
   const OpenClBuffer ray_buffer = ctx_->buffer_from(floats_of(rays), "rays");
   const OpenClBuffer t_out = ctx_->buffer(4 * n, "t");
@@ -378,7 +429,13 @@ RayBatch OpenClTracer::trace_batch(const std::vector<ls_ray>& rays, bool any_hit
   const OpenClBuffer c_out = ctx_->buffer(16 * n, "counters");
   const cl_uint count = static_cast<cl_uint>(n);
   const cl_int mode = any_hit ? 1 : 0;
-  k.args_from(next, count, ray_buffer, mode, t_out, p_out, c_out);
+  k
+      .arg("ray_count", count)
+      .arg("rays", ray_buffer)
+      .arg("occluded", mode)
+      .arg("t_out", t_out)
+      .arg("primitive_out", p_out)
+      .arg("counters", c_out);
   batch.kernel_ms = ctx_->run_timed(k, n, ctx_->group_size(k, 64));
   const std::vector<float> t = ctx_->read_vector<float>(t_out, n);
   const std::vector<uint32_t> p = ctx_->read_vector<uint32_t>(p_out, n);

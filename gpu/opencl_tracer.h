@@ -96,9 +96,9 @@ class OpenClTracer : public Tracer {
   OpenClContext& context() const { return *ctx_; }
 
  private:
-  // Kernel `name` of trace.cl with the structure's arguments set; the
-  // kernel's own arguments start at *next.
-  OpenClKernel kernel_with_structure(const char* name, cl_uint* next) const;
+  // Kernel `name` of trace.cl with the structure's arguments set (by name,
+  // trace_arguments.h); the caller sets the kernel's own.
+  OpenClKernel kernel_with_structure(const char* name) const;
   // What every structure uploads: the checks, the scene and the grid.
   void upload_scene_and_grid(uint64_t structure_bytes, uint64_t largest_structure_buffer);
   // A frame from `rays` (uploaded) or, when null, from `camera`.

@@ -635,6 +635,29 @@ TEST_CASE("OpenCL device choice and errors", "[opencl]") {
   }
 }
 
+TEST_CASE("OpenCL kernel arguments are set by name and checked against the kernel", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  // mark_nonempty(__global const uint* offset_VoxelCandList, uint voxel_count,
+  //               uint min_candidates, __global uint* flags)
+  OpenClKernel k = ctx->kernel("linespace_build.cl", "mark_nonempty");
+  const std::vector<uint32_t> offsets = {0, 2, 2, 5};
+  const OpenClBuffer offsets_buffer = ctx->buffer_from(offsets, "offsets");
+  const OpenClBuffer flags = ctx->buffer(3 * 4, "flags");
+  CHECK_THROWS_WITH(k.arg("voxel_cnt", cl_uint{3}),
+                    Catch::Contains("mark_nonempty has no parameter 'voxel_cnt'"));
+  CHECK_THROWS_WITH(k.arg("voxel_count", cl_int{3}), Catch::Contains("'voxel_count' is uint, not the host's int"));
+  CHECK_THROWS_WITH(k.arg("voxel_count", flags), Catch::Contains("is not a __global or __constant buffer"));
+  CHECK_THROWS_WITH(k.arg("flags", cl_uint{0}), Catch::Contains("'flags' is uint*, not the host's uint"));
+  CHECK_THROWS_WITH(k.arg("flags", OpenClKernel::LocalBytes{16}), Catch::Contains("is not __local"));
+  // Three of four set: the launch is refused, naming the fourth.
+  k.arg("offset_VoxelCandList", offsets_buffer).arg("voxel_count", cl_uint{3}).arg("flags", flags);
+  CHECK_THROWS_WITH(ctx->run(k, 3), Catch::Contains("parameter 'min_candidates' was not set"));
+  // All four, in any order: it runs (a voxel gets a line space with at least 2 candidates).
+  k.arg("min_candidates", cl_uint{2});
+  ctx->run(k, 3);
+  CHECK(ctx->read_vector<uint32_t>(flags, 3) == std::vector<uint32_t>{1, 0, 1});
+}
+
 TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl][cli]") {
   REQUIRE_OPENCL_OR_SKIP();
   namespace fs = std::filesystem;

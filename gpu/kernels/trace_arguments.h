@@ -13,8 +13,10 @@
 //     (trace.cl: LS_STRUCTURE_PARAMETERS, LS_FILL_STRUCTURE_S);
 //   * the host's buffers and argument setting (gpu/opencl_tracer.h:
 //     OpenClStructureBuffers; gpu/opencl_tracer.cpp: set_structure_arguments,
-//     which also checks at compile time that each row's type is its field's).
-// So the host and the kernels cannot disagree on order or types.
+//     which sets each row by its name, as every kernel argument is set
+//     (OpenClKernel::arg, gpu/opencl_context.h), and checks at compile time
+//     that each row's type is its field's).
+// So the host and the kernels cannot disagree on names or types.
 //
 // Adding a buffer to the structure (say a per-voxel `uint` buffer `voxelInfo`):
 //   1. add the field to ls_structure (common/portable/trace_walk.h):
