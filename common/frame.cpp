@@ -4,6 +4,7 @@
 #include <chrono>
 #include <type_traits>
 
+#include "common/elapsed.h"
 #include "common/portable/pixel.h"
 
 namespace ls {
@@ -41,7 +42,7 @@ Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, cons
     ls_pixel_write(&px, static_cast<ls_i64>(p), scene.albedo.data(), &shading, frame.rgb.data(), frame.ids.data(),
                    frame.depth.data(), frame.lit_lights.data());
   }
-  frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  frame.render_ms = ms_since(start);
   return frame;
 }
 

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "common/elapsed.h"
 #include "common/error.h"
 #include "common/portable/opposite_shafts.h"
 #include "common/portable/shaft_blocks.h"
@@ -319,8 +320,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
       ctx.run(count, static_cast<size_t>(chunk_voxels) * size, group);
     }
     ctx.finish();
-    local_stats.count_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - count_start).count();
+    local_stats.count_ms += ms_since(count_start);
 
     // Pass 3: prefix sums within each line space, then of the line spaces.
     const OpenClBuffer totals = ctx.buffer((static_cast<size_t>(chunk_voxels) + 1) * 8, "line space totals");

@@ -8,9 +8,12 @@
 
 #include <fmt/format.h>
 
+#include "common/buffer_bytes.h"
+#include "common/elapsed.h"
 #include "common/error.h"
 #include "common/portable/pixel.h"
 #include "common/portable/trace_walk.h"
+#include "common/walk_structure.h"
 
 namespace ls {
 namespace {
@@ -82,14 +85,9 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
     throw Error("OpenCL tracer: the sorted lists do not belong to the line space");
   require_lists_of_method(method_.method, sorted_);
   const bool has_back = sorted_ && !sorted_->lsCandListBack.empty();
-  walk_.g = scene_.grid;
-  // A line space without any voxel that has one walks as the grid (linespace_buffers.h).
-  walk_.structure = ls_ && any_line_space(ls_->offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
-  walk_.layout = LS_LAYOUT_THESIS;
-  walk_.shafts = ls_ ? ls_shaft_count(scene_.grid.patches) : 0;
-  walk_.sorted = sorted_lists_;
-  walk_.has_back = has_back;
-  walk_.method = method_;
+  // The walk's scalars as the reference's (a line space without any voxel
+  // that has one walks as the grid, linespace_buffers.h).
+  walk_ = ls_ ? thesis_walk_structure(scene_, grid_, *ls_, sorted_, method_) : grid_walk_structure(scene_, grid_);
   uint64_t bytes = 0, largest = 0;
   if (ls_) {
     bytes += (ls_->offset_LS.size() + ls_->lineSpaces.size() + ls_->offset_LSCandList.size() + ls_->lsCandList.size()) * 4;
@@ -117,13 +115,7 @@ OpenClTracer::OpenClTracer(std::shared_ptr<OpenClContext> ctx, const GridScene& 
       compact_back_(back),
       sorted_lists_(sorted_lists),
       method_(method) {
-  walk_.g = scene_.grid;
-  walk_.structure = any_line_space(lists.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
-  walk_.layout = LS_LAYOUT_COMPACT;
-  walk_.shafts = ls_shaft_count(scene_.grid.patches);
-  walk_.sorted = sorted_lists_;
-  walk_.has_back = back != nullptr;
-  walk_.method = method_;
+  walk_ = compact_walk_structure(scene_, grid_, lists, sorted_lists_, back, method_);
   uint64_t bytes = lists.bytes() + (back ? back->bytes() : 0);
   uint64_t largest = std::max<uint64_t>(lists.lsCompact.size(), back ? back->lsCompact.size() : 0);
   upload_scene_and_grid(bytes, largest);
@@ -265,7 +257,7 @@ Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinho
   frame.depth = ctx_->read_vector<float>(b.depth, pixels);
   frame.lit_lights = ctx_->read_vector<uint32_t>(b.lit, pixels);
   frame.counters = summed_on_device(b);
-  frame.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  frame.render_ms = ms_since(start);
   return frame;
 }
 
@@ -463,29 +455,7 @@ bool OpenClTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
 }
 
 std::map<std::string, uint64_t> OpenClTracer::buffer_bytes() const {
-  std::map<std::string, uint64_t> out = {
-      {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
-      {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
-      {"emptyDistance", grid_.emptyDistance.size()},
-      {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
-  if (compact_) add_compact_buffer_bytes(*compact_, compact_back_, out);  // as the reference: what the tracer reads
-  if (ls_) {
-    out["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
-    out["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);
-    out["offset_LSCandList"] = ls_->offset_LSCandList.size() * sizeof(uint32_t);
-    out["lsCandList"] = ls_->lsCandList.size() * sizeof(uint32_t);
-    // As the reference: the sorted list replaces the unsorted one; its
-    // distance buffers (host only: no trace method reads them) and the
-    // projection sort's second pair come on top.
-    if (sorted_ && sorted_->method != SortMethod::none) {
-      out["distances"] = sorted_->distances.size() * sizeof(float);
-      if (has_back_lists(sorted_->method)) {
-        out["lsCandListBack"] = sorted_->lsCandListBack.size() * sizeof(uint32_t);
-        out["distancesBack"] = sorted_->distancesBack.size() * sizeof(float);
-      }
-    }
-  }
-  return out;
+  return line_space_buffer_bytes(scene_, grid_, ls_, sorted_, compact_, compact_back_);
 }
 
 }  // namespace ls

@@ -10,7 +10,8 @@
 // hold a closer one.
 #include "trace_grid.h"
 
-#include "walk_structure.h"
+#include "common/buffer_bytes.h"
+#include "common/walk_structure.h"
 
 namespace ls {
 
@@ -25,11 +26,6 @@ bool GridTracer::occluded(const ls_ray& ray, TraceCounters& counters) const {
   return walk_occluded(walk_, ray, counters);
 }
 
-std::map<std::string, uint64_t> GridTracer::buffer_bytes() const {
-  return {{"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
-          {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
-          {"emptyDistance", grid_.emptyDistance.size()},
-          {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
-}
+std::map<std::string, uint64_t> GridTracer::buffer_bytes() const { return grid_buffer_bytes(scene_, grid_); }
 
 }  // namespace ls

@@ -24,7 +24,8 @@
 // both give the same candidates in the same order.
 #include "trace_linespace.h"
 
-#include "walk_structure.h"
+#include "common/buffer_bytes.h"
+#include "common/walk_structure.h"
 
 namespace ls {
 
@@ -41,19 +42,11 @@ LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers&
 
 LineSpaceTracer::LineSpaceTracer(const GridScene& scene, const VoxelGridBuffers& grid, const CompactLineSpace& lists,
                                  bool sorted_lists, const CompactLineSpace* back, ls_trace_method method)
-    : scene_(scene), grid_(grid), compact_(&lists), compact_back_(back), walk_(grid_walk_structure(scene, grid)) {
-  // The compact layout's records (common/portable/compact_layout.h).
-  walk_.structure = any_line_space(lists.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
-  walk_.layout = LS_LAYOUT_COMPACT;
-  walk_.shafts = ls_shaft_count(scene.grid.patches);
-  walk_.offset_LS = lists.offset_LS.data();
-  walk_.lsCompact = lists.lsCompact.data();
-  walk_.sorted = sorted_lists;
-  walk_.has_back = back != nullptr;
-  walk_.offset_LSBack = back ? back->offset_LS.data() : nullptr;
-  walk_.lsCompactBack = back ? back->lsCompact.data() : nullptr;
-  walk_.method = method;
-}
+    : scene_(scene),
+      grid_(grid),
+      compact_(&lists),
+      compact_back_(back),
+      walk_(compact_walk_structure(scene, grid, lists, sorted_lists, back, method)) {}
 
 Hit LineSpaceTracer::closest_hit(const ls_ray& ray, TraceCounters& counters) const {
   return walk_closest_hit(walk_, ray, counters);
@@ -64,26 +57,7 @@ bool LineSpaceTracer::occluded(const ls_ray& ray, TraceCounters& counters) const
 }
 
 std::map<std::string, uint64_t> LineSpaceTracer::buffer_bytes() const {
-  std::map<std::string, uint64_t> bytes = {
-      {"offset_VoxelCandList", grid_.offset_VoxelCandList.size() * sizeof(uint32_t)},
-      {"voxelCandList", grid_.voxelCandList.size() * sizeof(uint32_t)},
-      {"emptyDistance", grid_.emptyDistance.size()},
-      {"triangles", scene_.triangle_vertices.size() * sizeof(ls_vec3f)}};
-  if (compact_) {
-    // The compact layout: what the tracer reads, nothing else.
-    add_compact_buffer_bytes(*compact_, compact_back_, bytes);
-    return bytes;
-  }
-  bytes["offset_LS"] = ls_->offset_LS.size() * sizeof(uint32_t);
-  bytes["lineSpaces"] = ls_->lineSpaces.size() * sizeof(uint32_t);
-  bytes["offset_LSCandList"] = ls_->offset_LSCandList.size() * sizeof(uint32_t);
-  bytes["lsCandList"] = ls_->lsCandList.size() * sizeof(uint32_t);
-  // A sorted list replaces the unsorted one (same size); its distance buffers
-  // and the projection sort's second pair come on top.
-  if (sorted_)
-    for (const auto& [name, b] : sorted_->buffer_bytes())
-      if (name != "lsCandList") bytes[name] = b;
-  return bytes;
+  return line_space_buffer_bytes(scene_, grid_, ls_, sorted_, compact_, compact_back_);
 }
 
 }  // namespace ls

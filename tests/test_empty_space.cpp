@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "reference/walk_structure.h"
+#include "common/walk_structure.h"
 #include "test_scenes.h"
 
 using namespace ls;

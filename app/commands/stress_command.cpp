@@ -12,6 +12,7 @@
 #include "app/structure/backend_factory.h"
 #include "app/options/line_space_rule.h"
 #include "commands.h"
+#include "common/elapsed.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/outputs/output_files.h"
@@ -45,10 +46,6 @@ std::vector<StressMethod> stress_methods(bool approximate) {
 }
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 RenderOptions options_of(const StressMethod& m, const std::string& backend, const std::string& device) {
   RenderOptions o;

@@ -1,7 +1,7 @@
 // explain_input.cpp: see explain_input.h.
 #include "explain_input.h"
 
-#include "reference/walk_structure.h"
+#include "common/walk_structure.h"
 
 namespace ls {
 

@@ -9,7 +9,7 @@
 #include "explain_steps.h"
 #include "markdown_table.h"
 #include "ray_walk_record.h"
-#include "reference/walk_structure.h"
+#include "common/walk_structure.h"
 
 namespace ls {
 namespace {

@@ -11,6 +11,7 @@
 
 #include "python_script.h"
 #include "ray_sets.h"
+#include "common/elapsed.h"
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
@@ -34,10 +35,6 @@
 
 namespace ls {
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 uint64_t total_bytes(const std::map<std::string, uint64_t>& bytes) {
   uint64_t sum = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "common/elapsed.h"
 #include "reference/trace_grid.h"
 #include "reference/voxelize.h"
 
@@ -44,7 +45,7 @@ nlohmann::json trace_ray_set(RaySet& set, const Tracer& tracer, int frames, bool
   for (int i = 0; i < frames; ++i) {
     const auto start = std::chrono::steady_clock::now();
     batch = tracer.trace_batch(set.rays, is_any_hit(set.kind));
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(ms_since(start));
     kernel_times.push_back(batch.kernel_ms);
   }
   if (is_truth) set.truth = batch;

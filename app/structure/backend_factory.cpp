@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "common/elapsed.h"
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
@@ -21,10 +22,6 @@
 
 namespace ls {
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // What the line space left out and kept, for --json.
 void count_line_spaces(const LineSpaceBuffers& ls, std::map<std::string, uint64_t>& counts) {

@@ -27,7 +27,7 @@
 //        buffers_.voxelInfo = ctx_->buffer_from(host_vector, "voxelInfo");
 //      (a buffer left unset is passed as NULL: a structure that does not
 //      read it needs nothing), and point the reference's ls_structure at the
-//      host vector (reference/walk_structure.h).
+//      host vector (common/walk_structure.h).
 // A scalar is the same with SCALAR(name, field) and an ls_i32 field, which
 // the host sets from the ls_structure of OpenClTracer::walk_.
 //

@@ -1,17 +1,20 @@
-// walk_structure.h: the reference tracers' side of common/portable/trace_walk.h, the
-// walk every backend shares: the host buffers as an ls_structure, and the
-// walk's hit and counters in the host's types (common/tracer.h).
-#ifndef LINESPACE_REFERENCE_WALK_STRUCTURE_H
-#define LINESPACE_REFERENCE_WALK_STRUCTURE_H
+// walk_structure.h: the host's side of common/portable/trace_walk.h, the walk
+// every backend shares: the host buffers as an ls_structure, filled here once
+// for every tracer (the reference tracers walk it; the OpenCL tracer passes
+// its scalars to the kernels, gpu/kernels/trace_arguments.h), and the walk's
+// hit and counters in the host's types (common/tracer.h).
+#ifndef LINESPACE_WALK_STRUCTURE_H
+#define LINESPACE_WALK_STRUCTURE_H
 
 #include <type_traits>
 
+#include "common/compact_line_space.h"
 #include "common/grid_scene.h"
 #include "common/linespace_buffers.h"
 #include "common/portable/trace_walk.h"
 #include "common/tracer.h"
 #include "common/voxel_grid_buffers.h"
-#include "sort_candidates.h"
+#include "common/sorted_line_space.h"
 
 namespace ls {
 
@@ -47,6 +50,26 @@ inline ls_structure thesis_walk_structure(const GridScene& scene, const VoxelGri
   S.sorted = sorted != nullptr;
   S.has_back = sorted && !sorted->lsCandListBack.empty();
   S.lsCandListBack = S.has_back ? sorted->lsCandListBack.data() : nullptr;
+  S.method = method;
+  return S;
+}
+
+// The compact layout's records (common/portable/compact_layout.h) on top of
+// the grid: `lists`, and for a sort with back lists their `back` records;
+// `sorted_lists` says whether `lists` come from a sort.
+inline ls_structure compact_walk_structure(const GridScene& scene, const VoxelGridBuffers& grid,
+                                           const CompactLineSpace& lists, bool sorted_lists,
+                                           const CompactLineSpace* back, ls_trace_method method) {
+  ls_structure S = grid_walk_structure(scene, grid);
+  S.structure = any_line_space(lists.offset_LS) ? LS_STRUCTURE_LINE_SPACE : LS_STRUCTURE_GRID;
+  S.layout = LS_LAYOUT_COMPACT;
+  S.shafts = ls_shaft_count(scene.grid.patches);
+  S.offset_LS = lists.offset_LS.data();
+  S.lsCompact = lists.lsCompact.data();
+  S.sorted = sorted_lists;
+  S.has_back = back != nullptr;
+  S.offset_LSBack = back ? back->offset_LS.data() : nullptr;
+  S.lsCompactBack = back ? back->lsCompact.data() : nullptr;
   S.method = method;
   return S;
 }
