@@ -4,11 +4,16 @@
 // the same hits as on the thesis layout.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <random>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
 #include "common/compact_line_space.h"
 #include "reference/sort_candidates.h"
+#include "test_inputs.h"
 #include "test_scenes.h"
 
 using namespace ls;
@@ -168,4 +173,34 @@ TEST_CASE("the line space tracer returns the same hits on both layouts", "[compa
   CHECK(hits > 100);
   CHECK(thesis_counts.triangle_tests == compact_counts.triangle_tests);
   CHECK(thesis_counts.shaft_lookups == compact_counts.shaft_lookups);
+}
+
+TEST_CASE("the compact layout holds at most 25% of the thesis layout's bytes on the teapot, all voxels",
+          "[compact][cli]") {
+  // The target of issue 10 (README, "Where the targets stand"): all buffers
+  // the tracer reads, triangles and voxel grid included (bench's
+  // bytes_total), at the scene file's grid and N. docs/compact_layout.md
+  // measured 17.5% on the teapot (auto rule) and 14.6-20.2% elsewhere.
+  LS_SKIP_UNLESS(!ls::test::shared_scene_file("teapot.obj").empty(), "teapot.obj under ../shared/scenes");
+  const std::string scene = std::string(LINESPACE_SOURCE_DIR) + "/scenes/teapot.json";
+  auto bytes_of = [&](const std::string& layout) {
+    const std::filesystem::path json = ls::test::cli_scratch() / ("compact_bytes_" + layout + ".json");
+    const ls::test::CliResult r =
+        ls::test::run_linespace("bench " + scene + " --backends reference --frames 1 --size 16x16 --line-space all --layout " +
+                                layout + " --json " + json.string());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(ls::test::read_text_file(json));
+    for (const nlohmann::json& run : j["runs"])
+      if (run["structure"] == "linespace") {
+        REQUIRE(run["layout"] == layout);
+        return run["bytes_total"].get<uint64_t>();
+      }
+    FAIL("no line space row in " << json);
+    return uint64_t{0};
+  };
+  const uint64_t thesis = bytes_of("thesis"), compact = bytes_of("compact");
+  INFO("thesis layout " << thesis << " bytes, compact " << compact);
+  CHECK(compact * 4 <= thesis);
+  CHECK(compact > 0);
 }
