@@ -52,6 +52,25 @@ inline CliResult run_linespace(const std::string& arguments) {
   return run_command(std::string(LINESPACE_BINARY) + " " + arguments);
 }
 
+// Run `linespace ARGUMENTS`, which writes the output folder `folder`, and
+// kill it with SIGKILL as soon as a file named `pattern` (a shell glob, e.g.
+// "*.bin" or "*/*.png") appears in `folder` or in a folder beside it that
+// starts with its name (its .partial-PID folder). True when the process was
+// killed while still running; the folders beside `folder` are removed after.
+inline bool killed_while_writing(const std::string& arguments, const std::filesystem::path& folder,
+                                 const std::string& pattern) {
+  const std::string d = folder.string();
+  const CliResult killed = run_command(
+      "(" + std::string(LINESPACE_BINARY) + " " + arguments + " & pid=$!; while kill -0 $pid; do if ls " + d + "/" +
+      pattern + " > /dev/null 2>&1 || ls " + d + ".*/" + pattern + " > /dev/null 2>&1; " +
+      "then kill -9 $pid && echo killed; break; fi; sleep 0.005; done; wait $pid) 2> /dev/null");
+  std::error_code ignored;
+  for (const auto& entry : std::filesystem::directory_iterator(folder.parent_path(), ignored))
+    if (entry.path().filename().string().rfind(folder.filename().string() + ".partial-", 0) == 0)
+      std::filesystem::remove_all(entry.path(), ignored);
+  return killed.out.find("killed") != std::string::npos;
+}
+
 }  // namespace ls::test
 
 #endif

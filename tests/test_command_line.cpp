@@ -430,17 +430,10 @@ TEST_CASE("dump makes its folder whole or not at all, and replaces only an earli
   // 24 grid: about 150 MB): as soon as the first buffer file is there, in DIR
   // or beside it, the process is killed. No DIR is left, at most its
   // .partial-PID folder.
-  const std::string d = dir.string();
-  const Result killed = ls::test::run_command(
-      "(" + std::string(LINESPACE_BINARY) + " dump cornell --grid 24 --patches 5 --layout thesis --line-space all -o " +
-      d + " & pid=$!; while kill -0 $pid; do if ls " + d + "/*.bin > /dev/null 2>&1 || ls " + d +
-      ".partial-*/*.bin > /dev/null 2>&1; " +
-      "then kill -9 $pid && echo killed; break; fi; sleep 0.005; done; wait $pid) 2> /dev/null");
-  INFO(killed.out);
-  REQUIRE(killed.out.find("killed") != std::string::npos);  // it was still writing
+  REQUIRE(ls::test::killed_while_writing("dump cornell --grid 24 --patches 5 --layout thesis --line-space all -o " +
+                                             dir.string(),
+                                         dir, "*.bin"));  // it was still writing
   CHECK_FALSE(fs::exists(dir));
-  for (const auto& entry : fs::directory_iterator(scratch()))
-    if (entry.path().filename().string().rfind("dump_whole.partial-", 0) == 0) fs::remove_all(entry.path());
   // Complete: the folder is there; a second dump replaces it.
   REQUIRE(run_linespace("dump cornell --layout thesis -o " + dir.string()).status == 0);
   CHECK(fs::exists(dir / "lineSpaces.bin"));
@@ -461,4 +454,52 @@ TEST_CASE("dump makes its folder whole or not at all, and replaces only an earli
   CHECK_FALSE(fs::exists(dir));
   for (const auto& entry : fs::directory_iterator(scratch()))
     CHECK(entry.path().filename().string().rfind("dump_whole.partial-", 0) == std::string::npos);
+}
+
+TEST_CASE("report and accuracy --images make their folders whole or not at all", "[cli]") {
+  const fs::path dir = scratch() / "report_whole";
+  fs::remove_all(dir);
+  const std::string report = "report cornell --frames 1 --size 48x48 -o " + dir.string();
+  // Killed as soon as the first row's image is written, in the scene's folder
+  // inside DIR or inside its .partial-PID folder: no DIR is left.
+  REQUIRE(ls::test::killed_while_writing(report, dir, "cornell/*.png"));
+  CHECK_FALSE(fs::exists(dir));
+  // Complete: report.md with the scene's files; a second report replaces it.
+  REQUIRE(run_linespace(report).status == 0);
+  CHECK(fs::exists(dir / "report.md"));
+  CHECK(fs::exists(dir / "cornell" / "grid.png"));
+  REQUIRE(run_linespace(report).status == 0);
+  // Refused part-way (the backend is checked after the scene is loaded): one
+  // line, and the earlier report is left as it was.
+  std::ofstream(dir / "cornell" / "mark.png") << "earlier";
+  const Result bad = run_linespace(report + " --backend bogus");
+  CHECK(bad.status == 1);
+  CHECK(line_count(bad.err) == 1);
+  CHECK_THAT(bad.err, Contains("bogus"));
+  CHECK(fs::exists(dir / "cornell" / "mark.png"));
+  // A folder that holds anything else is never replaced.
+  std::ofstream(dir / "notes.txt") << "mine\n";
+  const Result refused = run_linespace(report);
+  CHECK(refused.status == 1);
+  CHECK(line_count(refused.err) == 1);
+  CHECK_THAT(refused.err, Contains("is not an earlier report"));
+  CHECK(fs::exists(dir / "notes.txt"));
+
+  // accuracy --images: a failed run leaves no folder; a complete one holds every row's images.
+  const fs::path images = scratch() / "accuracy_images";
+  fs::remove_all(images);
+  const std::string accuracy = "accuracy cornell --size 16x16 --frames 1 --images " + images.string();
+  CHECK(run_linespace(accuracy + " --backend bogus").status == 1);
+  CHECK_FALSE(fs::exists(images));
+  REQUIRE(run_linespace(accuracy).status == 0);
+  CHECK(fs::exists(images / "grid_diff.png"));
+  std::ofstream(images / "notes.txt") << "mine\n";
+  const Result kept = run_linespace(accuracy);
+  CHECK(kept.status == 1);
+  CHECK_THAT(kept.err, Contains("--images DIR"));
+  CHECK(fs::exists(images / "notes.txt"));
+  for (const auto& entry : fs::directory_iterator(scratch())) {
+    const std::string name = entry.path().filename().string();
+    CHECK(name.find(".partial-") == std::string::npos);
+  }
 }

@@ -151,7 +151,8 @@ TEST_CASE("play and render --camera reject bad input with one line and write no 
       {"play cornell --path orbit:3 --trace nearest" + frames, "nearest"},
       {"play cornell --path orbit:3 -o " + (dir / "frames" / "still.png").string(), "%d"},
       {"play cornell --path orbit:3 -o " + (dir / "frames" / "%d_%d.png").string(), "%d"},
-      {"play cornell --path orbit:3 -o " + (dir / "nowhere" / "%d.png").string(), "does not exist"},
+      {"play cornell --path orbit:3 -o " + (dir / "nowhere" / "deeper" / "%d.png").string(), "does not exist"},
+      {"play cornell --path orbit:3 -o " + (dir / "f%d" / "a.png").string(), "not in its folder"},
       {"render cornell --camera " + (dir / "badcamera.json").string() + " -o " + (dir / "frames" / "r.png").string(),
        "camera.target"},
       {"render cornell --camera " + (dir / "missing.json").string() + " -o " + (dir / "frames" / "r.png").string(),
@@ -165,4 +166,29 @@ TEST_CASE("play and render --camera reject bad input with one line and write no 
     CHECK(r.err.find(mentions) != std::string::npos);
     CHECK(fs::is_empty(dir / "frames"));
   }
+}
+
+TEST_CASE("play writes its frames folder whole or not at all, and replaces only earlier frames", "[play][cli]") {
+  const fs::path dir = scratch() / "frames_whole";
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  const std::string play = "play cornell --path orbit:200 --size 48x48 -o " + (dir / "f%03d.png").string();
+  // Killed as soon as its first frame is written, in FOLDER or beside it: no FOLDER is left.
+  REQUIRE(ls::test::killed_while_writing(play, dir, "f*.png"));
+  CHECK_FALSE(fs::exists(dir));
+  // Complete: every frame; a second, shorter run replaces the whole folder.
+  REQUIRE(run_linespace("play cornell --path orbit:3 --size 16x16 -o " + (dir / "f%03d.png").string()).status == 0);
+  CHECK(fs::exists(dir / "f002.png"));
+  REQUIRE(run_linespace("play cornell --path orbit:2 --size 16x16 -o " + (dir / "f%03d.png").string()).status == 0);
+  CHECK(fs::exists(dir / "f001.png"));
+  CHECK_FALSE(fs::exists(dir / "f002.png"));
+  // A folder holding anything but this pattern's frames is refused and left as it was.
+  std::ofstream(dir / "holiday.png") << "mine";
+  const auto refused = run_linespace("play cornell --path orbit:2 --size 16x16 -o " + (dir / "f%03d.png").string());
+  INFO(refused.err);
+  CHECK(refused.status == 1);
+  CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+  CHECK(refused.err.find("earlier frames f%03d.png") != std::string::npos);
+  CHECK(fs::exists(dir / "holiday.png"));
+  CHECK(fs::exists(dir / "f001.png"));
 }

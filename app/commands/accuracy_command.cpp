@@ -48,6 +48,16 @@ struct AccuracyArgs {
 const std::map<std::string, std::pair<double, double>> kThesisTable1 = {
     {"cornell", {40, 4}}, {"teapot", {1549, 199}}, {"bunny", {10862, 682}}, {"dragon", {99551, 4268}}, {"sponza", {39157, 2443}}};
 
+// May accuracy --images replace this folder? When it holds PNG images alone.
+bool is_image_folder(const std::string& folder) { return holds_only(folder, {"*.png"}); }
+
+// May report replace this folder? When it holds an earlier report: report.md
+// beside its scenes' .json, .csv and plot files, and a folder of images each.
+bool earlier_report(const std::string& folder) {
+  return std::filesystem::exists(std::filesystem::path(folder) / "report.md") &&
+         holds_only(folder, {"*.md", "*.json", "*.csv", "*.png"}, true);
+}
+
 const nlohmann::json* find_row(const nlohmann::json& result, const std::string& sort, const std::string& trace, bool plane) {
   for (const auto& r : result["rows"])
     if (r["structure"] == "linespace" && r["sort"] == sort && r["trace"] == trace && r["plane"] == plane) return &r;
@@ -192,7 +202,17 @@ void add_accuracy_command(CLI::App& app) {
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
       throw Error("--frames, --k and --min-candidates must be at least 1");
     const Scene scene = load_scene_with(args->scene, args->overrides, args->options.line_space);
-    const nlohmann::json result = run_accuracy(scene, args->options);
+    // The images go into a folder put in place once every row has written its
+    // own; an existing folder is replaced only if it holds PNG files alone.
+    std::unique_ptr<StagedFolder> images;
+    AccuracyOptions options = args->options;
+    if (!options.images.empty()) {
+      images = std::make_unique<StagedFolder>(options.images, is_image_folder, "holds files other than PNG images",
+                                              "--images DIR");
+      options.images = images->path();
+    }
+    const nlohmann::json result = run_accuracy(scene, options);
+    if (images) images->commit();
     if (!args->json.empty()) write_text(args->json, result.dump(2) + "\n");
     if (!args->csv.empty()) write_text(args->csv, to_csv(result));
     if (!args->plot.empty()) plot_accuracy(result, args->plot);
@@ -223,7 +243,10 @@ void add_report_command(CLI::App& app) {
     parse_layout(*layout);
     std::vector<Scene> loaded;
     for (const std::string& s : *scenes) loaded.push_back(load_scene_with(s, *overrides, *line_space));
-    std::filesystem::create_directories(*dir);
+    // The report is written into a folder beside DIR and put in place when
+    // complete; an existing DIR is replaced only if it holds an earlier report.
+    StagedFolder staged(*dir, earlier_report, "is not an earlier report (report.md with its .json, .csv, .png files)");
+    const std::string out = staged.path();
     std::vector<nlohmann::json> results;
     for (const Scene& scene : loaded) {
       AccuracyOptions options;
@@ -231,13 +254,14 @@ void add_report_command(CLI::App& app) {
       options.backend = *backend;
       options.line_space = *line_space;
       options.layout = *layout;
-      options.images = *dir + "/" + scene.name;
+      options.images = out + "/" + scene.name;
       results.push_back(run_accuracy(scene, options));
-      write_text(*dir + "/" + scene.name + ".json", results.back().dump(2) + "\n");
-      write_text(*dir + "/" + scene.name + ".csv", to_csv(results.back()));
-      plot_accuracy(results.back(), *dir + "/" + scene.name + "_accuracy.png");
+      write_text(out + "/" + scene.name + ".json", results.back().dump(2) + "\n");
+      write_text(out + "/" + scene.name + ".csv", to_csv(results.back()));
+      plot_accuracy(results.back(), out + "/" + scene.name + "_accuracy.png");
     }
-    write_text(*dir + "/report.md", report_markdown(results, *dir));
+    write_text(out + "/report.md", report_markdown(results, out));
+    staged.commit();
     std::printf("wrote %s/report.md\n", dir->c_str());
   });
 }

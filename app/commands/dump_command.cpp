@@ -54,15 +54,7 @@ struct DumpArgs {
 
 // May dump replace `folder`? When it is a folder of index.json and .bin files
 // only (an earlier dump), or empty.
-bool earlier_dump(const std::string& folder) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) return false;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
-    const std::filesystem::path name = entry.path().filename();
-    if (!entry.is_regular_file() || (name != "index.json" && name.extension() != ".bin")) return false;
-  }
-  return !ec;
-}
+bool earlier_dump(const std::string& folder) { return holds_only(folder, {"index.json", "*.bin"}); }
 
 // One little-endian float32 per element (the bits as they are).
 void write_floats(const std::string& path, const std::vector<float>& values) {

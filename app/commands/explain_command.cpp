@@ -47,12 +47,7 @@ struct ExplainArgs {
 // May `folder` be replaced? When it holds an earlier walkthrough (an index.md
 // with only PNG files beside it).
 bool earlier_walkthrough(const std::string& folder) {
-  bool earlier = fs::is_directory(folder) && fs::exists(fs::path(folder) / "index.md");
-  if (earlier)
-    for (const auto& entry : fs::directory_iterator(folder))
-      earlier = earlier && entry.is_regular_file() &&
-                (entry.path().filename() == "index.md" || entry.path().extension() == ".png");
-  return earlier;
+  return fs::exists(fs::path(folder) / "index.md") && holds_only(folder, {"index.md", "*.png"});
 }
 
 std::string index_header(const ExplainInput& in, const ExplainArgs& args) {

@@ -7,9 +7,12 @@
 // and traces them with the built backend, exactly as `render --camera` traces
 // one camera. Per frame it keeps the trace time (wall and the process' CPU
 // time), rays per second and triangle tests per ray; the summary is the median
-// and the worst frame rate. With -o each frame's image is written whole
-// (common/outputs/output_files.h) as soon as it is traced: on an error in frame k the
-// frames before k stay on disk, each complete, and no JSON is written.
+// and the worst frame rate. With -o FOLDER/NAME%04d.png the frames go into a
+// folder of their own, written beside FOLDER and put in place once the last
+// frame is written (common/outputs/output_files.h): a failed or killed run
+// leaves no FOLDER, and an existing one is replaced only if it holds images of
+// the pattern's format alone. A pattern without a folder writes into the
+// current folder, each frame whole.
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -73,6 +76,15 @@ class FramePattern {
       throw Error("-o expects an image name with %d, %Nd or %0Nd for the frame index (e.g. frames/%04d.png), got '" +
                   pattern + "'");
   }
+  // Is `name` one this pattern makes (for some frame index)?
+  bool matches(const std::string& name) const {
+    if (name.size() <= prefix_.size() + suffix_.size() || name.compare(0, prefix_.size(), prefix_) != 0 ||
+        name.compare(name.size() - suffix_.size(), suffix_.size(), suffix_) != 0)
+      return false;
+    const std::string number = name.substr(prefix_.size(), name.size() - prefix_.size() - suffix_.size());
+    const size_t digits = number.find_first_not_of(' ');
+    return digits != std::string::npos && number.find_first_not_of("0123456789", digits) == std::string::npos;
+  }
   std::string operator()(int index) const {
     std::string number = std::to_string(index);
     if (static_cast<int>(number.size()) < width_) number.insert(0, width_ - number.size(), zero_ ? '0' : ' ');
@@ -95,12 +107,34 @@ void run_play(const PlayArgs& args) {
   if (args.path.empty()) throw Error("play needs --path orbit:F or --path FILE.json");
   const CameraPath path = parse_camera_path(args.path);
   std::unique_ptr<FramePattern> pattern;
+  std::unique_ptr<StagedFolder> frame_folder;
   if (!args.images.empty()) {
+    const std::filesystem::path images(args.images);
+    std::filesystem::path folder = images.parent_path();
+    if (!folder.empty() && std::filesystem::absolute(folder).lexically_normal() ==
+                               std::filesystem::current_path().lexically_normal() / "")
+      folder.clear();  // ./NAME%04d.png: the current folder, as NAME%04d.png
+    if (folder.string().find('%') != std::string::npos)
+      throw Error("-o takes the frame index in the image's name, not in its folder: got '" + args.images + "'");
     pattern = std::make_unique<FramePattern>(args.images);
-    const std::filesystem::path folder = std::filesystem::path((*pattern)(0)).parent_path();
-    if (!folder.empty() && !std::filesystem::is_directory(folder))
-      throw Error("cannot write frames '" + args.images + "': folder '" + folder.string() + "' does not exist");
+    if (!folder.empty()) {
+      const std::filesystem::path parent = std::filesystem::absolute(folder).lexically_normal().parent_path();
+      if (!std::filesystem::is_directory(parent))
+        throw Error("cannot write frames '" + args.images + "': folder '" + parent.string() + "' does not exist");
+      const FramePattern frame_name(images.filename().string());
+      frame_folder = std::make_unique<StagedFolder>(
+          folder.string(),
+          [&frame_name](const std::string& f) {
+            return holds_only(f, [&frame_name](const std::string& name) { return frame_name.matches(name); });
+          },
+          "holds files other than earlier frames " + images.filename().string(), "frames folder");
+    }
   }
+  // Where frame k's image goes: its name in the staged folder, or in the current one.
+  auto frame_image = [&](int k) {
+    const std::filesystem::path image = (*pattern)(k);
+    return frame_folder ? (std::filesystem::path(frame_folder->path()) / image.filename()).string() : image.string();
+  };
 
   // The scene on its lattice, every frame's camera, the structure built once.
   const Scene scene = load_scene_with(args.scene, args.overrides, args.options.line_space);
@@ -116,7 +150,7 @@ void run_play(const PlayArgs& args) {
     const std::clock_t cpu_start = std::clock();
     const Frame frame = built.render(gs, cameras[k]);
     const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    if (pattern) write_image((*pattern)(static_cast<int>(k)), frame.width, frame.height, frame.rgb);
+    if (pattern) write_image(frame_image(static_cast<int>(k)), frame.width, frame.height, frame.rgb);
     frame_ms.push_back(frame.render_ms);
     rays += frame.counters.rays;
     tests += frame.counters.triangle_tests;
@@ -130,6 +164,8 @@ void run_play(const PlayArgs& args) {
                                            : 0.0},
                       {"camera", camera_json(cameras[k])}});
   }
+
+  if (frame_folder) frame_folder->commit();
 
   // The summary: median and worst frame rate of the trace.
   const double median_ms = median(frame_ms);

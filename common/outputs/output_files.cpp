@@ -47,11 +47,16 @@ void write_atomically(const std::string& path, const std::function<void(const st
 }
 
 StagedFolder::StagedFolder(const std::string& folder, const std::function<bool(const std::string&)>& may_replace,
-                           const std::string& refusal) {
-  const fs::path target = fs::absolute(folder).lexically_normal();
+                           const std::string& refusal, const std::string& option) {
+  fs::path target = fs::absolute(folder).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "DIR/" is DIR
   folder_ = target.string();
+  // DIR is replaced as a whole: it may not be the current folder or hold it.
+  const std::string here = fs::current_path().lexically_normal().string() + "/";
+  if (here.rfind(folder_ + "/", 0) == 0 || folder_ == "/")
+    throw Error("cannot write output folder '" + folder + "': it is or holds the current folder; choose another " + option);
   if (fs::exists(target) && !may_replace(folder_))
-    throw Error("'" + folder + "' exists and " + refusal + ": choose another -o DIR");
+    throw Error("'" + folder + "' exists and " + refusal + ": choose another " + option);
   const fs::path staging = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
   staging_ = staging.string();
   std::error_code ec;
@@ -72,6 +77,32 @@ void StagedFolder::commit() {
   if (!ec) fs::rename(staging_, folder_, ec);
   if (ec) throw Error("cannot put output folder '" + folder_ + "' in place: " + ec.message());
   committed_ = true;
+}
+
+bool holds_only(const std::string& folder, const std::vector<std::string>& names, bool with_subfolders) {
+  // Is `file` one of `names`: its exact name, or its extension as "*.ext"?
+  auto named = [&names](const std::string& file) {
+    for (const std::string& name : names) {
+      const bool by_extension = name.size() > 1 && name[0] == '*';
+      if (by_extension ? fs::path(file).extension() == name.substr(1) : file == name) return true;
+    }
+    return false;
+  };
+  return holds_only(folder, named, with_subfolders);
+}
+
+bool holds_only(const std::string& folder, const std::function<bool(const std::string&)>& is_output_name,
+                bool with_subfolders) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return false;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_directory(ec)) {
+      if (!with_subfolders) return false;
+      continue;
+    }
+    if (!it->is_regular_file(ec) || !is_output_name(it->path().filename().string())) return false;
+  }
+  return !ec;
 }
 
 void write_ids(const std::string& path, const std::vector<uint32_t>& ids) {

@@ -33,18 +33,19 @@ void write_text(const std::string& path, const std::string& text);
 // `path` once `fill` returns (and removed if it throws).
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& fill);
 
-// A folder written whole or not at all (dump -o, explain -o). Its files go into
+// A folder written whole or not at all (dump -o, explain -o, report -o,
+// accuracy --images, play's frames). Its files go into
 // DIR.partial-PID beside DIR; commit() moves that onto DIR (an earlier DIR out,
 // the new one in), and a StagedFolder gone without commit() removes it. So a
 // run that fails never leaves a DIR, and a killed one at most its .partial-PID
 // folder, never a DIR that looks complete. An existing DIR is replaced only if
 // `may_replace(DIR)` says it is an earlier output of the same command; else the
 // constructor refuses, before any work: "'DIR' exists and <refusal>: choose
-// another -o DIR".
+// another <option>".
 class StagedFolder {
  public:
   StagedFolder(const std::string& folder, const std::function<bool(const std::string&)>& may_replace,
-               const std::string& refusal);
+               const std::string& refusal, const std::string& option = "-o DIR");
   ~StagedFolder();
   StagedFolder(const StagedFolder&) = delete;
   StagedFolder& operator=(const StagedFolder&) = delete;
@@ -58,6 +59,16 @@ class StagedFolder {
   std::string folder_, staging_;
   bool committed_ = false;
 };
+
+// Does `folder` hold only files named by `names` (an exact file name, or
+// "*.ext" for any file with that extension), in subfolders too when
+// `with_subfolders`? The test of "an earlier output of this command" that a
+// StagedFolder may replace. An empty folder holds only such files; a path that
+// is no folder does not.
+bool holds_only(const std::string& folder, const std::vector<std::string>& names, bool with_subfolders = false);
+// The same with the test of a file's name (not its path) given.
+bool holds_only(const std::string& folder, const std::function<bool(const std::string&)>& is_output_name,
+                bool with_subfolders = false);
 
 }  // namespace ls
 
