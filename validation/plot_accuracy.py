@@ -20,7 +20,7 @@ def main():
     with open(sys.argv[1]) as f:
         result = json.load(f)
     rows = result["rows"]
-    fig, ax = plt.subplots(figsize=(8, 5.5))
+    fig, ax = plt.subplots(figsize=(10, 5.5))
     colors = {"none": "black", "intersection": "tab:blue", "projection": "tab:orange", "mean-projection": "tab:green",
               "depth-bound": "tab:purple"}
     markers = {"closest": "o", "first-candidate": "v", "first-nk": "s", "first-hit": "D", "exact-early-out": "X"}
@@ -48,12 +48,21 @@ def main():
     ax.set_yscale("symlog", linthresh=0.01)
     ax.set_title(f"{result['scene']}: error against run time ({result['size'][0]}x{result['size'][1]}, "
                  f"grid {'x'.join(map(str, result['grid']))}, N={result['patches']})")
+    # The legend goes to the right of the axes, outside them, so that it covers
+    # no point on any scene, wherever the points fall.
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
-    ax.legend(unique.values(), unique.keys(), fontsize=7, loc="upper right")
+    legend = ax.legend(unique.values(), unique.keys(), fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                       borderaxespad=0.0)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(sys.argv[2], dpi=110)
+    # Check it: the legend's box and the axes' box do not overlap on the canvas.
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    box, axes_box = legend.get_window_extent(renderer), ax.get_window_extent(renderer)
+    if box.x0 < axes_box.x1 and axes_box.x0 < box.x1 and box.y0 < axes_box.y1 and axes_box.y0 < box.y1:
+        sys.exit("plot_accuracy.py: the legend overlaps the axes")
+    fig.savefig(sys.argv[2], dpi=110, bbox_inches="tight")
 
 
 if __name__ == "__main__":
