@@ -2,13 +2,16 @@
 // script moves the camera, switches methods and takes screenshots, which the
 // viewer reads back from the window's framebuffer. Each screenshot must equal
 // `render` of the same camera and settings pixel for pixel (the window shows
-// the traced frame at 1:1, not a rescaled copy), and switching the method
+// every texel as a block of its own colour, read back at the texels' centres),
+// the frame fills the window's free area with its aspect ratio kept, at any
+// window size, and switching the method
 // must change the frame as the method does (first-candidate leaves holes,
 // switching back to closest gives the exact frame again). With the reference
 // and the OpenCL backend. Bad input (no display, bad script, bad setting)
 // gets one line and exit status 1.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -116,6 +119,82 @@ TEST_CASE("view: scripted screenshots equal render of the same camera and settin
   }
 }
 
+TEST_CASE("view: the frame fills the window's free area with its aspect ratio, at two window sizes", "[view][cli]") {
+  LS_SKIP_UNLESS(have_xvfb(), "xvfb-run (Debian package xvfb)");
+  const fs::path dir = scratch() / "fill";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto at = [&](const std::string& name) { return (dir / name).string(); };
+  // A frame wider than high; one window where the free area's width binds the
+  // frame, one where its height does.
+  const int frame_w = 128, frame_h = 96, panel = 330;  // the panel's column (viewer/viewer_window.cpp)
+  const std::vector<std::pair<int, int>> windows = {{800, 600}, {1100, 400}};
+  std::ofstream script(dir / "script.txt");
+  for (size_t i = 0; i < windows.size(); ++i)
+    script << "window " << windows[i].first << " " << windows[i].second << "\n"
+           << "screenshot-window " << at("window" + std::to_string(i) + ".png") << "\n"
+           << "screenshot " << at("frame" + std::to_string(i) + ".png") << "\n";
+  script.close();
+  const std::string settings = "cornell --size " + std::to_string(frame_w) + "x" + std::to_string(frame_h);
+  const auto viewed = run_view(settings + " --script " + at("script.txt"));
+  INFO("view: " << viewed.err);
+  REQUIRE(viewed.status == 0);
+  REQUIRE(run_linespace("render " + settings + " -o " + at("render.png")).status == 0);
+  const std::vector<uint8_t> rendered = image(dir / "render.png");
+  // The window's background (glClearColor 0.12) is no colour of the frame, so
+  // the frame is where the free area is not background.
+  const uint8_t background = 31;
+  auto is_background = [&](const std::vector<uint8_t>& rgb, size_t pixel) {
+    return rgb[3 * pixel] == background && rgb[3 * pixel + 1] == background && rgb[3 * pixel + 2] == background;
+  };
+  size_t background_in_frame = 0;
+  for (size_t p = 0; p < rendered.size() / 3; ++p) background_in_frame += is_background(rendered, p);
+  REQUIRE(background_in_frame == 0);
+
+  for (size_t i = 0; i < windows.size(); ++i) {
+    const auto [window_w, window_h] = windows[i];
+    INFO("window " << window_w << " x " << window_h);
+    int w = 0, h = 0;
+    const std::vector<uint8_t> shot = ls::read_image(at("window" + std::to_string(i) + ".png"), w, h);
+    REQUIRE(w == window_w);
+    REQUIRE(h == window_h);
+    // The frame's box: the pixels of the free area that are not background.
+    const int free_w = window_w - panel;
+    int x0 = free_w, y0 = h, x1 = -1, y1 = -1;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < free_w; ++x)
+        if (!is_background(shot, static_cast<size_t>(y) * w + x))
+          x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    const int box_w = x1 - x0 + 1, box_h = y1 - y0 + 1;
+    INFO("frame drawn at " << x0 << "," << y0 << " size " << box_w << " x " << box_h);
+    // It fills the free area along one side and stays inside it along the other...
+    const bool width_binds = free_w * frame_h <= h * frame_w;
+    CHECK((width_binds ? box_w : box_h) == (width_binds ? free_w : h));
+    CHECK(box_w <= free_w);
+    CHECK(box_h <= h);
+    // ... keeps the frame's aspect ratio to the pixel, is centred, and is whole:
+    // no background pixel inside it.
+    CHECK(std::abs(box_w * frame_h - box_h * frame_w) <= std::max(frame_w, frame_h));
+    CHECK(std::abs(x0 - (free_w - 1 - x1)) <= 1);
+    CHECK(std::abs(y0 - (h - 1 - y1)) <= 1);
+    int holes = 0;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) holes += is_background(shot, static_cast<size_t>(y) * w + x);
+    CHECK(holes == 0);
+    // Its pixel at each texel's centre is that texel of render's frame, and
+    // the screenshot of the frame is render's frame.
+    std::vector<uint8_t> sampled(rendered.size());
+    for (int y = 0; y < frame_h; ++y)
+      for (int x = 0; x < frame_w; ++x) {
+        const size_t from = static_cast<size_t>(y0 + (2 * y + 1) * box_h / (2 * frame_h)) * w +
+                            (x0 + (2 * x + 1) * box_w / (2 * frame_w));
+        std::copy_n(&shot[3 * from], 3, &sampled[3 * (static_cast<size_t>(y) * frame_w + x)]);
+      }
+    CHECK(sampled == rendered);
+    CHECK(image(dir / ("frame" + std::to_string(i) + ".png")) == rendered);
+  }
+}
+
 TEST_CASE("view: no display, a bad script or a bad setting get one line and exit 1", "[view][cli]") {
   const fs::path dir = scratch();
   fs::create_directories(dir);
@@ -126,6 +205,7 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
   std::ofstream(dir / "switch.txt") << "set shadows maybe\n";
   std::ofstream(dir / "value.txt") << "screenshot " << (dir / "never.png").string() << "\nset trace nearest\n";
   std::ofstream(dir / "combination.txt") << "set structure grid\nset sort projection\n";
+  std::ofstream(dir / "window.txt") << "window 800 0.5\n";
   const std::string bin = LINESPACE_BINARY;
   std::vector<std::pair<std::string, std::string>> cases = {
       {"env -u DISPLAY -u WAYLAND_DISPLAY " + bin + " view cornell --size 32x32 --script " + (dir / "ok.txt").string(),
@@ -135,6 +215,7 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
       {bin + " view cornell --script " + (dir / "numbers.txt").string(), "'ten' is not a number"},
       {bin + " view cornell --script " + (dir / "setting.txt").string(), "no such setting"},
       {bin + " view cornell --script " + (dir / "switch.txt").string(), "on or off"},
+      {bin + " view cornell --script " + (dir / "window.txt").string(), "'window' expects whole pixels"},
       {bin + " view cornell --no-such-option", "--no-such-option"},
       {bin + " view cornell --trace nearest", "nearest"},
       // A bad setting or combination is found before the window opens, however late in the script.
@@ -157,4 +238,8 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
   std::ofstream(dir / "nowhere.txt") << "screenshot " << (dir / "no_folder" / "x.png").string() << "\n";
   check_refused(xvfb_run() + bin + " view cornell --size 32x32 --script " + (dir / "nowhere.txt").string(),
                 "does not exist");
+  // So does a window too small for the panel and a frame.
+  std::ofstream(dir / "small.txt") << "window 200 300\n";
+  check_refused(xvfb_run() + bin + " view cornell --size 32x32 --script " + (dir / "small.txt").string(),
+                "the window must be at least");
 }

@@ -68,6 +68,9 @@ void apply_step(const ScriptStep& step, ViewSession& session, ViewerWindow& wind
     case ScriptStep::reset:
       session.reset_camera();
       break;
+    case ScriptStep::window_size:
+      window.resize(static_cast<int>(step.a), static_cast<int>(step.b));
+      break;
     case ScriptStep::set: {
       const ViewSettings next = with_setting(session.settings(), step.name, step.value);
       if (session.needs_build(next)) show_building(session, window, next.options);

@@ -2,6 +2,7 @@
 #include "viewer_window.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -15,8 +16,9 @@
 namespace ls {
 namespace {
 
-constexpr int kPanelWidth = 330;   // pixels right of the frame
-constexpr int kMinHeight = 620;    // so the panel fits beside a small frame
+constexpr int kPanelWidth = 330;   // screen pixels: the panel's column at the right
+constexpr int kMinHeight = 620;    // the first window's height at least, so the panel fits
+constexpr int kMinFree = 64;       // the smallest free area a resized window keeps, each way
 
 // GLFW reports errors through a callback; the last one names the problem.
 std::string g_glfw_error;
@@ -47,8 +49,8 @@ ViewerWindow::ViewerWindow(int frame_width, int frame_height, const std::string&
   glfwSetErrorCallback(remember_glfw_error);
   if (!glfwInit()) throw Error("view cannot open a window: " + g_glfw_error);
 
-  // A fixed-size window: the frame at 1:1 and the panel beside it.
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  // The first window: the frame at 1:1 and the panel beside it; resizable.
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfwWindowHint(GLFW_RED_BITS, 8);
   glfwWindowHint(GLFW_GREEN_BITS, 8);
   glfwWindowHint(GLFW_BLUE_BITS, 8);
@@ -60,6 +62,7 @@ ViewerWindow::ViewerWindow(int frame_width, int frame_height, const std::string&
     glfwTerminate();
     throw Error("view cannot open an OpenGL 3.0 window: " + g_glfw_error);
   }
+  glfwSetWindowSizeLimits(window_, kPanelWidth + kMinFree, kMinFree, GLFW_DONT_CARE, GLFW_DONT_CARE);
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);  // trace as fast as it goes; the frame time is the tracer's
   glfwSetScrollCallback(window_, collect_scroll);
@@ -157,18 +160,48 @@ void ViewerWindow::begin_panel() {
   ImGui::NewFrame();
 }
 
-float ViewerWindow::panel_x() const {
-  return static_cast<float>(frame_width_) / ImGui::GetIO().DisplayFramebufferScale.x;
+void ViewerWindow::resize(int width, int height) {
+  if (width < kPanelWidth + kMinFree || height < kMinFree)
+    throw Error("view: the window must be at least " + std::to_string(kPanelWidth + kMinFree) + " x " +
+                std::to_string(kMinFree) + " pixels (the panel is " + std::to_string(kPanelWidth) + " wide)");
+  glfwSetWindowSize(window_, width, height);
+  // Wait (a little) for the window system to apply it; the framebuffer follows.
+  for (int tries = 0; tries < 100; ++tries) {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    if (w == width && h == height) break;
+    glfwWaitEventsTimeout(0.01);
+  }
 }
-float ViewerWindow::panel_width() const { return ImGui::GetIO().DisplaySize.x - panel_x(); }
+
+float ViewerWindow::panel_x() const { return ImGui::GetIO().DisplaySize.x - panel_width(); }
+float ViewerWindow::panel_width() const { return static_cast<float>(kPanelWidth); }
 float ViewerWindow::panel_height() const { return ImGui::GetIO().DisplaySize.y; }
 
+ViewerWindow::FrameRect ViewerWindow::frame_rect() const {
+  // The free area: the framebuffer left of the panel's column.
+  int width, height, window_width, window_height;
+  glfwGetFramebufferSize(window_, &width, &height);
+  glfwGetWindowSize(window_, &window_width, &window_height);
+  const double pixels_per_point = window_width > 0 ? static_cast<double>(width) / window_width : 1.0;
+  const int free_width = std::max(1, width - static_cast<int>(std::lround(kPanelWidth * pixels_per_point)));
+  // The largest rectangle of the frame's aspect ratio in it, centred.
+  const double scale = std::min(static_cast<double>(free_width) / frame_width_, static_cast<double>(height) / frame_height_);
+  FrameRect r;
+  r.width = std::max(1, std::min(free_width, static_cast<int>(std::lround(frame_width_ * scale))));
+  r.height = std::max(1, std::min(height, static_cast<int>(std::lround(frame_height_ * scale))));
+  r.x = (free_width - r.width) / 2;
+  r.y = (height - r.height) / 2;
+  return r;
+}
+
 void ViewerWindow::draw() {
-  // The frame: a quad over exactly frame_width x frame_height framebuffer
-  // pixels in the top-left corner, behind the panel.
+  // The frame: a quad over its rectangle of the free area, behind the panel.
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  const FrameRect r = frame_rect();
   ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)),
-                                           ImVec2(0, 0), ImVec2(frame_width_ / scale.x, frame_height_ / scale.y));
+                                           ImVec2(r.x / scale.x, r.y / scale.y),
+                                           ImVec2((r.x + r.width) / scale.x, (r.y + r.height) / scale.y));
   ImGui::Render();
   int width, height;
   glfwGetFramebufferSize(window_, &width, &height);
@@ -196,7 +229,24 @@ std::vector<uint8_t> ViewerWindow::read_pixels(int width, int height) const {
   return rgb;
 }
 
-std::vector<uint8_t> ViewerWindow::read_frame() const { return read_pixels(frame_width_, frame_height_); }
+std::vector<uint8_t> ViewerWindow::read_frame() const {
+  // The drawn frame, one pixel per texel: the window's pixel at each texel's
+  // centre. Texel i of a frame drawn w pixels wide covers the pixels from
+  // i * w / frame_width on, so its centre is pixel floor((i + 0.5) * w / frame_width).
+  int window_width, window_height;
+  const std::vector<uint8_t> window = read_window(window_width, window_height);
+  const FrameRect r = frame_rect();
+  std::vector<uint8_t> rgb(static_cast<size_t>(frame_width_) * frame_height_ * 3);
+  for (int y = 0; y < frame_height_; ++y) {
+    const int wy = r.y + static_cast<int>((y + 0.5) * r.height / frame_height_);
+    for (int x = 0; x < frame_width_; ++x) {
+      const int wx = r.x + static_cast<int>((x + 0.5) * r.width / frame_width_);
+      std::copy_n(&window[(static_cast<size_t>(wy) * window_width + wx) * 3], 3,
+                  &rgb[(static_cast<size_t>(y) * frame_width_ + x) * 3]);
+    }
+  }
+  return rgb;
+}
 
 std::vector<uint8_t> ViewerWindow::read_window(int& width, int& height) const {
   glfwGetFramebufferSize(window_, &width, &height);

@@ -1,12 +1,15 @@
 // viewer_window.h: the window of `linespace view`: GLFW, OpenGL and Dear ImGui.
 //
-// The window shows a traced frame as a texture at one texel per framebuffer
-// pixel in its top-left corner, and the settings panel (drawn by the caller
-// with Dear ImGui between begin_panel and draw) to its right, so the frame is
-// never scaled or covered. read_frame reads that corner back from the
-// framebuffer that was drawn, which is how screenshots are taken: what the
-// window shows, not the tracer's buffer. Everything GL is in this file; only
-// the linespace binary links it.
+// The window shows the settings panel (drawn by the caller with Dear ImGui
+// between begin_panel and draw) in a column of fixed width at its right, and
+// the traced frame as a texture in the rest, the free area: scaled to fill it
+// with its aspect ratio kept (nearest texel, so every texel is a block of
+// pixels of its own colour), centred, the rest of the free area dark. The
+// window can be resized; the frame follows. read_frame reads the frame back
+// from the framebuffer that was drawn, which is how screenshots are taken:
+// what the window shows, not the tracer's buffer, at one pixel per texel
+// (the drawn pixel at each texel's centre). Everything GL is in this file;
+// only the linespace binary links it.
 #ifndef LINESPACE_VIEWER_VIEWER_WINDOW_H
 #define LINESPACE_VIEWER_VIEWER_WINDOW_H
 
@@ -59,10 +62,22 @@ class ViewerWindow {
   // Show what draw() drew.
   void present();
 
-  // Where the panel goes: right of the frame, in window coordinates.
+  // Resize the window to width x height screen pixels (the script's `window`
+  // step; the user drags its border); ls::Error below the smallest size.
+  void resize(int width, int height);
+
+  // Where the panel goes: the column at the window's right, in window coordinates.
   float panel_x() const;
   float panel_width() const;
   float panel_height() const;
+
+  // Where the frame is drawn, in framebuffer pixels from the top-left: the
+  // largest rectangle of the frame's aspect ratio inside the free area,
+  // centred in it (whole pixels).
+  struct FrameRect {
+    int x, y, width, height;
+  };
+  FrameRect frame_rect() const;
 
  private:
   void close();  // the window, Dear ImGui and GLFW, whatever of them was started

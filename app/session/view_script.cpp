@@ -68,6 +68,12 @@ std::vector<ScriptStep> read_view_script(const std::string& path) {
     } else if (verb == "zoom") {
       const auto v = numbers(1, "CLICKS");
       step = ScriptStep::move(ScriptStep::zoom, v[0]);
+    } else if (verb == "window") {
+      const auto v = numbers(2, "WIDTH HEIGHT in pixels");
+      for (double d : v)
+        if (d != std::floor(d) || d < 1 || d > 16384)
+          fail(fmt::format("'window' expects whole pixels from 1 to 16384, got '{}'", d));
+      step = ScriptStep::move(ScriptStep::window_size, v[0], v[1]);
     } else if (verb == "reset" || verb == "quit") {
       if (w.size() != 1) fail(fmt::format("'{}' takes nothing after it", verb));
       step.kind = verb == "reset" ? ScriptStep::reset : ScriptStep::quit;
@@ -87,7 +93,7 @@ std::vector<ScriptStep> read_view_script(const std::string& path) {
                                                 : ScriptStep::save_camera;
       step.value = w[1];
     } else {
-      fail(fmt::format("unknown step '{}' (steps: orbit, fly, zoom, reset, set, screenshot, screenshot-window, save-camera, quit)", verb));
+      fail(fmt::format("unknown step '{}' (steps: orbit, fly, zoom, reset, set, window, screenshot, screenshot-window, save-camera, quit)", verb));
     }
     step.line = line;
     steps.push_back(step);

@@ -18,6 +18,8 @@
 //                          opencl), structure (linespace | grid), line-space,
 //                          layout, sort, trace, k, min-candidates (the values of
 //                          `render`'s options), plane, shadows, overlay (on | off)
+//   window WIDTH HEIGHT    resize the window to WIDTH x HEIGHT pixels (a drag
+//                          of its border): the frame fills the new free area
 //   screenshot FILE.png    the frame as displayed, read back from the window
 //   screenshot-window FILE.png  the whole window, panel included (for documentation)
 //   save-camera FILE.json  the current camera as a camera file ({"camera": ...},
@@ -35,9 +37,10 @@
 namespace ls {
 
 struct ScriptStep {
-  enum Kind { orbit, fly, zoom, reset, set, screenshot, screenshot_window, save_camera, quit };
+  enum Kind { orbit, fly, zoom, reset, set, window_size, screenshot, screenshot_window, save_camera, quit };
   Kind kind = quit;
-  double a = 0, b = 0, c = 0;  // orbit: yaw, pitch (degrees); fly: forward, right, up; zoom: clicks
+  double a = 0, b = 0, c = 0;  // orbit: yaw, pitch (degrees); fly: forward, right, up; zoom: clicks;
+                               // window: width, height (whole pixels)
   std::string name, value;     // set: NAME VALUE; screenshot, save-camera: the file in `value`
   int line = 0;                // in the script, for messages
 
