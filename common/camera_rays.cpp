@@ -20,13 +20,15 @@ ls_vec3d from(ls_vec3f v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
 
-ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs) {
+ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs) { return pinhole_camera(camera, gs, gs.image_size()); }
+
+ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs, ImageSize size) {
   // Non-finite input would make NaN rays: refuse it before anything is traced.
   for (const auto& [what, v] : {std::pair<const char*, ls_vec3f>{"eye", camera.eye}, {"target", camera.target}, {"up", camera.up}})
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
       throw Error(std::string("camera ") + what + " has a non-finite coordinate (" + std::to_string(v.x) + ", " +
                   std::to_string(v.y) + ", " + std::to_string(v.z) + ")");
-  if (gs.width < 1 || gs.height < 1) throw Error("image size must be positive");
+  if (size.width < 1 || size.height < 1) throw Error("image size must be positive");
   ls_pinhole c;
   c.eye = from(camera.eye);
   const ls_vec3d view = from(camera.target) - c.eye;
@@ -39,14 +41,14 @@ ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs) {
   if (!(camera.fov_y_degrees > 0.0f && camera.fov_y_degrees < 180.0f))
     throw Error("camera fov_y must be in (0, 180) degrees");
   c.half_height = std::tan(camera.fov_y_degrees * M_PI / 360.0);
-  c.half_width = c.half_height * gs.width / gs.height;
+  c.half_width = c.half_height * size.width / size.height;
   c.units_per_world = {gs.units_per_world[0], gs.units_per_world[1], gs.units_per_world[2]};
   // The eye in grid space, once.
   c.eye_grid = ls_v3f(static_cast<float>((c.eye.x - gs.world_lo[0]) * gs.units_per_world[0]),
                       static_cast<float>((c.eye.y - gs.world_lo[1]) * gs.units_per_world[1]),
                       static_cast<float>((c.eye.z - gs.world_lo[2]) * gs.units_per_world[2]));
-  c.width = gs.width;
-  c.height = gs.height;
+  c.width = size.width;
+  c.height = size.height;
   return c;
 }
 
@@ -56,11 +58,15 @@ void throw_bad_camera_ray(int x, int y) {
 }
 
 std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs) {
-  const ls_pinhole c = pinhole_camera(camera, gs);
-  std::vector<ls_ray> rays(static_cast<size_t>(gs.width) * gs.height);
-  for (int y = 0; y < gs.height; ++y)
-    for (int x = 0; x < gs.width; ++x) {
-      ls_ray& r = rays[static_cast<size_t>(y) * gs.width + x];
+  return primary_rays(camera, gs, gs.image_size());
+}
+
+std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& gs, ImageSize size) {
+  const ls_pinhole c = pinhole_camera(camera, gs, size);
+  std::vector<ls_ray> rays(static_cast<size_t>(size.width) * size.height);
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x) {
+      ls_ray& r = rays[static_cast<size_t>(y) * size.width + x];
       r = ls_pinhole_ray(&c, x, y);
       if (!ls_camera_ray_ok(r)) throw_bad_camera_ray(x, y);
     }

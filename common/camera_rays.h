@@ -23,6 +23,8 @@ namespace ls {
 // non-finite or coincident eye and target, an up along the view, a field of
 // view outside (0, 180) degrees or an empty image.
 ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs);
+// The same for an image of another size (a preview: view's moving frames).
+ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs, ImageSize size);
 
 // The ls::Error of a pixel whose ray is not ls_camera_ray_ok.
 [[noreturn]] void throw_bad_camera_ray(int x, int y);
@@ -30,6 +32,7 @@ ls_pinhole pinhole_camera(const Camera& camera, const GridScene& gs);
 // Rays in row-major order from the top-left pixel; width * height of them.
 // Throws as pinhole_camera, and for a pixel whose ray is not ls_camera_ray_ok.
 std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& grid_scene);
+std::vector<ls_ray> primary_rays(const Camera& camera, const GridScene& grid_scene, ImageSize size);
 
 // Where a grid-space point appears in the image of `camera`: (x, y) in pixel
 // units from the image's top-left corner (pixel (i, j) covers [i, i+1) x

@@ -2,9 +2,11 @@
 #include "common/frame.h"
 
 #include <chrono>
+#include <string>
 #include <type_traits>
 
 #include "common/elapsed.h"
+#include "common/error.h"
 #include "common/portable/pixel.h"
 
 namespace ls {
@@ -13,10 +15,15 @@ static_assert(sizeof(ls_vec3f) == 3 * sizeof(float) && std::is_standard_layout_v
               "pixel.h reads a triangle's vertices as 9 consecutive floats");
 
 Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, const Tracer& tracer) {
+  return render_frame(scene, rays, tracer, scene.image_size());
+}
+
+Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, const Tracer& tracer, ImageSize size) {
   Frame frame;
-  frame.width = scene.width;
-  frame.height = scene.height;
-  const size_t pixels = static_cast<size_t>(scene.width) * scene.height;
+  frame.width = size.width;
+  frame.height = size.height;
+  const size_t pixels = static_cast<size_t>(size.width) * size.height;
+  if (rays.size() != pixels) throw Error("render: " + std::to_string(rays.size()) + " rays for " + std::to_string(pixels) + " pixels");
   // Every pixel writes all four (step 3).
   frame.rgb.resize(3 * pixels);
   frame.ids.resize(pixels);

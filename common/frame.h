@@ -30,6 +30,8 @@ struct Frame {
 };
 
 Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& primary_rays, const Tracer& tracer);
+// The same for an image of another size than the scene's (a preview): one ray per pixel of `size`.
+Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& primary_rays, const Tracer& tracer, ImageSize size);
 
 }  // namespace ls
 

@@ -30,6 +30,11 @@ namespace ls {
 // N = 24). Larger N is refused at load rather than failing mid-build.
 constexpr int kMaxPatches = 24;
 
+// The size of a traced image, in pixels.
+struct ImageSize {
+  int width = 0, height = 0;
+};
+
 struct GridScene {
   ls_grid grid{};
   std::array<double, 3> world_lo{0, 0, 0};         // world point mapped to grid origin
@@ -40,8 +45,9 @@ struct GridScene {
   std::vector<ls_vec3f> albedo;                          // per triangle
   std::vector<ls_light> lights;                          // grid-space positions
   ls_shading shading{};                                  // parameters of the shade function
-  int width = 0, height = 0;
+  int width = 0, height = 0;  // the image's size, which a frame may override (ImageSize)
 
+  ImageSize image_size() const { return {width, height}; }
   size_t triangle_count() const { return triangles.size(); }
   // The lattice corners of triangle t, as int64 for the exact predicates.
   void lattice_triangle(size_t t, ls_vec3l& a, ls_vec3l& b, ls_vec3l& c) const;

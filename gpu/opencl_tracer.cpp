@@ -194,7 +194,11 @@ OpenClKernel OpenClTracer::kernel_with_structure(const char* name) const {
   return k;
 }
 
-Frame OpenClTracer::render(const Camera& camera) const { return render_frame(nullptr, pinhole_camera(camera, scene_)); }
+Frame OpenClTracer::render(const Camera& camera) const { return render(camera, scene_.image_size()); }
+
+Frame OpenClTracer::render(const Camera& camera, ImageSize size) const {
+  return render_frame(nullptr, pinhole_camera(camera, scene_, size));
+}
 
 Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
@@ -206,10 +210,10 @@ Frame OpenClTracer::render(const std::vector<ls_ray>& rays) const {
   return render_frame(&rays, size_only);
 }
 
-void OpenClTracer::check_camera_rays(const OpenClBuffer& bad_pixel) const {
+void OpenClTracer::check_camera_rays(const OpenClBuffer& bad_pixel, int width) const {
   cl_uint p = 0;
   ctx_->read(bad_pixel, &p, sizeof(p));
-  if (p != UINT32_MAX) throw_bad_camera_ray(static_cast<int>(p % scene_.width), static_cast<int>(p / scene_.width));
+  if (p != UINT32_MAX) throw_bad_camera_ray(static_cast<int>(p % width), static_cast<int>(p / width));
 }
 
 OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with_rays) const {
@@ -237,11 +241,13 @@ OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with
 }
 
 Frame OpenClTracer::render_frame(const std::vector<ls_ray>* rays, const ls_pinhole& camera) const {
+  // The frame's size is the camera's (the scene's, or a preview's).
   Frame frame;
-  frame.width = scene_.width;
-  frame.height = scene_.height;
-  const size_t pixels = static_cast<size_t>(scene_.width) * scene_.height;
+  frame.width = camera.width;
+  frame.height = camera.height;
+  const size_t pixels = static_cast<size_t>(camera.width) * camera.height;
   FrameBuffers& b = frame_buffers(pixels, rays != nullptr);
+  b.width = camera.width;
 
   const auto start = std::chrono::steady_clock::now();
   // What changes per frame goes to the device: the camera (or the rays), and
@@ -302,7 +308,7 @@ double OpenClTracer::run_fused(FrameBuffers& b, bool with_rays) const {
       .arg("lit_lights", b.lit)
       .arg("counters", b.counters);
   const double ms = ctx_->run_timed(k, b.pixels, ctx_->group_size(k, kGroupSize));
-  check_camera_rays(b.bad_pixel);
+  check_camera_rays(b.bad_pixel, b.width);
   return ms;
 }
 
@@ -337,7 +343,7 @@ double OpenClTracer::run_wavefront(FrameBuffers& b, bool with_rays) const {
       .arg("shadow_start", b.shadow_start)
       .arg("counters", b.counters);
   double ms = ctx_->run_timed(primary, b.pixels, ctx_->group_size(primary, kGroupSize));
-  check_camera_rays(b.bad_pixel);
+  check_camera_rays(b.bad_pixel, b.width);
   // 2. The counts become each pixel's first slot in the frame's list of shadow rays.
   const uint64_t shadow_rays = b.scan->exclusive(b.shadow_start, b.pixels);
   if (shadow_rays > UINT32_MAX) throw Error("OpenCL render: more than 2^32 shadow rays in one frame");
@@ -406,7 +412,7 @@ std::vector<ls_ray> OpenClTracer::camera_rays(const Camera& camera) const {
       .arg("bad_pixel", bad_pixel)
       .arg("rays", out);
   ctx_->run(k, pixels);
-  check_camera_rays(bad_pixel);
+  check_camera_rays(bad_pixel, scene_.width);
   return ctx_->read_vector<ls_ray>(out, pixels);
 }
 

@@ -76,6 +76,8 @@ class OpenClTracer : public Tracer {
   // the results back. Throws ls::Error as primary_rays does for a camera that
   // makes no image or a ray that cannot be traced.
   Frame render(const Camera& camera) const;
+  // The same at another image size than the scene's (a preview).
+  Frame render(const Camera& camera, ImageSize size) const;
   // The whole frame of `rays` (one per pixel, row-major: any rays, such as the
   // tests' random ones), uploaded; render_ms includes their upload.
   Frame render(const std::vector<ls_ray>& rays) const;
@@ -108,6 +110,7 @@ class OpenClTracer : public Tracer {
   // the camera (or the rays) to the device, the outputs back.
   struct FrameBuffers {
     size_t pixels = 0;
+    int width = 0;      // of the frame being traced, for the message of a bad camera ray
     OpenClBuffer rays;  // made at the first frame that comes as rays
     OpenClBuffer camera, bad_pixel, rgb, ids, depth, lit, counters;
     OpenClBuffer counter_sums;  // 4 per work-group of sum_counters
@@ -133,7 +136,7 @@ class OpenClTracer : public Tracer {
   TraceCounters summed_on_device(FrameBuffers& b) const;
   // Throws the error of primary_rays when the frame's kernel found a camera
   // ray it could not trace (bad_pixel: its least pixel, UINT32_MAX for none).
-  void check_camera_rays(const OpenClBuffer& bad_pixel) const;
+  void check_camera_rays(const OpenClBuffer& bad_pixel, int width) const;
 
   std::shared_ptr<OpenClContext> ctx_;
   const GridScene& scene_;

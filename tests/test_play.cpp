@@ -192,3 +192,42 @@ TEST_CASE("play writes its frames folder whole or not at all, and replaces only 
   CHECK(fs::exists(dir / "holiday.png"));
   CHECK(fs::exists(dir / "f001.png"));
 }
+
+TEST_CASE("play --preview F traces every frame at 1/F of each side, shown enlarged as view shows it while moving", "[play][cli]") {
+  const fs::path dir = scratch() / "preview";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // 100 x 80 at F = 3: 33 x 26 pixels traced; frame 0 of the orbit is the scene's camera.
+  const auto played = run_linespace("play cornell --path orbit:2 --size 100x80 --preview 3 -o " +
+                                    (dir / "f%d.png").string() + " --json " + (dir / "p.json").string());
+  INFO(played.err);
+  REQUIRE(played.status == 0);
+  CHECK(played.err.find("traced 33x26, preview 1/3") != std::string::npos);
+  const nlohmann::json j = read_json(dir / "p.json");
+  CHECK(j["preview"] == 3);
+  CHECK(j["traced_size"] == nlohmann::json::array({33, 26}));
+  CHECK(j["frames"][0]["rays"].get<uint64_t>() >= 33u * 26u);  // primary rays, shadow rays on top
+  CHECK(j["frames"][0]["rays"].get<uint64_t>() < 100u * 80u);
+  // Frame 0 is render's frame at the traced size, each pixel enlarged to a block.
+  REQUIRE(run_linespace("render cornell --size 33x26 -o " + (dir / "small.png").string()).status == 0);
+  int w = 0, h = 0, sw = 0, sh = 0;
+  const std::vector<uint8_t> shown = ls::read_image((dir / "f0.png").string(), w, h);
+  const std::vector<uint8_t> small = ls::read_image((dir / "small.png").string(), sw, sh);
+  REQUIRE(w == 100);
+  REQUIRE(h == 80);
+  REQUIRE(sw == 33);
+  REQUIRE(sh == 26);
+  size_t differ = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c)
+        differ += shown[3 * (y * w + x) + c] != small[3 * ((y * sh / h) * sw + x * sw / w) + c];
+  CHECK(differ == 0);
+  // A factor outside 1..8 is refused with one line, before anything is built.
+  for (const char* bad : {"0", "9", "auto", "2x"}) {
+    const auto r = run_linespace(std::string("play cornell --path orbit:2 --preview ") + bad);
+    INFO(bad << ": " << r.err);
+    CHECK(r.status == 1);
+    CHECK(r.err.find("--preview expects a factor from 1") != std::string::npos);
+  }
+}

@@ -82,7 +82,9 @@ void check_screenshots_equal_render(const std::string& backend) {
                                     << "set overlay off\nset trace closest\nset sort none\n"
                                     << "screenshot " << at("closest_again.png") << "\n"
                                     << "quit\n";
-  const auto viewed = run_view(settings + " --script " + at("script.txt"));
+  // Every move is traced as a preview at a quarter of each side; the frame of
+  // each screenshot, the camera at rest, is the full frame again.
+  const auto viewed = run_view(settings + " --preview 4 --script " + at("script.txt"));
   INFO("view: " << viewed.err);
   REQUIRE(viewed.status == 0);
 

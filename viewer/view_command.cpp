@@ -19,6 +19,7 @@
 
 #include "app/options/backend_options.h"
 #include "app/session/camera_moves.h"
+#include "app/session/preview.h"
 #include "app/commands/commands.h"
 #include "app/options/scene_options.h"
 #include "app/session/view_script.h"
@@ -37,7 +38,16 @@ struct ViewArgs {
   RenderOptions options;
   SceneOverrides overrides;
   std::string script;
+  std::string preview = "auto";  // --preview: the factor while the camera moves
 };
+
+// What a moving frame may take with `--preview auto`: 50 ms, 20 frames a second.
+constexpr double kMovingFrameMs = 50.0;
+
+// Does this step move the camera (so that the frame it makes may be a preview)?
+bool moves_camera(const ScriptStep& step) {
+  return step.kind == ScriptStep::orbit || step.kind == ScriptStep::fly || step.kind == ScriptStep::zoom;
+}
 
 constexpr double kDegree = M_PI / 180.0;
 constexpr double kDragRadiansPerPixel = 0.3 * kDegree;  // mouse orbit
@@ -117,6 +127,7 @@ void run_view(const ViewArgs& args) {
   const std::vector<ScriptStep> script = args.script.empty() ? std::vector<ScriptStep>{} : read_view_script(args.script);
   const bool scripted = !args.script.empty();
   check_render_options(args.options);
+  const int preview = parse_preview_factor(args.preview, true);  // 0: auto
   check_script_settings(script, args.script, args.options);
   require_display();
   ViewSession session(args.scene, args.overrides, args.options);
@@ -126,6 +137,7 @@ void run_view(const ViewArgs& args) {
   size_t next = 0;         // the script's next step
   int saved = 0;           // files saved from the keys and buttons
   std::string status;      // shown at the bottom of the panel
+  double full_frame_ms = 0;  // the last full frame's trace time, for --preview auto
   while (!window.should_close()) {
     // 1. Input: the script's next step, or what the user did.
     const WindowInput input = window.poll(scripted ? 0.0 : 0.05);
@@ -166,14 +178,19 @@ void run_view(const ViewArgs& args) {
     }
 
     // 2. Trace what changed (a camera too far for float rays goes back to the
-    // last one), show the frame and the panel.
+    // last one), show the frame and the panel. While the camera moves the
+    // frame is a preview at 1/F of the size; once it rests, the full frame.
+    bool moving = false;
+    for (const ScriptStep& step : steps) moving = moving || moves_camera(step);
+    const int factor = !moving ? 1 : preview > 0 ? preview : automatic_preview_factor(full_frame_ms, kMovingFrameMs);
     try {
-      session.update();
+      session.update(factor);
     } catch (const Error& e) {
       fail_or_show(e);
       session.set_camera(shown);
       session.update();
     }
+    if (session.shown_preview() == 1) full_frame_ms = session.frame().render_ms;
     window.set_frame(session.displayed_rgb());  // the overlay may change without a trace
     window.begin_panel();
     const PanelRequests panel = draw_view_panel(session, window, status);
@@ -231,6 +248,10 @@ void add_view_command(CLI::App& app) {
   add_backend_options(cmd, args->options);
   add_scene_options(cmd, args->overrides);
   cmd->add_option("--script", args->script, "Scripted input instead of the mouse and keys (format: docs/realtime.md)");
+  cmd->add_option("--preview", args->preview,
+                  "While the camera moves, trace 1/F of the width and height: auto (F for a 50 ms frame, at most 8) "
+                  "or F from 1 (never) to 8")
+      ->capture_default_str();
   cmd->callback([args] { run_view(*args); });
 }
 

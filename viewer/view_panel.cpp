@@ -64,6 +64,8 @@ PanelRequests draw_view_panel(const ViewSession& session, const ViewerWindow& wi
   const Frame& f = session.frame();
   const double tests_per_ray = f.counters.rays ? static_cast<double>(f.counters.triangle_tests) / f.counters.rays : 0;
   ImGui::Text("frame   %.2f ms (%.1f fps)", f.render_ms, f.render_ms > 0 ? 1000.0 / f.render_ms : 0.0);
+  if (session.shown_preview() > 1)
+    ImGui::Text("preview %d x %d (1/%d while moving)", f.width, f.height, session.shown_preview());
   ImGui::Text("rays/s  %.3g", f.render_ms > 0 ? f.counters.rays / (f.render_ms / 1000.0) : 0.0);
   ImGui::Text("tests/ray %.2f", tests_per_ray);
   ImGui::Text("build   %.1f ms", session.build_ms());

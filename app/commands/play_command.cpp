@@ -26,6 +26,7 @@
 #include "app/structure/backend_factory.h"
 #include "app/options/backend_options.h"
 #include "app/session/camera_path.h"
+#include "app/session/preview.h"
 #include "commands.h"
 #include "app/options/scene_options.h"
 #include "app/measure/scene_summary.h"
@@ -42,6 +43,7 @@ struct PlayArgs {
   RenderOptions options;
   SceneOverrides overrides;
   std::string images, json;
+  std::string preview = "1";  // --preview F: every frame as view's moving frames
 };
 
 // An image name pattern with one printf-style integer conversion (%d, %4d,
@@ -106,6 +108,7 @@ void run_play(const PlayArgs& args) {
   // Refuse a bad path, image pattern or image folder before anything is loaded or built.
   if (args.path.empty()) throw Error("play needs --path orbit:F or --path FILE.json");
   const CameraPath path = parse_camera_path(args.path);
+  const int preview = parse_preview_factor(args.preview, false);
   std::unique_ptr<FramePattern> pattern;
   std::unique_ptr<StagedFolder> frame_folder;
   if (!args.images.empty()) {
@@ -141,6 +144,7 @@ void run_play(const PlayArgs& args) {
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<Camera> cameras = path_cameras(path, scene);
   const BuiltBackend built = build_backend(gs, args.options);
+  const ImageSize traced = preview_size(gs.image_size(), preview);  // the image's own size unless --preview
 
   // Each frame: the camera's rays in the same grid space and their trace, timed.
   nlohmann::json frames = nlohmann::json::array();
@@ -148,9 +152,12 @@ void run_play(const PlayArgs& args) {
   uint64_t rays = 0, tests = 0;
   for (size_t k = 0; k < cameras.size(); ++k) {
     const std::clock_t cpu_start = std::clock();
-    const Frame frame = built.render(gs, cameras[k]);
+    const Frame frame = built.render(gs, cameras[k], traced);
     const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    if (pattern) write_image(frame_image(static_cast<int>(k)), frame.width, frame.height, frame.rgb);
+    // The image as view shows it: a preview enlarged to the image's size.
+    if (pattern)
+      write_image(frame_image(static_cast<int>(k)), gs.width, gs.height,
+                  preview > 1 ? enlarged_rgb(frame, gs.image_size()) : frame.rgb);
     frame_ms.push_back(frame.render_ms);
     rays += frame.counters.rays;
     tests += frame.counters.triangle_tests;
@@ -176,6 +183,8 @@ void run_play(const PlayArgs& args) {
     j.update(backend_json(args.options));
     j["shadows"] = scene.shadows;
     j["path"] = path.description;
+    j["preview"] = preview;
+    j["traced_size"] = {traced.width, traced.height};
     j["build_ms"] = built.total_build_ms();
     j["frames"] = frames;
     j["median_frame_ms"] = median_ms;
@@ -185,9 +194,11 @@ void run_play(const PlayArgs& args) {
     write_text(args.json, j.dump(2) + "\n");
   }
   std::fprintf(stderr,
-               "play %s: %zu frames %dx%d, %s %s, build %.1f ms, median %.1f fps (%.1f ms), worst %.1f fps (%.1f ms), "
+               "play %s: %zu frames %dx%d%s, %s %s, build %.1f ms, median %.1f fps (%.1f ms), worst %.1f fps (%.1f ms), "
                "%.2f tests/ray\n",
-               scene.name.c_str(), cameras.size(), gs.width, gs.height, args.options.backend.c_str(),
+               scene.name.c_str(), cameras.size(), gs.width, gs.height,
+               preview > 1 ? fmt::format(" (traced {}x{}, preview 1/{})", traced.width, traced.height, preview).c_str() : "",
+               args.options.backend.c_str(),
                args.options.backend == "embree" ? "bvh" : args.options.structure.c_str(), built.total_build_ms(),
                1000.0 / median_ms, median_ms, 1000.0 / worst_ms, worst_ms, tests_per_ray);
 }
@@ -202,6 +213,9 @@ void add_play_command(CLI::App& app) {
   add_backend_options(cmd, args->options);
   add_scene_options(cmd, args->overrides);
   cmd->add_option("-o,--output", args->images, "Frame images, e.g. frames/%04d.png (default: none)");
+  cmd->add_option("--preview", args->preview,
+                  "Trace every frame at 1/F of the width and height, as view does while the camera moves (1: full)")
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "Write per-frame times, rays/s and tests/ray as JSON");
   cmd->callback([args] { run_play(*args); });
 }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/session/preview.h"
 #include "common/error.h"
 
 namespace ls {
@@ -140,14 +141,17 @@ bool ViewSession::approximate() const {
          settings_.options.trace != "exact-early-out";
 }
 
-bool ViewSession::update() {
-  if (!dirty_) return false;
+bool ViewSession::update(int preview) {
+  if (!dirty_ && !(preview == 1 && shown_preview_ != 1)) return false;
   const BuiltBackend& built = built_for(settings_);
   build_ms_ = built.total_build_ms();
-  frame_ = built.render(grid_scene_, camera_);
+  const ImageSize full = grid_scene_.image_size();
+  frame_ = built.render(grid_scene_, camera_, preview > 1 ? preview_size(full, preview) : full);
+  shown_preview_ = preview > 1 ? preview : 1;
+  enlarged_ = preview > 1 ? enlarged_rgb(frame_, full) : std::vector<uint8_t>{};
   error_.reset();
   difference_.clear();
-  if (approximate()) {
+  if (approximate() && shown_preview_ == 1) {
     // Embree's frame at the same camera: the truth for the live error.
     if (!embree_) {
       RenderOptions truth;
@@ -163,7 +167,8 @@ bool ViewSession::update() {
 }
 
 const std::vector<uint8_t>& ViewSession::displayed_rgb() const {
-  return settings_.overlay && !difference_.empty() ? difference_ : frame_.rgb;
+  if (settings_.overlay && !difference_.empty()) return difference_;
+  return shown_preview_ > 1 ? enlarged_ : frame_.rgb;
 }
 
 }  // namespace ls

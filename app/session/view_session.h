@@ -68,11 +68,17 @@ class ViewSession {
   bool needs_build(const ViewSettings& settings) const;
 
   // Trace the frame if the camera or the settings changed since the last
-  // one; true when it did.
-  bool update();
+  // one, at 1/`preview` of the image's size (app/session/preview.h; 1: the
+  // full image), or the full image if a preview is shown and `preview` is 1
+  // (the camera came to rest); true when it traced. The error against
+  // Embree is measured on full frames only.
+  bool update(int preview = 1);
   const Frame& frame() const { return frame_; }
-  // The pixels to display: the frame, or with the overlay on (approximate
-  // methods) the difference image against Embree.
+  // The factor of the frame shown: 1 for the full image.
+  int shown_preview() const { return shown_preview_; }
+  // The pixels to display, at the image's size: the frame (a preview
+  // enlarged), or with the overlay on (approximate methods, full frames) the
+  // difference image against Embree.
   const std::vector<uint8_t>& displayed_rgb() const;
   // Whether the current method is approximate, and its error against Embree.
   bool approximate() const;
@@ -98,6 +104,8 @@ class ViewSession {
   double build_ms_ = 0.0;
   bool dirty_ = true;
   Frame frame_;
+  int shown_preview_ = 1;
+  std::vector<uint8_t> enlarged_;  // a preview's pixels at the image's size
   std::optional<FrameError> error_;
   std::vector<uint8_t> difference_;
 };

@@ -110,7 +110,7 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
                                                            kept->sorted.get(), m);
     tracer->set_passes(passes);
     const OpenClTracer* device_tracer = tracer.get();
-    b.camera_renderer = [device_tracer](const Camera& camera) { return device_tracer->render(camera); };
+    b.camera_renderer = [device_tracer](const Camera& camera, ImageSize size) { return device_tracer->render(camera, size); };
     b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
     b.tracer = std::move(tracer);
   };
@@ -125,7 +125,12 @@ BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& o
 }  // namespace
 
 Frame BuiltBackend::render(const GridScene& scene, const Camera& camera) const {
-  return camera_renderer ? camera_renderer(camera) : render_frame(scene, primary_rays(camera, scene), *tracer);
+  return render(scene, camera, scene.image_size());
+}
+
+Frame BuiltBackend::render(const GridScene& scene, const Camera& camera, ImageSize size) const {
+  return camera_renderer ? camera_renderer(camera, size)
+                         : render_frame(scene, primary_rays(camera, scene, size), *tracer, size);
 }
 
 Frame BuiltBackend::render(const GridScene& scene, const std::vector<ls_ray>& rays) const {

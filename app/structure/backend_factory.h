@@ -47,7 +47,7 @@ struct BuiltBackend {
   // Set by backends that render a whole frame at once (opencl): the frame of
   // a camera (its rays made where the frame is traced) and the frame of given
   // rays; else null and common/frame.h's render_frame drives the tracer.
-  std::function<Frame(const Camera&)> camera_renderer;
+  std::function<Frame(const Camera&, ImageSize)> camera_renderer;
   std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
   // Where the structure serves every trace method (the line space: a method
   // only chooses which candidates of its lists are tested), this replaces
@@ -60,6 +60,8 @@ struct BuiltBackend {
   // or render_frame with the tracer over primary_rays (made inside, so the
   // frame's CPU time includes them on every backend).
   Frame render(const GridScene& scene, const Camera& camera) const;
+  // The same at another image size than the scene's (view's preview while moving).
+  Frame render(const GridScene& scene, const Camera& camera, ImageSize size) const;
   // One frame of given rays (one per pixel), as above.
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
