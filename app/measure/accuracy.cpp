@@ -243,8 +243,23 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                           {"flip", flip}};
     if (spec.structure == "embree") row["triangle_tests_per_ray"] = nullptr;  // Embree does not report them
     for (RaySet& set : ray_sets) {
-      nlohmann::json secondary = trace_ray_set(set, *row_tracer, opt.frames, false);
+      RayBatch answers;
+      nlohmann::json secondary = trace_ray_set(set, *row_tracer, opt.frames, false, &answers);
       if (spec.structure == "embree") secondary["triangle_tests_per_ray"] = nullptr;
+      // Closest-hit rays (bounce) unlike Embree's are judged exactly, as the
+      // frame's pixels are: ties, near ties, and proven wrong on either side.
+      // Any-hit rays (ao) report blocked or not, no triangle to judge.
+      if (!is_any_hit(set.kind)) {
+        std::vector<uint32_t> ours, truth;
+        for (const Hit& h : answers.hits) ours.push_back(h.primitive);
+        for (const Hit& h : set.truth.hits) truth.push_back(h.primitive);
+        const FrameJudgement j = judge_frames(gs, set.rays, ours, truth);
+        secondary["judged"] = j.differ;
+        secondary["ties"] = j.ties;
+        secondary["near_ties"] = j.near_ties;
+        secondary["proven_wrong"] = j.a_proven_wrong;
+        secondary["truth_proven_wrong"] = j.b_proven_wrong;
+      }
       row["secondary"][ray_kind_name(set.kind)] = secondary;
     }
     result["rows"].push_back(row);

@@ -35,7 +35,7 @@ std::vector<RaySet> make_ray_sets(const std::vector<RayKind>& kinds, const GridS
   return sets;
 }
 
-nlohmann::json trace_ray_set(RaySet& set, const Tracer& tracer, int frames, bool is_truth) {
+nlohmann::json trace_ray_set(RaySet& set, const Tracer& tracer, int frames, bool is_truth, RayBatch* answers) {
   std::vector<double> times, kernel_times;
   // One untimed batch of a work-group first: a device compiles its kernel for
   // a work-group size at the first launch.
@@ -49,6 +49,7 @@ nlohmann::json trace_ray_set(RaySet& set, const Tracer& tracer, int frames, bool
     kernel_times.push_back(batch.kernel_ms);
   }
   if (is_truth) set.truth = batch;
+  if (answers) *answers = batch;
   // Answers that differ from Embree's, ray for ray (ids for bounce, blocked for ao).
   uint64_t differ = 0;
   const bool any_hit = is_any_hit(set.kind);

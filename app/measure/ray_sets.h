@@ -31,8 +31,9 @@ std::vector<RaySet> make_ray_sets(const std::vector<RayKind>& kinds, const GridS
 // triangle_tests_per_ray, kernel_ms / transfer_ms (null on the host), and
 // differ_from_embree / differ_pct (answers unlike Embree's: the primitive for
 // bounce, blocked or not for ao) once the truth is known. is_truth: this is
-// Embree, keep its answers.
-nlohmann::json trace_ray_set(RaySet& set, const Tracer& tracer, int frames, bool is_truth);
+// Embree, keep its answers. `answers`, when given, receives the tracer's
+// answers (for accuracy's exact judgement of those unlike Embree's).
+nlohmann::json trace_ray_set(RaySet& set, const Tracer& tracer, int frames, bool is_truth, RayBatch* answers = nullptr);
 
 }  // namespace ls
 
