@@ -3,6 +3,7 @@
 #include "common/sorted_line_space.h"
 
 #include "common/error.h"
+#include "common/host_memory.h"
 #include "common/portable/trace_methods.h"
 
 namespace ls {
@@ -26,6 +27,15 @@ const char* sort_method_name(SortMethod method) {
     case SortMethod::depth_bound: return "depth-bound";
   }
   return "none";
+}
+
+void require_sort_memory(const LineSpaceBuffers& ls, SortMethod method) {
+  const uint64_t held =
+      (ls.lineSpaces.size() + ls.offset_LS.size() + ls.offset_LSCandList.size() + ls.lsCandList.size()) * uint64_t{4};
+  const uint64_t lists = method == SortMethod::none ? 1 : has_back_lists(method) ? 4 : 2;  // lists and distances
+  require_host_memory(held + lists * ls.lsCandList.size() * 4,
+                      std::string("the ") + sort_method_name(method) + " sort's lists",
+                      "use a coarser --grid, fewer --patches or another --sort");
 }
 
 bool has_back_lists(SortMethod method) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/linespace_buffers.h"
+
 namespace ls {
 
 // The thesis' three sorts, and depth_bound: the exact early-out's order
@@ -51,6 +53,11 @@ struct SortedLineSpace {
 // `method` is exact-early-out and `sorted` holds another sort's lists (no
 // lists at all is fine: it then tests every candidate, as closest).
 void require_lists_of_method(int trace_method, const SortedLineSpace* sorted);
+
+// Refuse (common/host_memory.h) a sort whose lists, with the line space's
+// buffers still held, exceed the memory limit: each list entry and its
+// distance, twice for the methods with back lists.
+void require_sort_memory(const LineSpaceBuffers& line_space, SortMethod method);
 
 }  // namespace ls
 

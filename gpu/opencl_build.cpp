@@ -10,6 +10,7 @@
 
 #include "common/elapsed.h"
 #include "common/error.h"
+#include "common/host_memory.h"
 #include "common/portable/opposite_shafts.h"
 #include "common/portable/shaft_blocks.h"
 #include "opencl_scan.h"
@@ -245,6 +246,8 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
   out.shafts_per_voxel = static_cast<int32_t>(S);
   out.min_candidates = options.min_candidates;
   out.offset_LS = ctx.read_vector<uint32_t>(offset_LS, V);
+  const uint64_t fixed_bytes = static_cast<uint64_t>(nonempty) * S * 4 + static_cast<uint64_t>(V) * 8;
+  require_host_memory(fixed_bytes, fmt::format("the line space of {} voxels ({} shafts each)", nonempty, S));
   out.lineSpaces.assign(nonempty * S, 0);
   const OpenClBuffer voxel_totals = ctx.buffer((static_cast<size_t>(V) + 1) * 4, "offset_LSCandList");
   ctx.fill_zero(voxel_totals);
@@ -340,6 +343,8 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
     ctx.read(counts, out.lineSpaces.data() + k0 * S, static_cast<size_t>(chunk_voxels) * S * 4);
 
     // Pass 4: fill, in pieces whose part of lsCandList fits the budget.
+    require_host_memory(fixed_bytes + (list_total + chunk_total) * 4,
+                        fmt::format("the line space's candidate lists ({} entries so far)", list_total + chunk_total));
     out.lsCandList.resize(list_total + chunk_total);
     for (uint64_t a = 0; a < chunk_voxels;) {
       uint64_t b = a + 1;

@@ -74,6 +74,7 @@ SortedLineSpace opencl_sort_line_space(OpenClContext& ctx, const GridScene& scen
   if (ls.grid.patches != g.patches || ls.grid.voxel_units != g.voxel_units || ls.grid.res[0] != g.res[0] ||
       ls.grid.res[1] != g.res[1] || ls.grid.res[2] != g.res[2])
     throw Error("sort: the line space was built for another grid");
+  require_sort_memory(ls, method);
   SortedLineSpace sorted;
   sorted.method = method;
   OpenClSortStats local_stats;

@@ -23,7 +23,10 @@
 #include <chrono>
 #include <cstdio>
 
+#include <fmt/format.h>
+
 #include "common/error.h"
+#include "common/host_memory.h"
 
 namespace ls {
 
@@ -51,6 +54,9 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
     entries += shafts;
     ++nonempty;
   }
+  // The line space's entries and offsets: refused here if they exceed the memory limit.
+  const uint64_t fixed_bytes = entries * 4 + static_cast<uint64_t>(voxels) * 8;
+  require_host_memory(fixed_bytes, fmt::format("the line space of {} voxels ({} shafts each)", nonempty, shafts));
   ls.lineSpaces.assign(entries, 0);
   ls.offset_LSCandList.assign(voxels + 1, 0);
 
@@ -103,6 +109,8 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
     // Pass 4: fill: candidate after candidate, each appended to its shafts'
     // lists (a cursor per shaft from its prefix sum), so every shaft's list
     // is in ascending candidate order, which is ascending triangle index.
+    require_host_memory(fixed_bytes + (list_total + running) * 4,
+                        fmt::format("the line space's candidate lists ({} entries so far)", list_total + running));
     ls.lsCandList.resize(list_total + running);
     uint32_t* out = ls.lsCandList.data() + list_total;
     cursor.assign(counts, counts + shafts);

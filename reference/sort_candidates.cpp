@@ -87,6 +87,7 @@ SortedLineSpace sort_line_space(const GridScene& scene, const LineSpaceBuffers& 
   const int32_t shafts = ls.shafts_per_voxel;
   const uint32_t voxels = static_cast<uint32_t>(ls_voxel_count(g));
 
+  require_sort_memory(ls, method);
   SortedLineSpace sorted;
   sorted.method = method;
   sorted.lsCandList = ls.lsCandList;

@@ -7,7 +7,9 @@
 #include "voxelize.h"
 
 #include <algorithm>
+#include <string>
 
+#include "common/host_memory.h"
 #include "common/portable/empty_space.h"
 #include "common/portable/exact_predicates.h"
 
@@ -62,7 +64,9 @@ VoxelGridBuffers voxelize(const GridScene& scene) {
   out.grid = scene.grid;
   const size_t voxels = static_cast<size_t>(ls_voxel_count(scene.grid));
 
-  // Pass 1: count the candidates of each voxel.
+  // Pass 1: count the candidates of each voxel (its offsets and cursors, and
+  // the empty distances after: refused first if they exceed the memory limit).
+  require_host_memory(static_cast<uint64_t>(voxels) * (4 + 4 + 4 + 2), "the voxel grid's " + std::to_string(voxels) + " voxels");
   std::vector<uint32_t> offsets(voxels, 0);
   for (size_t t = 0; t < scene.triangle_count(); ++t)
     for_each_overlapped_voxel(scene, t, [&](uint32_t v) { ++offsets[v]; });
@@ -71,6 +75,8 @@ VoxelGridBuffers voxelize(const GridScene& scene) {
   const uint32_t total = exclusive_prefix_sum(offsets);
 
   // Pass 2: fill in ascending triangle order, so each slice is sorted.
+  require_host_memory(static_cast<uint64_t>(voxels) * (4 + 4 + 4 + 2) + static_cast<uint64_t>(total) * 4,
+                      "the voxel grid's " + std::to_string(total) + " candidates");
   out.voxelCandList.resize(total);
   std::vector<uint32_t> cursor(offsets.begin(), offsets.end() - 1);
   for (size_t t = 0; t < scene.triangle_count(); ++t)

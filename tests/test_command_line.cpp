@@ -503,3 +503,31 @@ TEST_CASE("report and accuracy --images make their folders whole or not at all",
     CHECK(name.find(".partial-") == std::string::npos);
   }
 }
+
+TEST_CASE("a build that would exceed the memory limit is refused with one line, before it allocates", "[cli][memory]") {
+  const fs::path dir = scratch();
+  const fs::path json_path = dir / "memory.json";
+  const std::string image = " -o " + (dir / "memory.png").string();
+  // Cornell with a line space in every voxel, thesis layout (24 grid cells on
+  // the longest axis, N = 5): the line space's entries alone are about 12 MiB,
+  // its candidate lists about 9 MiB more, the projection sort's lists and
+  // distances four times those. Each limit below stops a different step.
+  const std::string render = "render cornell --line-space all --layout thesis" + image;
+  check_refused(render, json_path,
+                {{"--max-memory 2M", "the line space of"},                    // its entries
+                 {"--max-memory 16M", "the line space's candidate lists"},    // its lists, as they grow
+                 {"--max-memory 30M --sort projection --trace first-candidate", "the projection sort's lists"},
+                 {"--max-memory 100M --grid 400", "the voxel grid's"},        // 64M voxels
+                 {"--max-memory 2M --backend opencl", "the line space of"},
+                 {"--max-memory 0", "--max-memory expects"},
+                 {"--max-memory 12X", "--max-memory expects"}});
+  CHECK_FALSE(fs::exists(dir / "memory.png"));
+  // Each refusal names the need, the limit and how to lower the need.
+  const Result r = run_linespace(render + " --max-memory 2M");
+  CHECK_THAT(r.err, Contains("needs 11."));
+  CHECK_THAT(r.err, Contains("more than the memory limit of 2.00 MiB (--max-memory)"));
+  CHECK_THAT(r.err, Contains("use a coarser --grid or fewer --patches"));
+  // Under a limit it fits, the same build renders.
+  REQUIRE(run_linespace(render + " --max-memory 64M --json " + json_path.string()).status == 0);
+  CHECK(fs::exists(dir / "memory.png"));
+}

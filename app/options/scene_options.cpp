@@ -10,6 +10,7 @@
 
 #include "app/structure/auto_settings.h"
 #include "line_space_rule.h"
+#include "common/host_memory.h"
 #include "common/scene_input/camera_file.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
@@ -46,6 +47,8 @@ int parse_patches(const std::string& text) {
 void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_frame, const std::string& patches_flag) {
   cmd->add_option("--grid", o.grid, "Voxels along the longest axis (R), per axis (RXxRYxRZ) or auto");
   cmd->add_option(patches_flag, o.patches, "Patches per voxel face edge (N, 1..24) or auto");
+  cmd->add_option("--max-memory", o.max_memory,
+                  "Refuse a build whose buffers need more than this (e.g. 512M, 16G; default: the machine's available memory)");
   if (!with_frame) return;
   cmd->add_option("--size", o.size, "Image size WxH (default from the scene, 850x850)");
   cmd->add_option("--camera", o.camera, "Camera file {\"camera\": {...}} replacing the scene's camera (lights stay)");
@@ -57,6 +60,7 @@ Scene load_scene_with(const std::string& argument, const SceneOverrides& o, cons
   const GridRequest grid = o.grid.empty() ? GridRequest{} : parse_grid(o.grid);
   const int patches = o.patches.empty() ? 0 : parse_patches(o.patches);
   const uint32_t min_candidates = line_space_min_candidates(line_space);
+  if (!o.max_memory.empty()) set_host_memory_limit(parse_memory_size(o.max_memory));
   const std::optional<Camera> camera = o.camera.empty() ? std::nullopt : std::optional(load_camera_file(o.camera));
   Scene scene = load_scene(argument);
   if (camera) scene.camera = *camera;

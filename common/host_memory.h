@@ -1,0 +1,35 @@
+// host_memory.h: memory refused before it is taken, on the host.
+//
+// A build predicts the bytes of its buffers before it allocates them (the
+// voxel grid from its voxel count and the candidates it counted, the line
+// space from its shaft entries, its candidate lists as they grow) and asks
+// require_host_memory first. A request above the limit is one ls::Error that
+// names the need, the limit and the options that lower the need, within
+// seconds, instead of an allocation failure or the kernel's OOM killer after
+// minutes of work. The limit is the memory the machine has available when
+// the program starts (MemAvailable of /proc/meminfo), unless --max-memory sets
+// one (every command's scene options). The OpenCL device's own limits are
+// checked beside it (OpenClContext::require_memory).
+#ifndef LINESPACE_COMMON_HOST_MEMORY_H
+#define LINESPACE_COMMON_HOST_MEMORY_H
+
+#include <cstdint>
+#include <string>
+
+namespace ls {
+
+// Set the limit in bytes (--max-memory); 0 goes back to the machine's available memory.
+void set_host_memory_limit(uint64_t bytes);
+// The limit in bytes; UINT64_MAX when it is the machine's and that is unknown.
+uint64_t host_memory_limit();
+// Throws ls::Error when `what` needs more than the limit: "<what> needs 7.50 GiB,
+// more than the memory limit of 2.00 GiB (<where the limit comes from>); <lower>".
+void require_host_memory(uint64_t bytes, const std::string& what,
+                         const std::string& lower = "use a coarser --grid or fewer --patches");
+// "1000000", "512K", "300M", "2G" (powers of 1024; bytes without a suffix);
+// ls::Error naming --max-memory for anything else.
+uint64_t parse_memory_size(const std::string& text);
+
+}  // namespace ls
+
+#endif
