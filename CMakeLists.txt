@@ -118,7 +118,7 @@ target_link_libraries(linespace_gpu PUBLIC linespace_common OpenCL::OpenCL)
 # links it. linespace_app holds the rest.
 set(APP_PORTABLE_SOURCES structure/auto_settings structure/backend_factory options/backend_options commands/bench_command
     session/camera_moves session/camera_path commands/devices_command commands/dump_command options/layout_option
-    options/line_space_rule commands/play_command measure/ray_sets commands/render_command options/scene_options
+    options/line_space_rule commands/play_command session/preview measure/ray_sets commands/render_command options/scene_options
     measure/scene_rays measure/scene_summary structure/structure_builder)
 list(TRANSFORM APP_PORTABLE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/app/)
 list(TRANSFORM APP_PORTABLE_SOURCES APPEND .cpp)
