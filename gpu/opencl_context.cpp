@@ -282,8 +282,37 @@ OpenClKernel& OpenClKernel::arg(const std::string& name, const OpenClBuffer& b) 
   cl_mem m = b.get();
   set_raw(index, sizeof(cl_mem), &m);
   p.set = true;
+  p.buffer_bytes = m ? b.bytes() : 0;
   return *this;
 }
+
+std::string OpenClKernel::buffer_sizes() const {
+  std::vector<const Parameter*> buffers;
+  for (const Parameter& p : parameters_)
+    if (p.buffer_bytes) buffers.push_back(&p);
+  std::stable_sort(buffers.begin(), buffers.end(),
+                   [](const Parameter* a, const Parameter* b) { return a->buffer_bytes > b->buffer_bytes; });
+  std::string text;
+  for (const Parameter* p : buffers)
+    text += fmt::format("{}{} {:.2f} MiB", text.empty() ? "" : ", ", p->name, static_cast<double>(p->buffer_bytes) / (1 << 20));
+  return text.empty() ? "none" : text;
+}
+
+std::string launch_failure(const OpenClKernel& k, size_t global, cl_int status, const char* call) {
+  if (status == CL_OUT_OF_RESOURCES || status == CL_MEM_OBJECT_ALLOCATION_FAILURE || status == CL_OUT_OF_HOST_MEMORY)
+    return fmt::format("OpenCL: kernel {} ({} work-items) failed: {}; its buffers: {}; use a coarser --grid, "
+                       "fewer --patches or a smaller --size",
+                       k.name(), global, opencl_error_name(status), k.buffer_sizes());
+  return fmt::format("OpenCL: {}({}, {} work-items) failed: {}", call, k.name(), global, opencl_error_name(status));
+}
+
+namespace {
+
+void check_launch(cl_int status, const OpenClKernel& k, size_t global, const char* call = "clEnqueueNDRangeKernel") {
+  if (status != CL_SUCCESS) throw Error(launch_failure(k, global, status, call));
+}
+
+}  // namespace
 
 OpenClKernel& OpenClKernel::arg(const std::string& name, LocalBytes l) {
   cl_uint index = 0;
@@ -468,8 +497,8 @@ void OpenClContext::run(const OpenClKernel& k, size_t global, size_t local) {
   k.require_all_set();
   if (global == 0) return;
   if (local) global = (global + local - 1) / local * local;
-  cl_check(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, nullptr),
-           fmt::format("clEnqueueNDRangeKernel({}, {} work-items)", k.name(), global));
+  check_launch(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, nullptr),
+               k, global);
 }
 
 double OpenClContext::run_timed(const OpenClKernel& k, size_t global, size_t local) {
@@ -477,8 +506,8 @@ double OpenClContext::run_timed(const OpenClKernel& k, size_t global, size_t loc
   if (global == 0) return 0.0;
   if (local) global = (global + local - 1) / local * local;
   cl_event done = nullptr;
-  cl_check(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, &done),
-           fmt::format("clEnqueueNDRangeKernel({}, {} work-items)", k.name(), global));
+  check_launch(clEnqueueNDRangeKernel(queue_, k.get(), 1, nullptr, &global, local ? &local : nullptr, 0, nullptr, &done),
+               k, global);
   // The kernel's start and end on the device, in nanoseconds.
   cl_ulong start = 0, end = 0;
   cl_int status = clWaitForEvents(1, &done);
@@ -487,7 +516,7 @@ double OpenClContext::run_timed(const OpenClKernel& k, size_t global, size_t loc
   if (status == CL_SUCCESS)
     status = clGetEventProfilingInfo(done, CL_PROFILING_COMMAND_END, sizeof(end), &end, nullptr);
   clReleaseEvent(done);
-  cl_check(status, fmt::format("timing kernel {}", k.name()));
+  check_launch(status, k, global, "timing kernel");  // the kernel's run (waited for here) may fail too
   return static_cast<double>(end - start) / 1e6;
 }
 

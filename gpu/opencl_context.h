@@ -109,6 +109,9 @@ class OpenClKernel {
   }
   // Throws ls::Error naming the first parameter that no arg() has set.
   void require_all_set() const;
+  // The buffers set on this kernel, largest first, with their sizes
+  // ("rgb 2.07 MiB, ids 2.76 MiB"): what a launch that ran out of memory needed.
+  std::string buffer_sizes() const;
 
  private:
   struct Parameter {
@@ -116,6 +119,7 @@ class OpenClKernel {
     std::string type;  // the OpenCL type name: "uint", "float*", ...
     cl_kernel_arg_address_qualifier address = CL_KERNEL_ARG_ADDRESS_PRIVATE;
     bool set = false;
+    uint64_t buffer_bytes = 0;  // a buffer argument's size (0 for a null buffer or a scalar)
   };
   template <class T>
   static constexpr const char* opencl_scalar_name() {
@@ -134,6 +138,12 @@ class OpenClKernel {
   std::string name_;
   std::vector<Parameter> parameters_;
 };
+
+// The one-line message of a kernel launch (or its run) that returned
+// `status`: out of memory or resources (CL_OUT_OF_RESOURCES,
+// CL_MEM_OBJECT_ALLOCATION_FAILURE, CL_OUT_OF_HOST_MEMORY) names the kernel's
+// buffers and their sizes and what lowers them; anything else names the call.
+std::string launch_failure(const OpenClKernel& k, size_t global, cl_int status, const char* call = "clEnqueueNDRangeKernel");
 
 class OpenClContext {
  public:

@@ -658,6 +658,27 @@ TEST_CASE("OpenCL kernel arguments are set by name and checked against the kerne
   CHECK(ctx->read_vector<uint32_t>(flags, 3) == std::vector<uint32_t>{1, 0, 1});
 }
 
+TEST_CASE("an OpenCL launch out of resources is one line naming the kernel's buffers and their sizes", "[opencl]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  // The message itself: a real out-of-resources launch cannot be made safely
+  // here (PoCL 3.1 aborts on a kernel given more local memory than it has).
+  OpenClKernel k = ctx->kernel("trace.cl", "sum_counters");
+  const OpenClBuffer counters = ctx->buffer(4 << 20, "counters");
+  const OpenClBuffer partial = ctx->buffer(64, "partial");
+  k.arg("count", cl_uint{16}).arg("counters", counters).arg("partial", partial);
+  CHECK(k.buffer_sizes() == "counters 4.00 MiB, partial 0.00 MiB");  // largest first
+  for (const cl_int status : {CL_OUT_OF_RESOURCES, CL_MEM_OBJECT_ALLOCATION_FAILURE, CL_OUT_OF_HOST_MEMORY}) {
+    const std::string message = launch_failure(k, 16, status);
+    INFO(message);
+    CHECK(message.find("kernel sum_counters (16 work-items) failed: CL_") != std::string::npos);
+    CHECK(message.find("its buffers: counters 4.00 MiB, partial 0.00 MiB") != std::string::npos);
+    CHECK(message.find("use a coarser --grid") != std::string::npos);
+    CHECK(message.find('\n') == std::string::npos);
+  }
+  CHECK(launch_failure(k, 16, CL_INVALID_WORK_GROUP_SIZE).find("clEnqueueNDRangeKernel(sum_counters, 16 work-items)") !=
+        std::string::npos);
+}
+
 TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl][cli]") {
   REQUIRE_OPENCL_OR_SKIP();
   namespace fs = std::filesystem;
