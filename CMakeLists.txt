@@ -153,9 +153,11 @@ if(LINESPACE_BUILD_BUNDLE)
   set_target_properties(linespace_bundle PROPERTIES BUILD_RPATH "\$ORIGIN/lib")
 endif()
 
-# Tests: one Catch2 binary, each TEST_CASE registered with ctest.
+# Tests: one Catch2 binary, each TEST_CASE registered with ctest. The fuzz
+# targets' bodies (tests/fuzz/*.cpp) are in it too, registered by name for
+# tests/test_fuzz_regressions.cpp, which replays their regression inputs.
 enable_testing()
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp tests/fuzz/*.cpp)
 add_executable(linespace_tests ${TEST_SOURCES})
 target_link_libraries(linespace_tests PRIVATE linespace_app Catch2::Catch2)
 target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>"
@@ -183,3 +185,10 @@ add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests
 target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)
 target_compile_definitions(linespace_stress_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>"
                            ${LINESPACE_PATH_DEFINITIONS})
+
+# tests/fuzz/: libFuzzer targets of every input parser (docs/fuzzing.md), in a
+# clang build folder of their own; off by default.
+option(LINESPACE_FUZZ "Build the libFuzzer targets of tests/fuzz/ (needs clang)" OFF)
+if(LINESPACE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
