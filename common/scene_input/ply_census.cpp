@@ -21,8 +21,15 @@ namespace fs = std::filesystem;
 // PLY: the header declares elements and their properties; the census walks the
 // body (ascii or binary) element by element, as OpenMesh does, up to the end of
 // the face element.
+//
+// What OpenMesh's PLY reader makes of a property: it reads some vertex
+// properties into a float (coordinates, normals, texture coordinates) and the
+// colours into an int; every other property it skips by its size.
+enum class PlyRole { other, as_float, colour };
 struct PlyProperty {
   std::string name;
+  std::string type;       // as declared (the value type of a list)
+  PlyRole role = PlyRole::other;
   bool is_list = false;
   int count_size = 0;     // bytes of the list count (lists only)
   bool count_is_float = false;
@@ -48,6 +55,35 @@ int ply_type_size(std::string_view type, bool* is_float, bool* is_signed) {
     return 4;
   if (type == "double" || type == "float64") return 8;
   return 0;
+}
+
+PlyRole ply_role(std::string_view element, std::string_view name) {
+  if (element == "vertex") {
+    for (const char* n : {"x", "y", "z", "nx", "ny", "nz", "u", "v", "s", "t"})
+      if (name == n) return PlyRole::as_float;
+    for (const char* n : {"red", "green", "blue", "alpha", "diffuse_red", "diffuse_green", "diffuse_blue"})
+      if (name == n) return PlyRole::colour;
+  }
+  if (element == "face")
+    for (const char* n : {"red", "green", "blue", "alpha"})
+      if (name == n) return PlyRole::colour;
+  return PlyRole::other;
+}
+
+// Why OpenMesh's reader (9.0) cannot read a scalar property of this type, or
+// "" when it can. Its binary reader reads nothing at all for a value it cannot
+// convert (a float property of an integer type, a colour of type double), so
+// the rest of the file would be misread: wrong geometry, or a face count taken
+// from a coordinate that makes it allocate until the memory is exhausted.
+std::string ply_unreadable_type(const PlyProperty& p, bool ascii) {
+  if (ascii) return "";  // the ascii reader parses each value as text (checked in the body)
+  const bool is_double = p.value_is_float && p.value_size == 8;
+  if (p.role == PlyRole::as_float && !p.value_is_float)
+    return fmt::format("OpenMesh reads '{}' as a float and cannot convert type {} in a binary file", p.name, p.type);
+  if (p.role == PlyRole::colour && is_double)
+    return fmt::format("OpenMesh reads the colour '{}' as an integer or a float and cannot convert type {} in a "
+                       "binary file", p.name, p.type);
+  return "";
 }
 
 // Reads the values of a PLY body, ascii or binary, one at a time. The place
@@ -183,12 +219,19 @@ Census census_ply(const std::string& path, std::string_view text) {
         if (w == "element" || w == "property" || w == "format")
           fail(path, fmt::format("header line {}: obj_info holds '{}', which OpenMesh would misread", line_number, w));
     } else if (t[0] == "format" && t.size() == 3) {
+      // OpenMesh takes the format of line 2 and skips any later format line word by word.
+      if (!format.empty()) fail(path, fmt::format("header line {}: a second 'format' line", line_number));
       format = std::string(t[1]);
       if (!parse_coordinate(t[2])) fail(path, fmt::format("header line {}: bad PLY version '{}'", line_number, t[2]));
     } else if (t[0] == "element" && t.size() == 3) {
       std::optional<long long> count = parse_integer(t[2]);
       if (!count || *count < 0 || *count > static_cast<long long>(UINT32_MAX))
         fail(path, fmt::format("header line {}: bad element count '{}'", line_number, t[2]));
+      // OpenMesh takes its vertex and face counts from the last such element
+      // (and reserves memory for them), the census reads the first.
+      if ((t[1] == "vertex" || t[1] == "face") &&
+          std::any_of(elements.begin(), elements.end(), [&](const PlyElement& e) { return e.name == t[1]; }))
+        fail(path, fmt::format("header line {}: a second '{}' element", line_number, t[1]));
       elements.push_back(PlyElement{std::string(t[1]), static_cast<size_t>(*count), {}});
     } else if (t[0] == "property" && !elements.empty()) {
       PlyProperty p;
@@ -198,14 +241,27 @@ Census census_ply(const std::string& path, std::string_view text) {
         p.is_list = true;
         p.count_size = ply_type_size(t[2], &p.count_is_float, &count_signed);
         p.value_size = ply_type_size(t[3], &p.value_is_float, &p.value_is_signed);
+        p.type = std::string(t[3]);
         p.name = std::string(t[4]);
         ok = p.count_size > 0 && p.value_size > 0;
+        // OpenMesh's reader refuses other list counts, and reads the corners into integers.
+        if (ok && t[2] != "uchar" && t[2] != "uint8" && t[2] != "uint16" && t[2] != "int")
+          fail(path, fmt::format("header line {}: list count type '{}' is not read by OpenMesh (uchar, uint8, "
+                                 "uint16 or int)", line_number, t[2]));
+        if (ok && p.value_is_float && (p.name == "vertex_indices" || p.name == "vertex_index"))
+          fail(path, fmt::format("header line {}: list '{}' holds floats; OpenMesh reads the corners of a face "
+                                 "as integers", line_number, p.name));
       } else if (t.size() == 3) {
         p.value_size = ply_type_size(t[1], &p.value_is_float, &p.value_is_signed);
+        p.type = std::string(t[1]);
         p.name = std::string(t[2]);
+        p.role = ply_role(elements.back().name, p.name);
         ok = p.value_size > 0;
       }
       if (!ok) fail(path, fmt::format("header line {}: cannot read property '{}'", line_number, trim(line)));
+      if (std::string why = ply_unreadable_type(p, format == "ascii"); !why.empty())
+        fail(path, fmt::format("header line {}: '{}': {} (the rest of the file would be misread)",
+                               line_number, trim(line), why));
       elements.back().properties.push_back(p);
     } else if (std::any_of(t.begin(), t.end(), [](std::string_view w) {
                  return w == "element" || w == "property" || w == "format" || w == "end_header" ||
@@ -283,6 +339,17 @@ Census census_ply(const std::string& path, std::string_view text) {
           if (!std::isfinite(v))
             fail(path, fmt::format("{} has a non-finite or unreadable coordinate '{}'", reader.where(),
                                    token.substr(0, 20)));
+        } else if (ascii && p.role != PlyRole::other) {
+          // OpenMesh reads these values from the text into a float, or into
+          // an int (a colour not declared float): a token that does not read
+          // as one would shift every value after it.
+          std::string_view token = reader.token();
+          const bool as_int = p.role == PlyRole::colour && p.type != "float" && p.type != "float32";
+          std::optional<long long> i = as_int ? parse_integer(token) : std::nullopt;
+          if (as_int ? !i || *i < INT32_MIN || *i > INT32_MAX : !parse_coordinate(token))
+            fail(path, fmt::format("{} has {} '{}' where OpenMesh reads {} '{}'", reader.where(),
+                                   as_int ? "a value" : "a non-finite or unreadable value", token.substr(0, 20),
+                                   as_int ? "an integer for" : "a float for", p.name));
         } else {
           reader.skip(p.value_size);
         }
