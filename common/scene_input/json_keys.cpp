@@ -33,8 +33,9 @@ json KeyReader::read_object() const {
   json root;
   try {
     root = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 3, ...".
+  } catch (const json::exception& e) {
+    // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 3, ..."; a
+    // number beyond a double is "[json.exception.out_of_range.406] number overflow parsing '1e400'".
     std::string message = e.what();
     size_t bracket = message.find("] ");
     fail_file("not valid JSON: " + (bracket == std::string::npos ? message : message.substr(bracket + 2)));
