@@ -61,7 +61,10 @@ Census census_off(const std::string& path, std::string_view text) {
   census.vertices = static_cast<size_t>(*nv);
   census.faces = static_cast<size_t>(*nf);
   if (binary) return census;  // triangles unknown: faces are compared, OpenMesh triangulates
-  if (lines.size() < next_line + static_cast<size_t>(*nv) + static_cast<size_t>(*nf))
+  // (Compared one count at a time: their sum could wrap around.)
+  const size_t body_lines = lines.size() - next_line;
+  if (static_cast<unsigned long long>(*nv) > body_lines ||
+      static_cast<unsigned long long>(*nf) > body_lines - static_cast<size_t>(*nv))
     fail(path, fmt::format("the file ends early: the header promises {} vertices and {} faces", *nv, *nf));
   for (long long v = 0; v < *nv; ++v) {
     const auto& [line_number, t] = lines[next_line + v];
