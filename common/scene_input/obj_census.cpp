@@ -78,9 +78,15 @@ Census census_obj(const std::string& path, std::string_view text) {
       count_face(path, corners, std::numeric_limits<long long>::max(), label, 1, census);
       if (census.degenerate_face.count == dropped_before) census.face_has_material.push_back(in_material);
     } else if (keyword == "mtllib") {
-      // OpenMesh takes the rest of the line as one file name, next to the mesh.
+      // OpenMesh takes the rest of the line as one file name, next to the mesh:
+      // the mesh's folder and '/' before it, even when it starts with '/'.
       std::string name(trim(line.substr(keyword.size())));
-      fs::path library = fs::path(path).parent_path() / name;
+      const fs::path folder = fs::path(path).parent_path();
+      const fs::path library = (folder.empty() ? std::string(".") : folder.string()) + "/" + name;
+      std::error_code ec;
+      if (fs::exists(library, ec) && !fs::is_regular_file(library, ec))
+        fail(path, fmt::format("material library '{}' on line {} is not a regular file ({})", name, line_number,
+                               library.string()));
       std::ifstream in(library);
       if (!in) {
         census.missing_library.add(fmt::format("'{}' on line {}, looked for at {}", name, line_number, library.string()));
