@@ -135,7 +135,7 @@ def make_off():
     tetra = "".join("%g %g %g\n" % p for p in TETRA)
     faces = "".join("3 %d %d %d\n" % f for f in TETRA_FACES)
     write("off", "plain.off", "OFF\n4 4 6\n" + tetra + faces)
-    write("off", "counts_on_keyword_line.off", "OFF 4 4 6\n" + tetra + faces)
+    write("off", "counts_on_keyword_line.off", "OFF 4 4 6\n" + tetra + faces)  # refused: OpenMesh reads them below
     write("off", "comments.off", "# comment\nOFF\n# counts next\n4 2 0\n" + tetra + "3 0 1 2 # a face\n\n3 0 1 3\n")
     write("off", "face_colours_int.off", "OFF\n4 2 0\n" + tetra + "3 0 1 2 255 0 0\n3 0 1 3 0 255 0\n")
     write("off", "face_colours_float.off", "OFF\n4 2 0\n" + tetra + "3 0 1 2 1.0 0.0 0.0 1.0\n3 0 1 3 0 0.5 0 1\n")
@@ -145,8 +145,9 @@ def make_off():
     write("off", "texture.off", "STOFF\n4 2 0\n" + "".join("%g %g %g 0.5 0.5\n" % p for p in TETRA) + "3 0 1 2\n3 0 2 3\n")
     write("off", "polygon.off", "OFF\n4 1 0\n" + "".join("%g %g %g\n" % p for p in SQUARE) + "4 0 1 2 3\n")
     write("off", "repeat.off", "OFF\n4 3 0\n" + tetra + "4 0 1 1 2\n3 0 0 1\n3 1 2 3\n")
-    binary = b"OFF BINARY\n" + struct.pack(">3i", 4, 2, 0) + b"".join(struct.pack(">3f", *p) for p in TETRA) \
-        + struct.pack(">5i", 3, 0, 1, 2, 0) + struct.pack(">5i", 3, 0, 1, 3, 0)
+    # OpenMesh reads binary OFF in the host's (little-endian) byte order.
+    binary = b"OFF BINARY\n" + struct.pack("<3i", 4, 2, 0) + b"".join(struct.pack("<3f", *p) for p in TETRA) \
+        + struct.pack("<5i", 3, 0, 1, 2, 0) + struct.pack("<5i", 3, 0, 1, 3, 0)
     write("off", "binary.off", binary)
     write("off", "crlf.off", ("OFF\n4 4 6\n" + tetra + faces).replace("\n", "\r\n"))
 
