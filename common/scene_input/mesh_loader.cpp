@@ -45,7 +45,10 @@
 // OpenMesh's property vectors default-construct VectorT values, which leave
 // their components uninitialised by design; GCC warns about it in every file
 // that instantiates a mesh. The warning is about OpenMesh, not this file.
+// (Clang has no such warning: the fuzz build of tests/fuzz/.)
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
