@@ -18,39 +18,11 @@ namespace ls::mesh_input {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Binary OFF: "[ST][C][N]OFF BINARY" on the first line, then what OpenMesh
-// reads: three little-endian uint32 (vertices, faces, edges), the vertices and
-// the faces. Only the counts are checked: they must fit the bytes that follow
-// (at least 12 per vertex and 16 per face), since OpenMesh reserves memory for
-// them before it reads. The triangles stay unknown: OpenMesh triangulates.
-Census census_binary_off(const std::string& path, std::string_view text, size_t keyword_line) {
-  if (keyword_line != 1) fail(path, "a binary OFF file must start with its keyword line");
-  const size_t body = text.find('\n');
-  if (body == std::string_view::npos || text.size() - (body + 1) < 12)
-    fail(path, "binary OFF ends before its vertex, face and edge counts");
-  auto u32 = [&](size_t at) {
-    uint32_t v = 0;
-    for (int b = 3; b >= 0; --b) v = (v << 8) | static_cast<unsigned char>(text[at + b]);
-    return v;
-  };
-  const uint64_t nv = u32(body + 1), nf = u32(body + 5);
-  const uint64_t room = text.size() - (body + 1) - 12;
-  if (12 * nv + 16 * nf > room)
-    fail(path, fmt::format("binary OFF promises {} vertices and {} faces, more than its {} bytes after the counts "
-                           "can hold", nv, nf, room));
-  Census census;
-  census.vertices = static_cast<size_t>(nv);
-  census.faces = static_cast<size_t>(nf);
-  return census;
-}
-
-}  // namespace
-
 // OFF (ascii): "[ST][C][N]OFF", then "vertices faces edges", then one vertex
 // per line and one face per line ("k i0 i1 ... [colour]"); '#' starts a comment.
-// Binary OFF: census_binary_off.
+// Binary OFF is refused: OpenMesh 9.0's reader takes its counts and corner
+// lists as they come, past the end of the file, so a corrupt one makes it
+// allocate without end or triangulate millions of corners.
 Census census_off(const std::string& path, std::string_view text) {
   // Collect the non-empty lines without comments, with their numbers.
   std::vector<std::pair<size_t, std::vector<std::string_view>>> lines;
@@ -75,7 +47,13 @@ Census census_off(const std::string& path, std::string_view text) {
   std::string_view prefix = keyword.substr(0, off_at);
   if (prefix.find('4') != std::string_view::npos || prefix.find('n') != std::string_view::npos)
     fail(path, fmt::format("OFF variant '{}' is not supported (only 3D meshes)", keyword));
-  if (binary) return census_binary_off(path, text, lines[0].first);
+  if (binary)
+    fail(path, "binary OFF is not read (OpenMesh's reader does not check its counts): convert it to ascii OFF or PLY");
+  // OpenMesh reads the rest of a face line (its colour) only in a file whose
+  // keyword says C ("[ST]C[N]OFF"); elsewhere the words after the corners
+  // would start the next face.
+  const std::string_view after_st = prefix.substr(0, 2) == "ST" ? prefix.substr(2) : prefix;
+  const bool face_colours = !after_st.empty() && after_st.front() == 'C';
   // OpenMesh reads the counts from the words after the keyword's line: counts
   // on that line are not read, and the first vertex would be taken for them
   // (its first coordinate as a vertex count to reserve memory for).
@@ -111,6 +89,9 @@ Census census_off(const std::string& path, std::string_view text) {
     std::optional<long long> k = parse_integer(t[0]);
     if (!k || *k < 0 || static_cast<size_t>(*k) + 1 > t.size())
       fail(path, fmt::format("{} has an unreadable corner count or too few indices", label));
+    if (!face_colours && t.size() > static_cast<size_t>(*k) + 1)
+      fail(path, fmt::format("{} has {} after its {} corners, which OpenMesh would read as the next face (face "
+                             "colours need a COFF file)", label, count_of(t.size() - *k - 1, "word", "words"), *k));
     std::vector<long long> corners;
     for (long long c = 0; c < *k; ++c) {
       std::optional<long long> index = parse_integer(t[1 + c]);

@@ -1,4 +1,4 @@
-// off_census.h: the census of an OFF file, ascii (binary: its counts) (mesh_census.h).
+// off_census.h: the census of an ascii OFF file (mesh_census.h).
 #ifndef LINESPACE_OFF_CENSUS_H
 #define LINESPACE_OFF_CENSUS_H
 
@@ -11,8 +11,7 @@ namespace ls::mesh_input {
 
 // OFF (ascii): "[ST][C][N]OFF", then "vertices faces edges", then one vertex
 // per line and one face per line ("k i0 i1 ... [colour]"); '#' starts a comment.
-// Binary OFF: only the counts after the first line are checked, against the
-// bytes that follow them.
+// Binary OFF is refused (OpenMesh's reader does not check it).
 Census census_off(const std::string& path, std::string_view text);
 
 }  // namespace ls::mesh_input

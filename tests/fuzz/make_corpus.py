@@ -137,8 +137,8 @@ def make_off():
     write("off", "plain.off", "OFF\n4 4 6\n" + tetra + faces)
     write("off", "counts_on_keyword_line.off", "OFF 4 4 6\n" + tetra + faces)  # refused: OpenMesh reads them below
     write("off", "comments.off", "# comment\nOFF\n# counts next\n4 2 0\n" + tetra + "3 0 1 2 # a face\n\n3 0 1 3\n")
-    write("off", "face_colours_int.off", "OFF\n4 2 0\n" + tetra + "3 0 1 2 255 0 0\n3 0 1 3 0 255 0\n")
-    write("off", "face_colours_float.off", "OFF\n4 2 0\n" + tetra + "3 0 1 2 1.0 0.0 0.0 1.0\n3 0 1 3 0 0.5 0 1\n")
+    write("off", "face_colours_int.off", "COFF\n4 2 0\n" + tetra + "3 0 1 2 255 0 0\n3 0 1 3 0 255 0\n")
+    write("off", "face_colours_float.off", "COFF\n4 2 0\n" + tetra + "3 0 1 2 1.0 0.0 0.0 1.0\n3 0 1 3 0 0.5 0 1\n")
     write("off", "vertex_colours.off", "COFF\n4 2 0\n" + "".join("%g %g %g 255 0 0 255\n" % p for p in TETRA)
           + "3 0 1 2\n3 0 1 3\n")
     write("off", "normals.off", "NOFF\n4 2 0\n" + "".join("%g %g %g 0 0 1\n" % p for p in TETRA) + "3 0 1 2\n3 0 2 3\n")
