@@ -54,6 +54,8 @@ Census census_off(const std::string& path, std::string_view text) {
   // would start the next face.
   const std::string_view after_st = prefix.substr(0, 2) == "ST" ? prefix.substr(2) : prefix;
   const bool face_colours = !after_st.empty() && after_st.front() == 'C';
+  const std::string_view after_c = face_colours ? after_st.substr(1) : after_st;
+  const bool has_normals = !after_c.empty() && after_c.front() == 'N';
   // OpenMesh reads the counts from the words after the keyword's line: counts
   // on that line are not read, and the first vertex would be taken for them
   // (its first coordinate as a vertex count to reserve memory for).
@@ -63,6 +65,11 @@ Census census_off(const std::string& path, std::string_view text) {
   if (lines.size() < 2) fail(path, "the file ends after the OFF keyword");
   std::vector<std::string_view> counts = lines[1].second;
   const size_t next_line = 2;
+  // OpenMesh reads exactly three counts with >>: a missing one would be taken
+  // from the first vertex, an extra one would be read as its first coordinate.
+  if (counts.size() != 3)
+    fail(path, fmt::format("line {} must hold the three counts 'vertices faces edges' alone (it holds {})",
+                           lines[1].first, count_of(counts.size(), "word", "words")));
   std::optional<long long> nv = counts.size() >= 2 ? parse_integer(counts[0]) : std::nullopt;
   std::optional<long long> nf = counts.size() >= 2 ? parse_integer(counts[1]) : std::nullopt;
   if (!nv || !nf || *nv < 0 || *nf < 0) fail(path, "cannot read the vertex and face counts of the OFF header");
@@ -78,6 +85,10 @@ Census census_off(const std::string& path, std::string_view text) {
   for (long long v = 0; v < *nv; ++v) {
     const auto& [line_number, t] = lines[next_line + v];
     if (t.size() < 3) fail(path, fmt::format("vertex {} (line {}) has fewer than 3 coordinates", v, line_number));
+    // OpenMesh reads a normal's three numbers with >> too, then the rest of the line.
+    if (has_normals && t.size() < 6)
+      fail(path, fmt::format("vertex {} (line {}) of this {} file has fewer than 6 numbers (position and normal)", v,
+                             line_number, keyword));
     for (int k = 0; k < 3; ++k)
       if (!parse_coordinate(t[k]))
         fail(path, fmt::format("vertex {} (line {}) has a non-finite or unreadable coordinate '{}'", v,
