@@ -25,7 +25,8 @@ for t in "${targets[@]}"; do
   "$build/fuzz_$t" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" \
     "${options[@]}" "$build/corpus/$t" "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t" > "$build/logs/$t.log" 2>&1
   rc=$?
-  last=$(grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE|INITED)' "$build/logs/$t.log" | tail -1)
+  # The last status line: "#N DONE cov: ..." (or "#N: cov: ..." with -fork).
+  last=$(grep -E '^#[0-9]+(:? +cov:|.*(DONE|pulse|NEW|REDUCE|INITED))' "$build/logs/$t.log" | tail -1)
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$build/logs/$t.log" | grep -oE '[0-9]+$')
   echo "fuzz $t: rc $rc, $(( $(date +%s) - start )) s, ${runs:-?} runs; ${last}"
   if [ $rc -ne 0 ]; then
