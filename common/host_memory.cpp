@@ -45,9 +45,10 @@ uint64_t host_memory_limit() { return g_limit ? g_limit : machine_available(); }
 void require_host_memory(uint64_t bytes, const std::string& what, const std::string& lower) {
   const uint64_t limit = host_memory_limit();
   if (bytes <= limit) return;
-  throw Error(fmt::format("{} needs {}, more than the memory limit of {} ({}); {}", what, size_text(bytes),
-                          size_text(limit), g_limit ? "--max-memory" : "the machine's available memory; --max-memory sets another",
-                          lower));
+  throw MemoryRefused(fmt::format("{} needs {}, more than the memory limit of {} ({}); {}", what, size_text(bytes),
+                                  size_text(limit),
+                                  g_limit ? "--max-memory" : "the machine's available memory; --max-memory sets another", lower),
+                      bytes, limit);
 }
 
 uint64_t parse_memory_size(const std::string& text) {

@@ -16,13 +16,24 @@
 #include <cstdint>
 #include <string>
 
+#include "common/error.h"
+
 namespace ls {
+
+// The error of a refused request: its need and the limit it exceeds, so that a
+// caller that can go on without the buffer (report, a sort that does not fit)
+// can say what it would have needed.
+struct MemoryRefused : Error {
+  MemoryRefused(const std::string& message, uint64_t need_bytes, uint64_t limit_bytes)
+      : Error(message), need(need_bytes), limit(limit_bytes) {}
+  uint64_t need, limit;
+};
 
 // Set the limit in bytes (--max-memory); 0 goes back to the machine's available memory.
 void set_host_memory_limit(uint64_t bytes);
 // The limit in bytes; UINT64_MAX when it is the machine's and that is unknown.
 uint64_t host_memory_limit();
-// Throws ls::Error when `what` needs more than the limit: "<what> needs 7.50 GiB,
+// Throws MemoryRefused (an ls::Error) when `what` needs more than the limit: "<what> needs 7.50 GiB,
 // more than the memory limit of 2.00 GiB (<where the limit comes from>); <lower>".
 void require_host_memory(uint64_t bytes, const std::string& what,
                          const std::string& lower = "use a coarser --grid or fewer --patches");

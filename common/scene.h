@@ -59,6 +59,7 @@ struct AutoSettingsChoice {
 
 struct Scene {
   std::string name;                                // for reports: file stem or built-in name
+  std::string mesh;                                // for reports: the mesh file's name, "built-in" for cornell
   std::vector<ls_vec3f> positions;                 // mesh vertices, world space
   std::vector<std::array<uint32_t, 3>> triangles;  // the triangulated mesh; index = primitive id
   std::vector<ls_vec3f> albedo;                    // diffuse colour per triangle

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/host_memory.h"
 #include "gpu/embedded_sources.h"
 
 namespace ls {
@@ -453,13 +454,15 @@ size_t OpenClContext::group_size(const OpenClKernel& k, size_t cap) const {
 
 void OpenClContext::require_memory(uint64_t bytes, uint64_t largest, const std::string& what) const {
   if (largest > info_.max_alloc)
-    throw Error(fmt::format("OpenCL device {}: {} needs a buffer of {} bytes, more than its largest allocation "
-                            "(CL_DEVICE_MAX_MEM_ALLOC_SIZE = {} bytes); use a coarser grid or fewer patches",
-                            info_.name, what, largest, info_.max_alloc));
+    throw MemoryRefused(fmt::format("OpenCL device {}: {} needs a buffer of {} bytes, more than its largest allocation "
+                                    "(CL_DEVICE_MAX_MEM_ALLOC_SIZE = {} bytes); use a coarser grid or fewer patches",
+                                    info_.name, what, largest, info_.max_alloc),
+                        largest, info_.max_alloc);
   if (bytes > info_.global_memory)
-    throw Error(fmt::format("OpenCL device {}: {} needs {} bytes of device memory, more than it has "
-                            "(CL_DEVICE_GLOBAL_MEM_SIZE = {} bytes); use a coarser grid or fewer patches",
-                            info_.name, what, bytes, info_.global_memory));
+    throw MemoryRefused(fmt::format("OpenCL device {}: {} needs {} bytes of device memory, more than it has "
+                                    "(CL_DEVICE_GLOBAL_MEM_SIZE = {} bytes); use a coarser grid or fewer patches",
+                                    info_.name, what, bytes, info_.global_memory),
+                        bytes, info_.global_memory);
 }
 
 OpenClBuffer OpenClContext::buffer(size_t bytes, const std::string& what, const void* host) {

@@ -169,7 +169,7 @@ class OpenClContext {
   OpenClBuffer buffer_from(const std::vector<T>& data, const std::string& what) {
     return buffer(data.size() * sizeof(T), what, data.empty() ? nullptr : data.data());
   }
-  // Throws ls::Error when `bytes` in all would not fit the device's global
+  // Throws MemoryRefused (common/host_memory.h) when `bytes` in all would not fit the device's global
   // memory, or `largest` bytes in one buffer exceed its max allocation.
   void require_memory(uint64_t bytes, uint64_t largest, const std::string& what) const;
 

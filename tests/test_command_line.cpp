@@ -349,12 +349,27 @@ TEST_CASE("accuracy and report run with the compact layout by default and the th
   REQUIRE(r.status == 0);
   std::ifstream in(out / "report.md");
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  CHECK_THAT(md, Contains("Built with `--backend reference --layout thesis --line-space all`"));
+  CHECK_THAT(md, Contains("- cornell: built-in, 36 triangles, grid 8x8x8, N = 5, `--layout thesis --line-space all`, "
+                          "reference, 1 frame(s)"));
   for (const char* table : {"## Table 1", "## Table 2", "## Table 5"}) CHECK_THAT(md, Contains(table));
   const nlohmann::json j = read_json(out / "cornell.json");
   CHECK(j["layout"] == "thesis");
   CHECK(j["line_space"] == "all");
+  CHECK(j["mesh"] == "built-in");
   CHECK(fs::exists(out / "cornell.csv"));
+  // Beside it, the same scene at the defaults, in every table.
+  const nlohmann::json d = read_json(out / "cornell_defaults.json");
+  CHECK(d["run"] == "defaults");
+  CHECK(d["layout"] == "compact");
+  CHECK(d["line_space"] == "auto");
+  CHECK(d["rows"].size() == j["rows"].size());
+  CHECK(fs::exists(out / "cornell_defaults"));
+  for (const char* table : {"## Table 1", "## Table 4", "## Table 10"}) {
+    const size_t at = md.find(table);
+    REQUIRE(at != std::string::npos);
+    const size_t end = md.find("\n## ", at + 1);
+    CHECK_THAT(md.substr(at, end - at), Contains("| cornell (defaults) |"));
+  }
 
   // A bad layout is one line, before the folder is made.
   const fs::path never = dir / "report_never";
@@ -364,6 +379,40 @@ TEST_CASE("accuracy and report run with the compact layout by default and the th
   CHECK(line_count(bad.err) == 1);
   CHECK_THAT(bad.err, Contains("layout"));
   CHECK_FALSE(fs::exists(never));
+}
+
+TEST_CASE("report goes on past a sort that does not fit and says what it would need", "[cli][memory]") {
+  // At 45M the thesis layout of cornell holds its line space with the
+  // intersection sort's lists and distances (38.8 MiB in all) but not with
+  // the projection sort's two of each (56.8 MiB): the report is written, the
+  // projection sort's cells name its need, and the other sorts' rows are there.
+  const fs::path out = scratch() / "report_refused";
+  fs::remove_all(out);
+  const Result r = run_linespace("report cornell -o " + out.string() +
+                                 " --frames 1 --size 16x16 --layout thesis --line-space all --no-defaults --max-memory 45M");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("the projection sort does not fit"));
+  CHECK_FALSE(fs::exists(out / "cornell_defaults.json"));
+  const nlohmann::json j = read_json(out / "cornell.json");
+  bool refused = false;
+  for (const auto& b : j["builds"])
+    if (b["sort"] == "projection") {
+      refused = b.contains("refused");
+      CHECK(b["predicted_bytes"].get<double>() > b["limit_bytes"].get<double>());
+      CHECK(b["limit_bytes"].get<double>() == 45.0 * (1 << 20));
+    }
+  CHECK(refused);
+  int projection_rows = 0, intersection_rows = 0;
+  for (const auto& row : j["rows"]) {
+    projection_rows += row["sort"] == "projection";
+    intersection_rows += row["sort"] == "intersection";
+  }
+  CHECK(projection_rows == 0);
+  CHECK(intersection_rows == 6);
+  std::ifstream in(out / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(md, Contains("does not fit: needs"));
 }
 
 TEST_CASE("bench times the line space with each method of --traces on the lists each needs", "[cli]") {
@@ -469,13 +518,14 @@ TEST_CASE("report and accuracy --images make their folders whole or not at all",
   CHECK(fs::exists(dir / "report.md"));
   CHECK(fs::exists(dir / "cornell" / "grid.png"));
   REQUIRE(run_linespace(report).status == 0);
-  // Refused part-way (the backend is checked after the scene is loaded): one
-  // line, and the earlier report is left as it was.
+  // Refused part-way (the second scene fails to load after the folder is
+  // staged and the first scene loaded): one line, and the earlier report is
+  // left as it was.
   std::ofstream(dir / "cornell" / "mark.png") << "earlier";
-  const Result bad = run_linespace(report + " --backend bogus");
+  const Result bad = run_linespace(report + " --no-defaults no_such_scene.json");
   CHECK(bad.status == 1);
   CHECK(line_count(bad.err) == 1);
-  CHECK_THAT(bad.err, Contains("bogus"));
+  CHECK_THAT(bad.err, Contains("no_such_scene"));
   CHECK(fs::exists(dir / "cornell" / "mark.png"));
   // A folder that holds anything else is never replaced.
   std::ofstream(dir / "notes.txt") << "mine\n";

@@ -246,6 +246,7 @@ void check_scene_file(const std::string& file, const std::string& mesh, size_t t
   LS_SKIP_UNLESS(!ls::test::shared_scene_file(mesh).empty(), mesh << " under ../shared/scenes");
   ls::Scene s = ls::load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + file);
   CHECK(s.triangles.size() == triangles);
+  CHECK(s.mesh == mesh);
   CHECK(s.grid.longest_axis == grid);
   CHECK(s.patches == 5);
   CHECK(s.width == 850);
@@ -263,6 +264,9 @@ TEST_CASE("scene: scenes/teapot.json loads", "[scene]") { check_scene_file("teap
 TEST_CASE("scene: scenes/bunny.json loads", "[scene]") { check_scene_file("bunny.json", "bun_zipper.ply", 69451, 32); }
 TEST_CASE("scene: scenes/dragon.json loads", "[scene]") {
   check_scene_file("dragon.json", "dragon_vrip_res2.ply", 202520, 48);
+}
+TEST_CASE("scene: scenes/dragon_full.json loads", "[scene]") {
+  check_scene_file("dragon_full.json", "dragon_full_draco11.ply", 871306, 48);
 }
 TEST_CASE("scene: scenes/sponza.json loads", "[scene]") {
   check_scene_file("sponza.json", "sponza_dabrovic.obj", 66447, 48);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -16,6 +17,7 @@
 #include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/frame.h"
+#include "common/host_memory.h"
 #include "common/outputs/output_files.h"
 #include "gpu/opencl_build.h"
 #include "gpu/opencl_sort.h"
@@ -88,7 +90,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   result["rows"] = nlohmann::json::array();
   result["builds"] = nlohmann::json::array();
 
-  // Build every structure once: grid, line space, the three sorts.
+  // Build the structures: grid and line space now, each sort before its rows.
   if (opt.backend != "reference" && opt.backend != "opencl")
     throw Error("accuracy: unknown backend '" + opt.backend + "' (choose reference or opencl)");
   const bool on_device = opt.backend == "opencl";
@@ -142,16 +144,35 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   result["builds"].push_back({{"sort", "none"},
                               {"build_ms", grid_ms + ls_ms + unsorted_encode_ms},
                               {"bytes", total_bytes(line_space_tracer("none", nullptr, closest, false)->buffer_bytes())}});
+  // One sort's lists at a time: each sort is built just before its rows and
+  // freed after them, so that the largest scenes need the line space and one
+  // sort, not all four. A sort that does not fit is a build with its refusal
+  // and predicted bytes, and no rows; the others go on.
   std::map<std::string, SortedLineSpace> sorted;
-  for (const char* name : {"intersection", "projection", "mean-projection", "depth-bound"}) {
+  auto build_sort = [&](const std::string& name) -> bool {
+    // Free the previous sort's lists (the unsorted line space's stay).
+    sorted.clear();
+    for (auto it = compact_lists.begin(); it != compact_lists.end();)
+      it = it->first == "none" ? std::next(it) : compact_lists.erase(it);
+    compact_back.clear();
+    std::fprintf(stderr, "accuracy %s: %s sort\n", scene.name.c_str(), name.c_str());
     start = std::chrono::steady_clock::now();
     const SortMethod method = parse_sort_method(name);
-    sorted.emplace(name, on_device ? opencl_sort_line_space(*ctx, gs, line_space, method)
-                                   : sort_line_space(gs, line_space, method));
+    try {
+      sorted.emplace(name, on_device ? opencl_sort_line_space(*ctx, gs, line_space, method)
+                                     : sort_line_space(gs, line_space, method));
+    } catch (const MemoryRefused& refused) {
+      std::fprintf(stderr, "accuracy %s: the %s sort does not fit, its rows are left out: %s\n", scene.name.c_str(),
+                   name.c_str(), refused.what());
+      result["builds"].push_back({{"sort", name}, {"refused", refused.what()}, {"predicted_bytes", refused.need},
+                                  {"limit_bytes", refused.limit}});
+      return false;
+    }
     const double sort_ms = ms_since(start) + encode(name, &sorted.at(name));
     result["builds"].push_back({{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
                                 {"bytes", total_bytes(line_space_tracer(name, &sorted.at(name), closest, false)->buffer_bytes())}});
-  }
+    return true;
+  };
 
   // FLIP is optional: without it the rows still come, with "flip": null.
   const bool with_flip = flip_available();
@@ -183,7 +204,14 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   const std::unique_ptr<Tracer> grid_tracer =
       on_device ? std::unique_ptr<Tracer>(std::make_unique<OpenClTracer>(ctx, gs, grid, nullptr))
                 : std::unique_ptr<Tracer>(std::make_unique<GridTracer>(gs, grid));
+  std::string held_sort = "none";  // the sort whose lists are built now
+  bool held_fits = true;
   for (const RowSpec& spec : specs) {
+    if (spec.sort != held_sort) {
+      held_sort = spec.sort;
+      held_fits = build_sort(spec.sort);
+    }
+    if (!held_fits) continue;
     const std::string name = row_name(spec);
     std::fprintf(stderr, "accuracy %s: %s\n", scene.name.c_str(), name.c_str());
     double render_ms = truth_ms;
@@ -285,6 +313,31 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   }
   result["embree_build_ms"] = embree_ms;
   return result;
+}
+
+namespace {
+
+// The CSV columns: the JSON rows' keys, in order.
+const char* const kColumns[] = {"name", "structure", "sort", "trace", "k", "plane", "render_ms", "rays_per_s",
+                                "triangle_tests_per_ray", "wrong_id_pct", "hole_pct", "false_hit_pct",
+                                "shadow_wrong_pct", "ids_ties", "ids_near_ties", "ids_proven_wrong",
+                                "ids_truth_proven_wrong", "proven_wrong_pct", "judge_ms", "depth_rel_err", "rmse",
+                                "psnr", "flip", "pareto"};
+
+}  // namespace
+
+std::string accuracy_csv(const nlohmann::json& result) {
+  std::ostringstream out;
+  for (size_t i = 0; i < std::size(kColumns); ++i) out << (i ? "," : "") << kColumns[i];
+  out << "\n";
+  for (const auto& row : result["rows"]) {
+    for (size_t i = 0; i < std::size(kColumns); ++i) {
+      const auto& v = row[kColumns[i]];
+      out << (i ? "," : "") << (v.is_string() ? v.get<std::string>() : v.dump());
+    }
+    out << "\n";
+  }
+  return out.str();
 }
 
 bool plot_accuracy(const nlohmann::json& result, const std::string& png_path) {

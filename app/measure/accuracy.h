@@ -6,7 +6,10 @@
 // --plane, first-nk, first-nk --plane, first-hit, closest). Each row's render
 // time is the median of `frames` frames (primary and shadow rays); its error is
 // measured against the truth (validation/frame_metrics.h). The points on the
-// Pareto front of (render time, wrong-id percentage) are marked.
+// Pareto front of (render time, wrong-id percentage) are marked. One sort's
+// lists are held at a time; a sort refused for memory (common/host_memory.h)
+// is a build {"sort", "refused", "predicted_bytes", "limit_bytes"} without
+// rows, and the run goes on.
 #ifndef LINESPACE_APP_ACCURACY_H
 #define LINESPACE_APP_ACCURACY_H
 
@@ -33,6 +36,10 @@ struct AccuracyOptions {
 
 // {"scene":..., "rows":[...], "builds":[...]} as documented in README.md.
 nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& options);
+
+// The rows of one result as CSV: a header line of the JSON rows' keys, then a
+// line per row (what `accuracy` prints and --csv writes).
+std::string accuracy_csv(const nlohmann::json& result);
 
 // Write the error-against-time plot of one accuracy result as PNG (Python with
 // matplotlib, validation/plot_accuracy.py). Returns false, with a note on

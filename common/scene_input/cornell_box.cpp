@@ -55,6 +55,7 @@ void add_box(Scene& scene, const std::array<ls_vec3f, 4>& top, ls_vec3f albedo) 
 Scene make_cornell_box() {
   Scene scene;
   scene.name = "cornell";
+  scene.mesh = "built-in";
 
   const ls_vec3f white = ls_v3f(0.73f, 0.73f, 0.73f);
   const ls_vec3f red = ls_v3f(0.63f, 0.065f, 0.05f);

@@ -178,6 +178,7 @@ Scene build_scene(const std::string& path, const SceneFile& file) {
     std::string mesh = find_mesh(*file.mesh, fs::path(path).parent_path());
     load_mesh(mesh, scene, file.albedo.value_or(kDefaultAlbedo));
     frame_mesh(scene);
+    scene.mesh = fs::path(mesh).filename().string();
   }
   scene.name = fs::path(path).stem().string();
 
@@ -250,8 +251,10 @@ Scene load_scene(const std::string& scene_argument) {
   // A bare mesh: searched like the mesh of a scene file, from the current folder.
   if (is_mesh_path(scene_argument)) {
     Scene scene;
-    load_mesh(find_mesh(scene_argument, fs::path(".")), scene);
+    const std::string mesh = find_mesh(scene_argument, fs::path("."));
+    load_mesh(mesh, scene);
     frame_mesh(scene);
+    scene.mesh = fs::path(mesh).filename().string();
     scene.name = fs::path(scene_argument).stem().string();
     return scene;
   }
