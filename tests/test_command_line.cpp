@@ -357,6 +357,15 @@ TEST_CASE("accuracy and report run with the compact layout by default and the th
   CHECK(j["line_space"] == "all");
   CHECK(j["mesh"] == "built-in");
   CHECK(fs::exists(out / "cornell.csv"));
+  // --from writes the same report.md again from the runs' JSON, running nothing.
+  const fs::path again = dir / "report_again";
+  fs::remove_all(again);
+  const Result from = run_linespace("report --from " + out.string() + " -o " + again.string());
+  INFO(from.err);
+  REQUIRE(from.status == 0);
+  std::ifstream in_again(again / "report.md");
+  CHECK(std::string((std::istreambuf_iterator<char>(in_again)), std::istreambuf_iterator<char>()) == md);
+  CHECK(fs::exists(again / "cornell_defaults" / "grid.png"));
   // Beside it, the same scene at the defaults, in every table.
   const nlohmann::json d = read_json(out / "cornell_defaults.json");
   CHECK(d["run"] == "defaults");

@@ -8,12 +8,15 @@
 // --layout compact --line-space auto), whose rows stand beside the first
 // run's in every table. DIR/report.md holds the tables; each run also writes
 // its JSON, CSV, error-against-time plot and a folder of images.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -86,7 +89,7 @@ std::string refused_cell(const nlohmann::json& build) {
 std::string method_cell(const nlohmann::json& row, double unsorted_ms) {
   const double ms = row["render_ms"];
   const auto& flip = row["flip"];
-  return fmt::format("{:.1f} ({:+.0f}%) · {:.2f} / {:.2f} / {:.2f} · {:.2f} · {}", 1000.0 / ms,
+  return fmt::format("{:.2f} ({:+.0f}%) · {:.2f} / {:.2f} / {:.2f} · {:.2f} · {}", 1000.0 / ms,
                      100.0 * (unsorted_ms / ms - 1), row["wrong_id_pct"].get<double>(), row["hole_pct"].get<double>(),
                      row["shadow_wrong_pct"].get<double>(), row["proven_wrong_pct"].get<double>(),
                      flip.is_null() ? std::string("-") : fmt::format("{:.4f}", flip.get<double>()));
@@ -142,7 +145,7 @@ void frame_tables(std::ostringstream& md, const std::vector<nlohmann::json>& res
     const nlohmann::json &ls = *row_of(r, "linespace", "none"), &grid = *row_of(r, "grid", "none"),
                          &embree = *row_of(r, "embree", "none");
     const ThesisScene* thesis = r["run"] == "defaults" ? nullptr : thesis_of(r["scene"]);
-    md << fmt::format("| {} | {:.1f} | {} | {:.4f} | {:.1f} | {:.4f} | {:.1f} | {:.2f} | {:.2f} |\n", run_name(r),
+    md << fmt::format("| {} | {:.2f} | {} | {:.4f} | {:.2f} | {:.4f} | {:.2f} | {:.2f} | {:.2f} |\n", run_name(r),
                       1000.0 / ls["render_ms"].get<double>(), thesis ? fmt::format("{:.0f}", thesis->unsorted_fps) : "-",
                       ls["wrong_id_pct"].get<double>(), 1000.0 / grid["render_ms"].get<double>(),
                       grid["wrong_id_pct"].get<double>(), 1000.0 / embree["render_ms"].get<double>(),
@@ -187,7 +190,7 @@ void frame_tables(std::ostringstream& md, const std::vector<nlohmann::json>& res
       continue;
     }
     const double ms = (*early)["render_ms"], unsorted_ms = (*unsorted)["render_ms"];
-    md << fmt::format("| {} | {:.1f} ({:+.0f}%) | {:.2f} | {:.2f} | {:.4f} |\n", run_name(r), 1000.0 / ms,
+    md << fmt::format("| {} | {:.2f} ({:+.0f}%) | {:.2f} | {:.2f} | {:.4f} |\n", run_name(r), 1000.0 / ms,
                       100.0 * (unsorted_ms / ms - 1), (*early)["triangle_tests_per_ray"].get<double>(),
                       (*unsorted)["triangle_tests_per_ray"].get<double>(), (*early)["wrong_id_pct"].get<double>());
   }
@@ -245,7 +248,31 @@ struct ReportArgs {
   std::string line_space = "all";   // the thesis' tables: a line space in every voxel
   std::string layout = "compact";   // the thesis' buffers: --layout thesis
   bool no_defaults = false;
+  std::string from;  // --from DIR: write report.md again from an earlier report's JSON files
 };
+
+// The results of an earlier report in `dir`, in the order it ran them (by
+// "run_index", or for a report written before that key by the order its
+// files were written).
+std::vector<nlohmann::json> earlier_results(const std::string& dir) {
+  std::vector<std::tuple<double, std::filesystem::file_time_type, nlohmann::json>> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw Error("--from: " + entry.path().string() + " is not valid JSON");
+    if (!j.contains("rows") || !j.contains("stem")) continue;
+    const double index = j.value("run_index", -1.0);
+    found.emplace_back(index, entry.last_write_time(), std::move(j));
+  }
+  if (found.empty()) throw Error("--from " + dir + ": no report run (SCENE.json with rows) in it");
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return std::get<0>(a) != std::get<0>(b) ? std::get<0>(a) < std::get<0>(b) : std::get<1>(a) < std::get<1>(b);
+  });
+  std::vector<nlohmann::json> results;
+  for (auto& f : found) results.push_back(std::move(std::get<2>(f)));
+  return results;
+}
 
 // One accuracy run of the report: a scene with its settings.
 struct ReportRun {
@@ -269,7 +296,22 @@ void add_report_command(CLI::App& app) {
   cmd->add_flag("--no-defaults", args->no_defaults,
                 "Leave out each scene's second run at the defaults (--grid auto --patches auto --layout compact "
                 "--line-space auto)");
+  cmd->add_option("--from", args->from,
+                  "Write DIR/report.md again from the runs of an earlier report in this folder (no scene is run)");
   cmd->callback([args] {
+    if (!args->from.empty()) {
+      if (!args->scenes.empty()) throw Error("--from takes no scenes: it reads the runs of an earlier report");
+      if (!earlier_report(args->from)) throw Error("--from " + args->from + " is not an earlier report");
+      const std::vector<nlohmann::json> results = earlier_results(args->from);
+      StagedFolder staged(args->dir, earlier_report,
+                          "is not an earlier report (report.md with its .json, .csv, .png files)");
+      std::filesystem::copy(args->from, staged.path(), std::filesystem::copy_options::recursive |
+                                                            std::filesystem::copy_options::overwrite_existing);
+      write_text(staged.path() + "/report.md", report_markdown(results, staged.path()));
+      staged.commit();
+      std::printf("wrote %s/report.md\n", args->dir.c_str());
+      return;
+    }
     if (args->scenes.empty()) args->scenes.push_back("cornell");
     // Bad options and scenes are refused before the report folder is made.
     line_space_min_candidates(args->line_space);
@@ -316,6 +358,7 @@ void add_report_command(CLI::App& app) {
       nlohmann::json result = run_accuracy(run.scene, run.options);
       result["run"] = run.defaults ? "defaults" : "given";
       result["stem"] = stem;
+      result["run_index"] = i;
       result["elapsed_s"] = ms_since(run_start) / 1000.0;
       write_text(out + "/" + stem + ".json", result.dump(2) + "\n");
       write_text(out + "/" + stem + ".csv", accuracy_csv(result));
