@@ -83,6 +83,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
   if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
   nlohmann::json result = scene_summary(scene, gs);
+  result["mesh"] = scene.mesh;  // which mesh the rows used (the report names it)
   result["frames"] = opt.frames;
   result["line_space"] = opt.line_space;
   result["layout"] = opt.layout;

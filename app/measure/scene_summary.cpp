@@ -6,7 +6,6 @@ namespace ls {
 nlohmann::json scene_summary(const Scene& scene, const GridScene& grid_scene) {
   nlohmann::json j;
   j["scene"] = scene.name;
-  j["mesh"] = scene.mesh;
   j["triangles"] = grid_scene.triangle_count();
   j["grid"] = {grid_scene.grid.res[0], grid_scene.grid.res[1], grid_scene.grid.res[2]};
   j["patches"] = grid_scene.grid.patches;
