@@ -712,9 +712,10 @@ TEST_CASE("scene: errors in mesh files", "[scene]") {
                Contains("header line 3: unexpected 'element vertex'"));
   }
   SECTION("what OpenMesh reads differently is refused, or caught by the counts") {
-    // OpenMesh's OFF reader does not take a comment line before the counts.
+    // OpenMesh's OFF reader does not take a comment line before the counts (its
+    // face count is then left uninitialised: tests/fuzz/regressions/off/).
     CHECK_THAT(mesh_error("comment.off", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
-               Contains("OpenMesh read 0 of the 3 vertices in the file"));
+               Contains("line 2: a comment before the vertex and face counts"));
     // OpenMesh's OBJ reader takes numbers in a trailing comment as corners.
     CHECK_THAT(mesh_error("comment.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3 # 4\n"),
                Contains("OpenMesh made 2 triangles of a file that has 1"));

@@ -27,9 +27,13 @@ Census census_off(const std::string& path, std::string_view text) {
   // Collect the non-empty lines without comments, with their numbers.
   std::vector<std::pair<size_t, std::vector<std::string_view>>> lines;
   bool binary = false;
+  size_t comment_before_counts = 0;  // the line of a comment between the keyword line and the counts
   for_each_line(text, [&](size_t line_number, std::string_view line) {
     if (binary) return;
     size_t hash = line.find('#');
+    if (hash != std::string_view::npos && lines.size() == 1 && comment_before_counts == 0 &&
+        tokens_of(line.substr(0, hash)).empty())
+      comment_before_counts = line_number;
     if (hash != std::string_view::npos) line = line.substr(0, hash);
     std::vector<std::string_view> t = tokens_of(line);
     if (t.empty()) return;
@@ -63,6 +67,11 @@ Census census_off(const std::string& path, std::string_view text) {
     fail(path, fmt::format("the vertex and face counts must be on the line after '{}', not on it (OpenMesh "
                            "reads them there)", keyword));
   if (lines.size() < 2) fail(path, "the file ends after the OFF keyword");
+  // OpenMesh does not skip a comment there: its reads of the counts fail, and
+  // leave the face count uninitialised (a random count to reserve memory for).
+  if (comment_before_counts != 0)
+    fail(path, fmt::format("line {}: a comment before the vertex and face counts (OpenMesh reads the counts right "
+                           "after the keyword line)", comment_before_counts));
   std::vector<std::string_view> counts = lines[1].second;
   const size_t next_line = 2;
   // OpenMesh reads exactly three counts with >>: a missing one would be taken
