@@ -16,7 +16,10 @@
 #include <unordered_map>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "common/error.h"
+#include "common/host_memory.h"
 
 namespace ls {
 namespace {
@@ -55,6 +58,13 @@ CompactLineSpace compact_line_space(const LineSpaceBuffers& ls, const std::vecto
   std::vector<uint8_t> distinct;  // the distinct lists' entry bytes, one after the other
   std::vector<uint32_t> starts;   // where each distinct list begins, in entries
   std::string key, previous_key;
+  // What is held while the records grow: the thesis layout, the list encoded
+  // (when it is a sort's own), the voxel grid and this encoding's own arrays.
+  auto words = [](const std::vector<uint32_t>& w) { return static_cast<uint64_t>(w.size()) * 4; };
+  const uint64_t held = words(ls.offset_LS) + words(ls.lineSpaces) + words(ls.offset_LSCandList) +
+                        words(ls.lsCandList) + (list.data() == ls.lsCandList.data() ? 0 : words(list)) +
+                        words(grid.offset_VoxelCandList) + words(grid.voxelCandList) + grid.emptyDistance.size() +
+                        words(out.offset_LS) + words(local) + words(shaft_list);
   for (uint32_t v = 0; v < voxels; ++v) {
     if (!ls.has_line_space(v)) {
       out.offset_LS[v] = ls.offset_LS[v];  // LS_VOXEL_LIST or LS_NO_LINESPACE, as in the thesis layout
@@ -105,6 +115,8 @@ CompactLineSpace compact_line_space(const LineSpaceBuffers& ls, const std::vecto
         LS_COMPACT_HEADER_BYTES + uint64_t{id_width} * shafts + uint64_t{start_width} * lists + distinct.size();
     if (record + record_bytes > LS_VOXEL_LIST)
       throw Error("compact line space exceeds 4 GiB; use a coarser grid or fewer patches");
+    require_host_memory(held + record + record_bytes + distinct.size(),
+                        fmt::format("the compact layout's records ({} of {} voxels encoded)", v, voxels));
     out.offset_LS[v] = static_cast<uint32_t>(record);
     append_narrow(out.lsCompact, lists, 4);
     append_narrow(out.lsCompact, entries, 4);

@@ -32,7 +32,9 @@ void add_compact_buffer_bytes(const CompactLineSpace& lists, const CompactLineSp
 // Encode the shaft lists of `line_space` in the compact layout. `list` holds
 // the entries the shafts' ranges index: line_space.lsCandList, or a sort's
 // list over the same ranges (reference/sort_candidates.h). Throws ls::Error
-// when the records exceed 4 GiB or a list holds a triangle its voxel lacks.
+// when the records exceed 4 GiB or a list holds a triangle its voxel lacks,
+// and MemoryRefused (common/host_memory.h) before a voxel's record would take
+// what is held past the memory limit.
 CompactLineSpace compact_line_space(const LineSpaceBuffers& line_space, const std::vector<uint32_t>& list,
                                     const VoxelGridBuffers& grid);
 

@@ -13,7 +13,8 @@
 namespace ls {
 namespace {
 
-uint64_t g_limit = 0;  // --max-memory; 0: the machine's available memory
+uint64_t g_limit = 0;         // --max-memory; 0: the machine's available memory
+uint64_t g_device_limit = 0;  // --max-device-memory; 0: the device's own figures
 
 // MemAvailable of /proc/meminfo in bytes, read once; UINT64_MAX when unknown.
 uint64_t machine_available() {
@@ -42,6 +43,10 @@ void set_host_memory_limit(uint64_t bytes) { g_limit = bytes; }
 
 uint64_t host_memory_limit() { return g_limit ? g_limit : machine_available(); }
 
+void set_device_memory_limit(uint64_t bytes) { g_device_limit = bytes; }
+
+uint64_t device_memory_limit() { return g_device_limit; }
+
 void require_host_memory(uint64_t bytes, const std::string& what, const std::string& lower) {
   const uint64_t limit = host_memory_limit();
   if (bytes <= limit) return;
@@ -51,10 +56,10 @@ void require_host_memory(uint64_t bytes, const std::string& what, const std::str
                       bytes, limit);
 }
 
-uint64_t parse_memory_size(const std::string& text) {
+uint64_t parse_memory_size(const std::string& text, const std::string& option) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex("([0-9]{1,15})([KMG]?)")) || std::stoull(m[1]) == 0)
-    throw Error("--max-memory expects a positive size in bytes or with K, M or G (e.g. 512M, 16G), got '" + text + "'");
+    throw Error(option + " expects a positive size in bytes or with K, M or G (e.g. 512M, 16G), got '" + text + "'");
   const std::string unit = m[2];
   const int shift = unit == "K" ? 10 : unit == "M" ? 20 : unit == "G" ? 30 : 0;
   return std::stoull(m[1]) << shift;

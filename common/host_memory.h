@@ -9,7 +9,8 @@
 // minutes of work. The limit is the memory the machine has available when
 // the program starts (MemAvailable of /proc/meminfo), unless --max-memory sets
 // one (every command's scene options). The OpenCL device's own limits are
-// checked beside it (OpenClContext::require_memory).
+// checked beside it (OpenClContext::require_memory); --max-device-memory
+// lowers them, to run as on a smaller device (and to test the refusals).
 #ifndef LINESPACE_COMMON_HOST_MEMORY_H
 #define LINESPACE_COMMON_HOST_MEMORY_H
 
@@ -37,9 +38,16 @@ uint64_t host_memory_limit();
 // more than the memory limit of 2.00 GiB (<where the limit comes from>); <lower>".
 void require_host_memory(uint64_t bytes, const std::string& what,
                          const std::string& lower = "use a coarser --grid or fewer --patches");
+// Lower the OpenCL device's memory as every check and budget sees it
+// (--max-device-memory): at most `bytes` of global memory and at most `bytes`
+// per buffer; 0 keeps the device's own CL_DEVICE_GLOBAL_MEM_SIZE and
+// CL_DEVICE_MAX_MEM_ALLOC_SIZE.
+void set_device_memory_limit(uint64_t bytes);
+uint64_t device_memory_limit();  // 0: none set
+
 // "1000000", "512K", "300M", "2G" (powers of 1024; bytes without a suffix);
-// ls::Error naming --max-memory for anything else.
-uint64_t parse_memory_size(const std::string& text);
+// ls::Error naming `option` for anything else.
+uint64_t parse_memory_size(const std::string& text, const std::string& option = "--max-memory");
 
 }  // namespace ls
 

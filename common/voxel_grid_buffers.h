@@ -26,6 +26,12 @@ struct VoxelGridBuffers {
 // ls::Error when the total does not fit into 32 bits.
 uint32_t exclusive_prefix_sum(std::vector<uint32_t>& counts_then_offsets);
 
+// Refuse (MemoryRefused, common/host_memory.h) a voxel grid whose host buffers
+// would exceed the memory limit, before they are made: `voxels` voxels of
+// `voxel_bytes` each (the buffers above and a build's own per-voxel arrays)
+// and `candidates` list entries (0 before they are counted).
+void require_voxel_grid_memory(uint64_t voxels, uint64_t voxel_bytes, uint64_t candidates);
+
 }  // namespace ls
 
 #endif

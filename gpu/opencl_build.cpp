@@ -38,8 +38,12 @@ VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
   const cl_uint V = static_cast<cl_uint>(voxels);
   const cl_uint T = checked_u32(scene.triangle_count(), "triangle count");
   const std::vector<int32_t> tri_host = scene.packed_lattice_triangles();
-  ctx.require_memory(tri_host.size() * 4 + 3 * (voxels + 1) * 4, std::max<uint64_t>(tri_host.size() * 4, (V + 1) * 4),
-                     "the voxel grid build");
+  // The device's buffers before the candidates are counted, and the host's copy of the result
+  // (offsets and empty distances) that is read back at the end.
+  const uint64_t device_bytes = tri_host.size() * 4 + 3 * (voxels + 1) * 4 + 2 * voxels;
+  ctx.require_memory(device_bytes, std::max<uint64_t>(tri_host.size() * 4, (V + 1) * 4), "the voxel grid build");
+  constexpr uint64_t kHostVoxelBytes = 4 + 1;  // offset_VoxelCandList, emptyDistance
+  require_voxel_grid_memory(voxels, kHostVoxelBytes, 0);
 
   OpenClKernel count = ctx.kernel("voxelize.cl", "count_voxels");
   OpenClKernel fill = ctx.kernel("voxelize.cl", "fill_voxels");
@@ -68,6 +72,8 @@ VoxelGridBuffers opencl_voxelize(OpenClContext& ctx, const GridScene& scene) {
   if (total > UINT32_MAX)
     throw Error(fmt::format("candidate list exceeds 2^32 entries; use a coarser grid or fewer patches"));
   const cl_uint total32 = static_cast<cl_uint>(total);
+  ctx.require_memory(device_bytes + total * 4, std::max<uint64_t>(total * 4, (V + 1) * 4), "the voxel grid's candidates");
+  require_voxel_grid_memory(voxels, kHostVoxelBytes, total);
   ctx.write(offsets, &total32, 4, static_cast<size_t>(V) * 4);
 
   // Pass 2: fill through atomic cursors, then sort each slice.

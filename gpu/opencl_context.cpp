@@ -381,6 +381,12 @@ OpenClContext::OpenClContext(const std::string& choice) {
   const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
   const OpenClDeviceInfo* pick = &choose_opencl_device(devices, choice);
   info_ = *pick;
+  // The device's memory as every check and budget of this context sees it (--max-device-memory).
+  if (const uint64_t limit = device_memory_limit(); limit && (limit < info_.global_memory || limit < info_.max_alloc)) {
+    info_.global_memory = std::min(info_.global_memory, limit);
+    info_.max_alloc = std::min(info_.max_alloc, limit);
+    info_.memory_lowered = true;
+  }
   cl_int status = CL_SUCCESS;
   const cl_context_properties properties[] = {CL_CONTEXT_PLATFORM,
                                               reinterpret_cast<cl_context_properties>(info_.platform), 0};
@@ -453,15 +459,20 @@ size_t OpenClContext::group_size(const OpenClKernel& k, size_t cap) const {
 }
 
 void OpenClContext::require_memory(uint64_t bytes, uint64_t largest, const std::string& what) const {
+  // Where the device's figures come from: its own report, or --max-device-memory below it.
+  auto source = [&](const char* name, uint64_t value) {
+    return info_.memory_lowered ? fmt::format("{} lowered to {} bytes by --max-device-memory", name, value)
+                                : fmt::format("{} = {} bytes", name, value);
+  };
   if (largest > info_.max_alloc)
     throw MemoryRefused(fmt::format("OpenCL device {}: {} needs a buffer of {} bytes, more than its largest allocation "
-                                    "(CL_DEVICE_MAX_MEM_ALLOC_SIZE = {} bytes); use a coarser grid or fewer patches",
-                                    info_.name, what, largest, info_.max_alloc),
+                                    "({}); use a coarser grid or fewer patches",
+                                    info_.name, what, largest, source("CL_DEVICE_MAX_MEM_ALLOC_SIZE", info_.max_alloc)),
                         largest, info_.max_alloc);
   if (bytes > info_.global_memory)
     throw MemoryRefused(fmt::format("OpenCL device {}: {} needs {} bytes of device memory, more than it has "
-                                    "(CL_DEVICE_GLOBAL_MEM_SIZE = {} bytes); use a coarser grid or fewer patches",
-                                    info_.name, what, bytes, info_.global_memory),
+                                    "({}); use a coarser grid or fewer patches",
+                                    info_.name, what, bytes, source("CL_DEVICE_GLOBAL_MEM_SIZE", info_.global_memory)),
                         bytes, info_.global_memory);
 }
 

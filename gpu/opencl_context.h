@@ -40,8 +40,9 @@ struct OpenClDeviceInfo {
   cl_platform_id platform = nullptr;
   cl_device_id device = nullptr;
   std::string platform_name, name, type, version, driver;
-  uint64_t global_memory = 0;  // CL_DEVICE_GLOBAL_MEM_SIZE
-  uint64_t max_alloc = 0;      // CL_DEVICE_MAX_MEM_ALLOC_SIZE
+  uint64_t global_memory = 0;  // CL_DEVICE_GLOBAL_MEM_SIZE (in a context: at most --max-device-memory)
+  uint64_t max_alloc = 0;      // CL_DEVICE_MAX_MEM_ALLOC_SIZE (likewise)
+  bool memory_lowered = false; // a context lowered one of them to --max-device-memory
   uint32_t compute_units = 0;
   bool fp64 = false;                     // cl_khr_fp64 (ray_triangle.h's fallback is double)
   bool correctly_rounded_sqrt = false;   // CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT for float

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <string>
 
-#include "common/host_memory.h"
 #include "common/portable/empty_space.h"
 #include "common/portable/exact_predicates.h"
 
@@ -66,7 +65,8 @@ VoxelGridBuffers voxelize(const GridScene& scene) {
 
   // Pass 1: count the candidates of each voxel (its offsets and cursors, and
   // the empty distances after: refused first if they exceed the memory limit).
-  require_host_memory(static_cast<uint64_t>(voxels) * (4 + 4 + 4 + 2), "the voxel grid's " + std::to_string(voxels) + " voxels");
+  constexpr uint64_t kVoxelBytes = 4 + 4 + 4 + 2;  // offsets, cursors, empty distances and their pass
+  require_voxel_grid_memory(voxels, kVoxelBytes, 0);
   std::vector<uint32_t> offsets(voxels, 0);
   for (size_t t = 0; t < scene.triangle_count(); ++t)
     for_each_overlapped_voxel(scene, t, [&](uint32_t v) { ++offsets[v]; });
@@ -75,8 +75,7 @@ VoxelGridBuffers voxelize(const GridScene& scene) {
   const uint32_t total = exclusive_prefix_sum(offsets);
 
   // Pass 2: fill in ascending triangle order, so each slice is sorted.
-  require_host_memory(static_cast<uint64_t>(voxels) * (4 + 4 + 4 + 2) + static_cast<uint64_t>(total) * 4,
-                      "the voxel grid's " + std::to_string(total) + " candidates");
+  require_voxel_grid_memory(voxels, kVoxelBytes, total);
   out.voxelCandList.resize(total);
   std::vector<uint32_t> cursor(offsets.begin(), offsets.end() - 1);
   for (size_t t = 0; t < scene.triangle_count(); ++t)

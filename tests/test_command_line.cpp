@@ -578,15 +578,27 @@ TEST_CASE("a build that would exceed the memory limit is refused with one line, 
                  {"--max-memory 30M --sort projection --trace first-candidate", "the projection sort's lists"},
                  {"--max-memory 100M --grid 400", "the voxel grid's"},        // 64M voxels
                  {"--max-memory 2M --backend opencl", "the line space of"},
+                 {"--max-memory 100M --grid 400 --backend opencl", "the voxel grid's"},  // its read-back to the host
                  {"--max-memory 0", "--max-memory expects"},
-                 {"--max-memory 12X", "--max-memory expects"}});
+                 {"--max-memory 12X", "--max-memory expects"},
+                 // The OpenCL device's limits, lowered: each names the step, the need and where the limit
+                 // comes from. At 16M the largest buffer binds, first the voxel grid's at --grid 200,
+                 // then the line space's entries (12.1 MiB in one buffer); at 20M the trace structure.
+                 {"--max-device-memory 16M --grid 200 --backend opencl", "the voxel grid build needs a buffer of"},
+                 {"--max-device-memory 4M --backend opencl",
+                  "CL_DEVICE_MAX_MEM_ALLOC_SIZE lowered to 4194304 bytes by --max-device-memory"},
+                 {"--max-device-memory 20M --backend opencl", "tracing this structure needs"},
+                 {"--max-device-memory 0", "--max-device-memory expects"}});
   CHECK_FALSE(fs::exists(dir / "memory.png"));
   // Each refusal names the need, the limit and how to lower the need.
   const Result r = run_linespace(render + " --max-memory 2M");
   CHECK_THAT(r.err, Contains("needs 11."));
   CHECK_THAT(r.err, Contains("more than the memory limit of 2.00 MiB (--max-memory)"));
   CHECK_THAT(r.err, Contains("use a coarser --grid or fewer --patches"));
-  // Under a limit it fits, the same build renders.
+  // Under a limit it fits, the same build renders; on a device lowered to 30M too.
   REQUIRE(run_linespace(render + " --max-memory 64M --json " + json_path.string()).status == 0);
+  CHECK(fs::exists(dir / "memory.png"));
+  fs::remove(dir / "memory.png");
+  REQUIRE(run_linespace(render + " --backend opencl --max-device-memory 30M --size 32x32").status == 0);
   CHECK(fs::exists(dir / "memory.png"));
 }

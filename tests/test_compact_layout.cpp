@@ -12,6 +12,7 @@
 
 #include "cli_runner.h"
 #include "common/compact_line_space.h"
+#include "common/host_memory.h"
 #include "reference/sort_candidates.h"
 #include "test_inputs.h"
 #include "test_scenes.h"
@@ -149,6 +150,27 @@ TEST_CASE("compact layout refuses a list that names a triangle its voxel lacks",
   Synthetic s = synthetic(20, 15, 2, 4);
   s.ls.lsCandList[3] = 7;  // not among the voxel's ids (1000 + 3 c)
   CHECK_THROWS_WITH(compact_line_space(s.ls, s.ls.lsCandList, s.grid), Catch::Contains("not in the voxel's list"));
+}
+
+TEST_CASE("compact layout is refused before its records would pass the memory limit", "[compact][memory]") {
+  TestScene s = make_test_scene(random_soup(5, 40), 3, 60, 3);
+  s.build_line_space();
+  const CompactLineSpace whole = compact_line_space(*s.line_space, s.line_space->lsCandList, *s.grid);
+  // What the encoding holds besides its records: the thesis layout, the grid, its per-voxel,
+  // per-triangle and per-shaft arrays. Under a limit of that plus half the records it stops
+  // part-way, naming the step; with the records' bytes to spare it gives the same records.
+  const LineSpaceBuffers& ls = *s.line_space;
+  const uint64_t held = 4 * (ls.offset_LS.size() + ls.lineSpaces.size() + ls.offset_LSCandList.size() +
+                             ls.lsCandList.size() + s.grid->offset_VoxelCandList.size() + s.grid->voxelCandList.size() +
+                             2 * ls.offset_LS.size() + s.scene.triangle_count() + ls.shafts_per_voxel) +
+                        s.grid->emptyDistance.size();
+  struct Restore { ~Restore() { set_host_memory_limit(0); } } restore;
+  set_host_memory_limit(held + whole.lsCompact.size() / 2);
+  CHECK_THROWS_AS(compact_line_space(ls, ls.lsCandList, *s.grid), MemoryRefused);
+  CHECK_THROWS_WITH(compact_line_space(ls, ls.lsCandList, *s.grid),
+                    Catch::Contains("the compact layout's records") && Catch::Contains("--max-memory"));
+  set_host_memory_limit(held + 2 * whole.lsCompact.size() + (1 << 20));
+  CHECK(compact_line_space(ls, ls.lsCandList, *s.grid).lsCompact == whole.lsCompact);
 }
 
 TEST_CASE("the line space tracer returns the same hits on both layouts", "[compact]") {

@@ -21,6 +21,7 @@
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
+#include "common/host_memory.h"
 #include "common/secondary_rays.h"
 #include "common/frame.h"
 #include "common/scene_input/scene_loader.h"
@@ -578,6 +579,43 @@ TEST_CASE("OpenCL line space build in many small chunks equals the reference", "
   require_same_line_space("chunked soup", ref, ocl);
   CHECK(stats.chunks > 3);
   CHECK(stats.fill_chunks > stats.chunks);
+}
+
+TEST_CASE("OpenCL on a device lowered by --max-device-memory builds in more chunks, the same buffers", "[opencl][memory]") {
+  REQUIRE_OPENCL_OR_SKIP();
+  const GridScene gs = random_soup(11, 3, 60, 50);
+  const VoxelGridBuffers grid = voxelize(gs);
+  const LineSpaceBuffers ref = build_line_space(gs, grid);
+  OpenClLineSpaceStats full, lowered;
+  require_same_line_space("whole device", ref, opencl_build_line_space(*ctx, gs, grid, {}, &full));
+  // A context made under the limit sees a device that small, and its build
+  // plans its chunks by it. Start at 64 KiB and raise the limit past each
+  // refusal's need (a buffer, or all resident buffers with one voxel's chunk)
+  // until the build fits: that device is barely large enough, so it needs more chunks.
+  struct Restore { ~Restore() { set_device_memory_limit(0); } } restore;
+  uint64_t limit = 1 << 16;
+  int refusals = 0;
+  for (;;) {
+    set_device_memory_limit(limit);
+    OpenClContext small;
+    REQUIRE(small.device().memory_lowered);
+    CHECK(small.device().global_memory == limit);
+    CHECK(small.device().max_alloc <= limit);
+    try {
+      const LineSpaceBuffers ocl = opencl_build_line_space(small, gs, grid, {}, &lowered);
+      require_same_line_space("lowered device", ref, ocl);
+      break;
+    } catch (const MemoryRefused& e) {
+      ++refusals;
+      INFO(e.what());
+      CHECK_THAT(e.what(), Catch::Contains("lowered to " + std::to_string(limit) + " bytes by --max-device-memory"));
+      REQUIRE(e.need > limit);
+      limit = e.need + e.need / 4;
+    }
+  }
+  INFO(full.chunks << " chunks on the whole device, " << lowered.chunks << " on " << limit << " bytes");
+  CHECK(refusals >= 1);
+  CHECK(lowered.chunks > full.chunks);
 }
 
 TEST_CASE("OpenCL sort in many small chunks equals the reference", "[opencl]") {

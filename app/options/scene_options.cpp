@@ -49,6 +49,9 @@ void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_frame, const 
   cmd->add_option(patches_flag, o.patches, "Patches per voxel face edge (N, 1..24) or auto");
   cmd->add_option("--max-memory", o.max_memory,
                   "Refuse a build whose buffers need more than this (e.g. 512M, 16G; default: the machine's available memory)");
+  cmd->add_option("--max-device-memory", o.max_device_memory,
+                  "Treat the OpenCL device as having at most this memory, in all and per buffer (e.g. 2G; default: "
+                  "what the device reports)");
   if (!with_frame) return;
   cmd->add_option("--size", o.size, "Image size WxH (default from the scene, 850x850)");
   cmd->add_option("--camera", o.camera, "Camera file {\"camera\": {...}} replacing the scene's camera (lights stay)");
@@ -61,6 +64,8 @@ Scene load_scene_with(const std::string& argument, const SceneOverrides& o, cons
   const int patches = o.patches.empty() ? 0 : parse_patches(o.patches);
   const uint32_t min_candidates = line_space_min_candidates(line_space);
   if (!o.max_memory.empty()) set_host_memory_limit(parse_memory_size(o.max_memory));
+  if (!o.max_device_memory.empty())
+    set_device_memory_limit(parse_memory_size(o.max_device_memory, "--max-device-memory"));
   const std::optional<Camera> camera = o.camera.empty() ? std::nullopt : std::optional(load_camera_file(o.camera));
   Scene scene = load_scene(argument);
   if (camera) scene.camera = *camera;

@@ -19,9 +19,10 @@ struct SceneOverrides {
   std::string camera;   // a camera file {"camera": {...}} (common/scene_input/camera_file.h); empty: the scene's
   bool no_shadows = false;  // cast no shadow rays
   std::string max_memory;   // --max-memory: the builds' memory limit (common/host_memory.h); empty: the machine's
+  std::string max_device_memory;  // --max-device-memory: the OpenCL device's, lowered; empty: the device's own
 };
 
-// Register --grid, --max-memory and --patches (under the name patches_flag: explain's
+// Register --grid, --max-memory, --max-device-memory and --patches (under the name patches_flag: explain's
 // --patches names two patches) on `cmd`, and for a command that traces a frame
 // (with_frame) --size, --camera and --no-shadows.
 void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_frame = true,
