@@ -303,6 +303,23 @@ TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays
                                  json_path.string());
   INFO(r.err);
   REQUIRE(r.status == 0);
+  // bench does not judge (it is in the GPU bundle, without validation/): accuracy
+  // traces the same rays with the same structures and judges every answer
+  // unlike Embree's exactly. Each bench row must differ from Embree on as many
+  // rays as accuracy's row of its structure, none of which is proven wrong.
+  const fs::path judged_path = dir / "bench_rays_judged.json";
+  fs::remove(judged_path);
+  const Result judged = run_linespace("accuracy cornell --size 40x40 --frames 1 --line-space 4 --rays ao,bounce --json " +
+                                      judged_path.string());
+  INFO(judged.err);
+  REQUIRE(judged.status == 0);
+  std::map<std::string, nlohmann::json> judged_rows;  // "grid", "linespace": accuracy's exact rows (closest, unsorted)
+  const nlohmann::json accuracy = read_json(judged_path);
+  for (const nlohmann::json& row : accuracy["rows"])
+    if (row["trace"] == "closest" && row["sort"] == "none" && !row["plane"].get<bool>())
+      judged_rows[row["structure"].get<std::string>()] = row;
+  REQUIRE(judged_rows.count("grid"));
+  REQUIRE(judged_rows.count("linespace"));
   std::map<std::string, uint64_t> rays_of_kind;
   size_t rows = 0;
   const nlohmann::json j = read_json(json_path);
@@ -314,10 +331,17 @@ TEST_CASE("bench traces ao and bounce rays on every configuration, the same rays
     REQUIRE((kind == "ao" || kind == "bounce"));  // no frame rows: only the kinds asked for
     CHECK(run["rays"].get<uint64_t>() > 0);
     CHECK(run["rays_per_s"].get<double>() > 0.0);
-    // Every configuration traces the same rays (one set per kind), and the exact ones answer as Embree.
+    // Every configuration traces the same rays (one set per kind).
     if (rays_of_kind.count(kind)) CHECK(run["rays"].get<uint64_t>() == rays_of_kind.at(kind));
     rays_of_kind[kind] = run["rays"].get<uint64_t>();
-    CHECK(run["differ_from_embree"].get<uint64_t>() <= run["rays"].get<uint64_t>() / 1000);
+    if (run["backend"] == "embree") {
+      CHECK(run["differ_from_embree"] == 0);
+      continue;
+    }
+    const nlohmann::json& s = judged_rows.at(run["structure"].get<std::string>())["secondary"][kind];
+    CHECK(run["rays"] == s["rays"]);
+    CHECK(run["differ_from_embree"] == s["judged"]);
+    CHECK(s["proven_wrong"] == 0);
   }
   CHECK(rows >= 6);  // Embree, reference grid and line space, each with both kinds
   CHECK(rays_of_kind.at("ao") == 4 * rays_of_kind.at("bounce"));  // 4 ao samples per hit, 1 bounce

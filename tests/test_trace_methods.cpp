@@ -228,22 +228,21 @@ TEST_CASE("accuracy --rays: every row answers the ao and bounce rays, the approx
       const auto& s = r["secondary"][kind];
       CHECK(s["ray_kind"] == kind);
       CHECK(s["rays"].get<uint64_t>() > 0);
-      if (kind == std::string("bounce")) {
-        // Closest hits: every answer unlike Embree's is judged exactly; an
-        // exact method is never proven wrong, and what differs is a tie or a
-        // near tie, one by one.
-        REQUIRE(s.contains("proven_wrong"));
-        CHECK(s["judged"] == s["differ_from_embree"]);
-        if (is_exact_row(r)) {
-          CHECK(s["proven_wrong"] == 0);
-        } else {
-          approximate_errors |= s["proven_wrong"].get<uint64_t>() > 0;
-        }
+      // Every answer unlike Embree's is judged exactly (closest hits as the
+      // frame's pixels, blocked-or-not against every triangle near the
+      // segment); an exact method is never proven wrong, and what differs is
+      // a tie or a near tie, one by one.
+      REQUIRE(s.contains("proven_wrong"));
+      CHECK(s["judged"] == s["differ_from_embree"]);
+      // An ao answer is blocked or free, so at most one side of a ray is wrong: the classes add up.
+      if (kind == std::string("ao"))
+        CHECK(s["judged"].get<uint64_t>() == s["ties"].get<uint64_t>() + s["near_ties"].get<uint64_t>() +
+                                                 s["proven_wrong"].get<uint64_t>() +
+                                                 s["truth_proven_wrong"].get<uint64_t>());
+      if (is_exact_row(r)) {
+        CHECK(s["proven_wrong"] == 0);
       } else {
-        // Blocked or not (ao): no triangle to judge; an exact method may differ by ties only, at most 0.1%.
-        REQUIRE_FALSE(s.contains("proven_wrong"));
-        if (is_exact_row(r)) CHECK(s["differ_pct"].get<double>() < 0.1);
-        else approximate_errors |= s["differ_pct"].get<double>() > 0.0;
+        approximate_errors |= s["proven_wrong"].get<uint64_t>() > 0;
       }
     }
   }

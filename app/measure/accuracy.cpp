@@ -27,6 +27,7 @@
 #include "reference/trace_grid.h"
 #include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
+#include "validation/any_hit_judgement.h"
 #include "validation/embree_tracer.h"
 #include "validation/flip_metric.h"
 #include "validation/frame_judgement.h"
@@ -275,10 +276,18 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       RayBatch answers;
       nlohmann::json secondary = trace_ray_set(set, *row_tracer, opt.frames, false, &answers);
       if (spec.structure == "embree") secondary["triangle_tests_per_ray"] = nullptr;
-      // Closest-hit rays (bounce) unlike Embree's are judged exactly, as the
-      // frame's pixels are: ties, near ties, and proven wrong on either side.
-      // Any-hit rays (ao) report blocked or not, no triangle to judge.
-      if (!is_any_hit(set.kind)) {
+      // Answers unlike Embree's are judged exactly: closest hits (bounce) as
+      // the frame's pixels are, blocked-or-not (ao) against every triangle
+      // near the segment (validation/any_hit_judgement.h). Either way: ties,
+      // near ties, and proven wrong on either side.
+      if (is_any_hit(set.kind)) {
+        const AnyHitJudgement j = judge_any_hits(gs, grid, set.rays, answers.blocked, set.truth.blocked);
+        secondary["judged"] = j.differ;
+        secondary["ties"] = j.ties;
+        secondary["near_ties"] = j.near_ties;
+        secondary["proven_wrong"] = j.a_proven_wrong;
+        secondary["truth_proven_wrong"] = j.b_proven_wrong;
+      } else {
         std::vector<uint32_t> ours, truth;
         for (const Hit& h : answers.hits) ours.push_back(h.primitive);
         for (const Hit& h : set.truth.hits) truth.push_back(h.primitive);
