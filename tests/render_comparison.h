@@ -24,6 +24,8 @@ struct Comparison {
   size_t id_differs = 0;      // primary-hit primitive differs; each such pixel is judged (frame_judgement.h):
   size_t ties = 0;            // ... neither side wrong: a shared edge or vertex, or the same distance
   size_t near_ties = 0;       // ... a side wrong only within float resolution
+  size_t ties_without_cause = 0;  // ties and near ties on a ray whose geometry allows none (near_tie_possible,
+                                  // hit_judgement.h): must be 0, so that ties cannot hide errors
   size_t first_wrong = 0;     // ... the exact check proves the first frame wrong
   size_t second_wrong = 0;    // ... and the second (a pixel where both are wrong counts in both)
   size_t shadow_differs = 0;  // both hit the same primitive, but lit/shadowed state differs
@@ -86,6 +88,7 @@ inline Comparison compare_frames(const GridScene& gs, const std::vector<ls_ray>&
       c.second_wrong += j.b_wrong;
       c.ties += j.tie;
       c.near_ties += j.near_tie;
+      if ((j.tie || j.near_tie) && !near_tie_possible(gs, rays[p])) ++c.ties_without_cause;
       if (!j.tie && c.id_differs - c.ties <= 5)
         c.non_ties += " pixel " + std::to_string(p) + ": id " + std::to_string(a.ids[p]) + " at t=" +
                       std::to_string(a.depth[p]) + " (exact: " + to_string(j.hits.va) + ") vs id " +

@@ -21,6 +21,7 @@ void check_agreement(const std::string& scene, int size) {
              << c.shadow_second_wrong << "), " << c.rgb_differs << " in colour;" << c.non_ties);
   CHECK(c.agreement() >= 0.9999);
   CHECK(c.first_wrong == 0);
+  CHECK(c.ties_without_cause == 0);
   CHECK(c.shadow_first_wrong == 0);
 }
 

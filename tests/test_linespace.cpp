@@ -95,6 +95,9 @@ void check_against_grid(const TestScene& s, const ls_ray& r, const Hit& l, const
   const HitJudgement j = judge_hits(s.scene, r, l.primitive, g.primitive);
   CHECK(j.a != HitSide::wrong);
   CHECK(j.b != HitSide::wrong);
+  // A tie or near tie only where the geometry allows one: the ray passes within
+  // float resolution of a triangle's boundary, or meets two at nearly one distance.
+  CHECK(near_tie_possible(s.scene, r));
   a.near_ties += j.a == HitSide::near || j.b == HitSide::near;
 }
 

@@ -62,6 +62,7 @@ void check_against_grid(const Scene& scene) {
                     << c.rgb_differs << " colours differ of " << c.pixels << " pixels;" << c.non_ties);
     CHECK(c.first_wrong == 0);
     CHECK(c.second_wrong == 0);
+    CHECK(c.ties_without_cause == 0);
     CHECK(c.shadow_first_wrong == 0);
     CHECK(c.shadow_second_wrong == 0);
     // Same id and same shadow state give the same colour: the hit distance is the same float computation.
@@ -72,6 +73,7 @@ void check_against_grid(const Scene& scene) {
                     << e.shadow_differs << " shadow states differ");
     CHECK(e.agreement() >= 0.9999);
     CHECK(e.first_wrong == 0);
+    CHECK(e.ties_without_cause == 0);
     CHECK(e.shadow_first_wrong == 0);
   }
 }

@@ -63,6 +63,14 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
     // Every hit distance within one float ulp of the exact plane parameter.
     CHECK(r["worst_depth_rel_err"].get<double>() <= 0x1p-23);
     CHECK(u(r, "differ_from_embree") == u(r, "embree_proven_wrong") + u(r, "ties") + u(r, "near_ties"));
+    // Ties and near ties are bounded by what the case can produce: each must
+    // lie on a ray whose geometry allows one at all (within float resolution
+    // of a triangle's boundary, or meeting two triangles at distances that
+    // agree to it; near_tie_possible in hit_judgement.h, from the geometry
+    // alone), so their count is at most the case's count of such rays. On the
+    // small suite the tightest case (stacked_voxel) uses 743 of its 759.
+    CHECK(u(r, "ties_without_cause") == 0);
+    CHECK(u(r, "ties") + u(r, "near_ties") <= u(r, "near_tie_bound"));
     if (r["method"] != "grid") {
       // Against the grid of the same backend: nothing proven wrong on either side.
       INFO("against the grid:" << r.value("grid_examples", std::string()));
@@ -70,6 +78,8 @@ void check_exact_rows(const nlohmann::json& result, const std::string& backend) 
       CHECK(u(r, "wrong_vs_grid") == 0);
       CHECK(u(r, "grid_wrong_vs_line_space") == 0);
       CHECK(u(r, "differ_from_grid") == u(r, "grid_ties") + u(r, "grid_near_ties"));
+      CHECK(u(r, "grid_ties_without_cause") == 0);
+      CHECK(u(r, "grid_ties") + u(r, "grid_near_ties") <= u(r, "near_tie_bound"));
     }
     if (r.contains("buffers_identical")) CHECK(r["buffers_identical"].get<bool>());
     if (r.contains("differ_from_reference")) CHECK(u(r, "differ_from_reference") == 0);

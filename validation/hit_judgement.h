@@ -16,7 +16,9 @@
 #ifndef LINESPACE_VALIDATION_HIT_JUDGEMENT_H
 #define LINESPACE_VALIDATION_HIT_JUDGEMENT_H
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "common/grid_scene.h"
 #include "validation/exact_ray_check.h"
@@ -35,6 +37,17 @@ HitJudgement judge_hits(const GridScene& scene, const ls_ray& ray, uint32_t a, u
 // Whether the ray's line passes within float resolution of the boundary of
 // triangle `id` of the scene.
 bool ray_near_boundary(const GridScene& scene, const ls_ray& ray, uint32_t id);
+
+// Whether a near tie is possible on this ray at all, from the geometry alone
+// (no tracer's answer): some triangle's boundary passes within float
+// resolution of the ray at a parameter within its [tmin, tmax] (widened by
+// that resolution), or two triangles whose interiors it crosses there are met
+// at distances that agree to float resolution. judge_hits can call a side
+// near only on such a ray, so the count over a frame's rays bounds the near
+// ties of any comparison of two frames of those rays. Double precision, every
+// triangle (brute force: for test scenes).
+bool near_tie_possible(const GridScene& scene, const ls_ray& ray);
+size_t count_near_tie_rays(const GridScene& scene, const std::vector<ls_ray>& rays);
 
 }  // namespace ls
 

@@ -192,24 +192,39 @@ bool boundary_within(const GridScene& gs, const std::vector<size_t>& deciders, c
 
 struct StressExactCache {
   ExactTriangles triangles;
+  std::vector<char> tie_possible;  // per ray: near_tie_possible (hit_judgement.h)
+  uint64_t near_tie_rays = 0;      // how many
 };
+
+namespace {
+
+// The case's exact cache, made on first use.
+StressExactCache& exact_cache(const StressCase& c) {
+  if (c.exact) return *c.exact;
+  const GridScene& gs = c.grid_scene;
+  c.exact = std::make_shared<StressExactCache>();
+  ExactTriangles& ex = c.exact->triangles;
+  for (size_t t = 0; t < gs.triangle_count(); ++t) {
+    const ls_vec3f* v = &gs.triangle_vertices[3 * t];
+    ex.box.push_back({std::min({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
+                      std::min({v[0].z, v[1].z, v[2].z}), std::max({v[0].x, v[1].x, v[2].x}),
+                      std::max({v[0].y, v[1].y, v[2].y}), std::max({v[0].z, v[1].z, v[2].z})});
+    ex.degenerate.push_back(collinear_triangle(v));
+  }
+  for (const ls_ray& r : c.rays) c.exact->tie_possible.push_back(near_tie_possible(gs, r));
+  c.exact->near_tie_rays = std::count(c.exact->tie_possible.begin(), c.exact->tie_possible.end(), 1);
+  return *c.exact;
+}
+
+}  // namespace
 
 FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
   const GridScene& gs = c.grid_scene;
   FrameCheck out;
   out.rays = c.rays.size();
-  if (!c.exact) {
-    c.exact = std::make_shared<StressExactCache>();
-    ExactTriangles& ex = c.exact->triangles;
-    for (size_t t = 0; t < gs.triangle_count(); ++t) {
-      const ls_vec3f* v = &gs.triangle_vertices[3 * t];
-      ex.box.push_back({std::min({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
-                        std::min({v[0].z, v[1].z, v[2].z}), std::max({v[0].x, v[1].x, v[2].x}),
-                        std::max({v[0].y, v[1].y, v[2].y}), std::max({v[0].z, v[1].z, v[2].z})});
-      ex.degenerate.push_back(collinear_triangle(v));
-    }
-  }
-  ExactTriangles& ex = c.exact->triangles;
+  StressExactCache& cache = exact_cache(c);
+  ExactTriangles& ex = cache.triangles;
+  out.near_tie_rays = cache.near_tie_rays;
   auto describe = [&](size_t p) {
     const HitJudgement j = judge_hits(gs, c.rays[p], f.ids[p], e.ids[p]);
     return describe_ray(p, c.rays[p]) + ": method " + describe_hit(f.ids[p], f.depth[p]) + " (exact: " + to_string(j.va) +
@@ -235,8 +250,10 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
         if (out.embree_proven_wrong <= 3) out.embree_examples += " " + describe(p);
       } else if (j.a == HitSide::near || j.b == HitSide::near) {
         ++out.near_ties;
+        out.ties_without_cause += !cache.tie_possible[p];
       } else {
         ++out.ties;
+        out.ties_without_cause += !cache.tie_possible[p];
       }
     } else if (f.lit_lights[p] != e.lit_lights[p]) {
       ++out.shadow_differ;
@@ -356,11 +373,15 @@ GridComparison compare_with_grid(const StressCase& c, const Frame& f, const Fram
     const HitJudgement j = judge_hits(c.grid_scene, c.rays[p], f.ids[p], g.ids[p]);
     out.method_wrong += j.a == HitSide::wrong;
     out.grid_wrong += j.b == HitSide::wrong;
+    const bool possible = exact_cache(c).tie_possible[p];
     if (j.a == HitSide::right && j.b == HitSide::right) {
       ++out.ties;
+      out.ties_without_cause += !possible;
       continue;
     }
-    out.near_ties += j.a != HitSide::wrong && j.b != HitSide::wrong;
+    const bool near_tie = j.a != HitSide::wrong && j.b != HitSide::wrong;
+    out.near_ties += near_tie;
+    out.ties_without_cause += near_tie && !possible;
     if (out.differ - out.ties <= 3)
       out.examples += " " + describe_ray(p, c.rays[p]) + ": line space " + describe_hit(f.ids[p], f.depth[p]) + " (exact: " +
                       to_string(j.va) + "), grid " + describe_hit(g.ids[p], g.depth[p]) + " (exact: " + to_string(j.vb) + ");";

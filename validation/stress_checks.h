@@ -69,6 +69,10 @@ struct FrameCheck {
   uint64_t near_ties = 0;            // ... and either is wrong only within float resolution: the ray passes
                                      //     within 2^-18 of the coordinates' magnitude of an edge or vertex, or
                                      //     the two exact hit distances agree to 2^-18
+  uint64_t near_tie_rays = 0;        // rays on which a tie or near tie is possible at all, from the case's
+                                     // geometry alone (near_tie_possible, hit_judgement.h): ties + near_ties
+                                     // can only come from these
+  uint64_t ties_without_cause = 0;   // ties and near ties on other rays: an error of the judgement
   uint64_t shadow_differ = 0;        // same primary id as Embree, different set of visible lights
   uint64_t holes = 0, leaks = 0, acne = 0;
   uint64_t shadow_ties = 0;          // (pixel, light) pairs whose exact shadow segment only touches
@@ -100,6 +104,7 @@ struct GridComparison {
   uint64_t differ = 0;       // primary id differs from the grid's
   uint64_t ties = 0;         // ... neither side wrong: a shared edge or vertex, or the same distance
   uint64_t near_ties = 0;    // ... a side wrong only within float resolution
+  uint64_t ties_without_cause = 0;  // ties and near ties on a ray whose geometry allows none
   uint64_t method_wrong = 0; // ... the line space proven wrong
   uint64_t grid_wrong = 0;   // ... the grid proven wrong
   std::string examples;      // the first differing pixels that are not ties, described

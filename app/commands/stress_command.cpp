@@ -86,6 +86,8 @@ nlohmann::json row_of(const StressCase& c, const std::string& backend, const Str
                         {"method_proven_wrong", k.method_proven_wrong},
                         {"ties", k.ties},
                         {"near_ties", k.near_ties},
+                        {"near_tie_bound", k.near_tie_rays},
+                        {"ties_without_cause", k.ties_without_cause},
                         {"shadow_differ", k.shadow_differ},
                         {"holes", k.holes},
                         {"leaks", k.leaks},
@@ -119,6 +121,7 @@ void add_grid_comparison(nlohmann::json& row, const StressCase& c, const Frame& 
   row["differ_from_grid"] = g.differ;
   row["grid_ties"] = g.ties;
   row["grid_near_ties"] = g.near_ties;
+  row["grid_ties_without_cause"] = g.ties_without_cause;
   row["wrong_vs_grid"] = g.method_wrong;
   row["grid_wrong_vs_line_space"] = g.grid_wrong;
   if (!g.examples.empty()) row["grid_examples"] = g.examples;
