@@ -53,4 +53,18 @@ Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& rays, cons
   return frame;
 }
 
+ls_surface pixel_surface(const GridScene& scene, const ls_ray& primary, const Frame& frame, size_t p) {
+  if (frame.ids[p] == LS_NO_HIT) throw Error("pixel_surface: pixel " + std::to_string(p) + " has no hit");
+  const float* triangles = reinterpret_cast<const float*>(scene.triangle_vertices.data());
+  ls_pixel px;
+  ls_pixel_begin(&px, primary, frame.depth[p], frame.ids[p], triangles, &scene.shading);
+  return px.surface;
+}
+
+bool pixel_shadow_ray(const GridScene& scene, const ls_ray& primary, const Frame& frame, size_t p, size_t light,
+                      ls_ray* shadow) {
+  if (frame.ids[p] == LS_NO_HIT) return false;
+  return ls_light_factor(pixel_surface(scene, primary, frame, p), scene.lights[light], &scene.shading, shadow) != 0.0f;
+}
+
 }  // namespace ls

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/grid_scene.h"
+#include "common/portable/shading.h"
 #include "common/tracer.h"
 
 namespace ls {
@@ -32,6 +33,18 @@ struct Frame {
 Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& primary_rays, const Tracer& tracer);
 // The same for an image of another size than the scene's (a preview): one ray per pixel of `size`.
 Frame render_frame(const GridScene& scene, const std::vector<ls_ray>& primary_rays, const Tracer& tracer, ImageSize size);
+
+// The shading surface at pixel p's hit in `frame` (it must have one), whose
+// primary ray was `primary`: pixel.h's step 1 on the frame's id and depth.
+ls_surface pixel_surface(const GridScene& scene, const ls_ray& primary, const Frame& frame, size_t p);
+
+// The shadow ray toward light `light` of pixel p of `frame`, whose primary ray
+// was `primary`: rebuilt from the pixel's hit by pixel.h's own steps (the
+// surface of step 1, the light's ray of step 2), so that a check judges the
+// very ray the renderer traced (when it casts shadows). False where the pixel
+// has no hit or the light is behind its surface (no ray).
+bool pixel_shadow_ray(const GridScene& scene, const ls_ray& primary, const Frame& frame, size_t p, size_t light,
+                      ls_ray* shadow);
 
 }  // namespace ls
 

@@ -3,7 +3,6 @@
 
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -54,15 +53,6 @@ void require_host_memory(uint64_t bytes, const std::string& what, const std::str
                                   size_text(limit),
                                   g_limit ? "--max-memory" : "the machine's available memory; --max-memory sets another", lower),
                       bytes, limit);
-}
-
-uint64_t parse_memory_size(const std::string& text, const std::string& option) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex("([0-9]{1,15})([KMG]?)")) || std::stoull(m[1]) == 0)
-    throw Error(option + " expects a positive size in bytes or with K, M or G (e.g. 512M, 16G), got '" + text + "'");
-  const std::string unit = m[2];
-  const int shift = unit == "K" ? 10 : unit == "M" ? 20 : unit == "G" ? 30 : 0;
-  return std::stoull(m[1]) << shift;
 }
 
 }  // namespace ls

@@ -45,10 +45,6 @@ void require_host_memory(uint64_t bytes, const std::string& what,
 void set_device_memory_limit(uint64_t bytes);
 uint64_t device_memory_limit();  // 0: none set
 
-// "1000000", "512K", "300M", "2G" (powers of 1024; bytes without a suffix);
-// ls::Error naming `option` for anything else.
-uint64_t parse_memory_size(const std::string& text, const std::string& option = "--max-memory");
-
 }  // namespace ls
 
 #endif

@@ -9,13 +9,6 @@
 
 namespace ls {
 
-RayKind parse_ray_kind(const std::string& name) {
-  if (name == "primary+shadow") return RayKind::primary_shadow;
-  if (name == "ao") return RayKind::ao;
-  if (name == "bounce") return RayKind::bounce;
-  throw Error("unknown ray kind '" + name + "' (choose primary+shadow, ao or bounce)");
-}
-
 const char* ray_kind_name(RayKind kind) {
   switch (kind) {
     case RayKind::primary_shadow: return "primary+shadow";
@@ -68,8 +61,7 @@ std::vector<ls_ray> secondary_rays(const GridScene& scene, const std::vector<ls_
   for (size_t p = 0; p < primary.size(); ++p) {
     if (frame.ids[p] == LS_NO_HIT) continue;
     // The hit's surface frame, as shading makes it, and the start off the surface.
-    const ls_vec3f* v = &scene.triangle_vertices[3 * static_cast<size_t>(frame.ids[p])];
-    const ls_surface surf = ls_surface_at(v[0], v[1], v[2], primary[p].o, primary[p].d, frame.depth[p], &s);
+    const ls_surface surf = pixel_surface(scene, primary[p], frame, p);
     const ls_vec3f origin = ls_add(surf.point, ls_scale(surf.normal_grid, s.shadow_offset));
     for (int k = 0; k < samples; ++k) {
       // A world-space direction about the world normal, mapped to grid space.

@@ -27,8 +27,7 @@ namespace ls {
 
 enum class RayKind { primary_shadow, ao, bounce };
 
-// "primary+shadow", "ao", "bounce"; ls::Error otherwise.
-RayKind parse_ray_kind(const std::string& name);
+// "primary+shadow", "ao", "bounce" (also --rays' spellings, parsed by app/options/ray_kind_option.h).
 const char* ray_kind_name(RayKind kind);
 // Does the kind ask whether anything blocks the ray (ao) rather than for the closest hit?
 inline bool is_any_hit(RayKind kind) { return kind == RayKind::ao; }

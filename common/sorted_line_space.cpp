@@ -8,16 +8,6 @@
 
 namespace ls {
 
-SortMethod parse_sort_method(const std::string& name) {
-  if (name == "none") return SortMethod::none;
-  if (name == "intersection") return SortMethod::intersection;
-  if (name == "projection") return SortMethod::projection;
-  if (name == "mean-projection") return SortMethod::mean_projection;
-  if (name == "depth-bound") return SortMethod::depth_bound;
-  throw Error("unknown sort method '" + name +
-              "' (expected none, intersection, projection, mean-projection or depth-bound)");
-}
-
 const char* sort_method_name(SortMethod method) {
   switch (method) {
     case SortMethod::none: return "none";

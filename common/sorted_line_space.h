@@ -18,9 +18,9 @@ namespace ls {
 // (common/portable/early_out.h), a front and a back list like projection's.
 enum class SortMethod { none, intersection, projection, mean_projection, depth_bound };
 
-// "none", "intersection", "projection", "mean-projection", "depth-bound"; ls::Error otherwise.
-SortMethod parse_sort_method(const std::string& name);
-// The command line name of a method (the inverse of parse_sort_method).
+// The method's name in messages and outputs: "none", "intersection",
+// "projection", "mean-projection", "depth-bound" (also --sort's spellings,
+// parsed by app/options/sort_option.h).
 const char* sort_method_name(SortMethod method);
 // Does the sort keep a second list for rays that walk a shaft from the back?
 bool has_back_lists(SortMethod method);

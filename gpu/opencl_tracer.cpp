@@ -51,12 +51,6 @@ std::vector<float> floats_of(const std::vector<ls_ray>& rays) {
 
 }  // namespace
 
-OpenClPasses parse_opencl_passes(const std::string& name) {
-  if (name == "fused") return OpenClPasses::fused;
-  if (name == "wavefront") return OpenClPasses::wavefront;
-  throw Error("unknown --opencl-passes '" + name + "' (choose fused or wavefront)");
-}
-
 void opencl_prepare_trace(OpenClContext& ctx) {
   const OpenClDeviceInfo& d = ctx.device();
   if (!d.fp64)

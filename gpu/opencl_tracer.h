@@ -42,8 +42,6 @@ struct OpenClStructureBuffers {
 // passes over the whole frame (primary hits, the compacted list of shadow
 // rays, shading). Both give the same frame to the bit.
 enum class OpenClPasses { fused, wavefront };
-// "fused" or "wavefront" (--opencl-passes); throws ls::Error for another name.
-OpenClPasses parse_opencl_passes(const std::string& name);
 
 // Throws ls::Error unless the device can reproduce the host's float results:
 // double precision (cl_khr_fp64, for ray_triangle.h's exact fallback) and

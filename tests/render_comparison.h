@@ -66,10 +66,8 @@ inline int exact_shadow_ray(const GridScene& gs, const ls_ray& ray) {
 // Whether `frame`'s lit state for light i at pixel p contradicts the exact
 // answer for its own shadow ray (rebuilt from its hit as common/frame.cpp does).
 inline bool shadow_answer_wrong(const GridScene& gs, const ls_ray& ray, const Frame& frame, size_t p, size_t i) {
-  const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(frame.ids[p])];
-  const ls_surface surface = ls_surface_at(v[0], v[1], v[2], ray.o, ray.d, frame.depth[p], &gs.shading);
   ls_ray shadow;
-  if (ls_light_factor(surface, gs.lights[i], &gs.shading, &shadow) == 0.0f) return false;  // no shadow ray
+  if (!pixel_shadow_ray(gs, ray, frame, p, i, &shadow)) return false;  // no shadow ray
   const bool lit = (frame.lit_lights[p] >> i) & 1u;
   const int truth = exact_shadow_ray(gs, shadow);
   return (truth == 1 && lit) || (truth == 0 && !lit);

@@ -15,6 +15,7 @@
 #include "reference/trace_grid.h"
 #include "reference/trace_linespace.h"
 #include "reference/voxelize.h"
+#include "app/options/ray_kind_option.h"
 
 using namespace ls;
 
@@ -60,8 +61,7 @@ TEST_CASE("secondary rays: names, seeds, counts and directions", "[rays]") {
   size_t r = 0;
   for (size_t p = 0; p < s.primary.size(); ++p) {
     if (s.frame.ids[p] == LS_NO_HIT) continue;
-    const ls_vec3f* v = &s.gs.triangle_vertices[3 * static_cast<size_t>(s.frame.ids[p])];
-    const ls_surface surf = ls_surface_at(v[0], v[1], v[2], s.primary[p].o, s.primary[p].d, s.frame.depth[p], &s.gs.shading);
+    const ls_surface surf = pixel_surface(s.gs, s.primary[p], s.frame, p);
     const ls_ray& b = bounce[r++];
     INFO("pixel " << p);
     CHECK(ls_dot(b.d, surf.normal_grid) >= 0.0f);

@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "app/options/sort_option.h"
 #include "common/error.h"
 #include "common/scene_input/scene_loader.h"
 #include "common/portable/early_out.h"

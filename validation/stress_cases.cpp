@@ -17,12 +17,6 @@
 
 namespace ls {
 
-StressSize parse_stress_size(const std::string& name) {
-  if (name == "small") return StressSize::small;
-  if (name == "full") return StressSize::full;
-  throw Error("unknown stress size '" + name + "' (choose small or full)");
-}
-
 namespace {
 
 using namespace stress;

@@ -25,8 +25,6 @@
 namespace ls {
 
 enum class StressSize { small, full };
-// "small" or "full"; ls::Error otherwise.
-StressSize parse_stress_size(const std::string& name);
 
 // A closed mesh of a case: its triangles and a body certainly inside it, in grid space.
 struct ClosedBody {

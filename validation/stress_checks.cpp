@@ -284,8 +284,6 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       if (id == LS_NO_HIT) continue;
       const ls_vec3f* v = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
       const ls_ray& r = c.rays[p];
-      // The renderer's own shading decisions for this hit (frame.cpp).
-      const ls_surface surface = ls_surface_at(v[0], v[1], v[2], r.o, r.d, f.depth[p], &gs.shading);
       auto key = std::make_pair(p, id);
       auto it = ex.cache.find(key);
       K::FT t_exact;
@@ -302,8 +300,9 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
       out.acne_by_light.resize(gs.lights.size(), 0);
       out.leaks_by_light.resize(gs.lights.size(), 0);
       for (size_t i = 0; i < gs.lights.size(); ++i) {
+        // The renderer's own shadow ray for this hit and light (frame.h).
         ls_ray shadow;
-        if (ls_light_factor(surface, gs.lights[i], &gs.shading, &shadow) == 0.0f) continue;  // light behind: no ray
+        if (!pixel_shadow_ray(gs, r, f, p, i, &shadow)) continue;  // light behind: no ray
         const ls_vec3f so = shadow.o, sd = shadow.d;
         ++out.shadow_checked;
         const bool lit = (f.lit_lights[p] >> i) & 1u;

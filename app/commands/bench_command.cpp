@@ -41,6 +41,7 @@
 #include "validation/embree_backend.h"
 #include "app/options/scene_options.h"
 #include "app/measure/scene_summary.h"
+#include "app/options/ray_kind_option.h"
 
 namespace ls {
 namespace {

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/options/sort_option.h"
 #include "commands.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "app/options/sort_option.h"
 #include "commands.h"
 #include "app/options/line_space_rule.h"
 #include "app/measure/python_script.h"

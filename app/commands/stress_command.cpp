@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "app/options/sort_option.h"
 #include "app/structure/backend_factory.h"
 #include "app/options/line_space_rule.h"
 #include "commands.h"
@@ -405,7 +406,7 @@ void add_stress_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the rows as JSON");
   cmd->callback([args] {
     StressOptions options = args->options;
-    options.size = parse_stress_size(args->size);
+    options.size = args->size == "full" ? StressSize::full : StressSize::small;  // CLI11 accepts only these two
     options.approximate = !args->exact_only;
     const nlohmann::json result = run_stress(options, stderr);
     std::fputs(stress_table(result).c_str(), stdout);

@@ -34,7 +34,9 @@
 #include "validation/frame_metrics.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"
+#include "app/options/sort_option.h"
 #include "scene_summary.h"
+#include "app/options/ray_kind_option.h"
 
 namespace ls {
 namespace {

@@ -1,6 +1,7 @@
 // backend_options.cpp: see backend_options.h.
 #include "backend_options.h"
 
+#include "common/error.h"
 #include "layout_option.h"
 #include "line_space_rule.h"
 
@@ -27,6 +28,12 @@ void add_opencl_passes_option(CLI::App* cmd, std::string& passes) {
                   "opencl: wavefront (primary hits, the shadow rays compacted, shading: separate passes) | "
                   "fused (a pixel's rays in one work-item); the same images")
       ->capture_default_str();
+}
+
+OpenClPasses parse_opencl_passes(const std::string& name) {
+  if (name == "fused") return OpenClPasses::fused;
+  if (name == "wavefront") return OpenClPasses::wavefront;
+  throw Error("unknown --opencl-passes '" + name + "' (choose fused or wavefront)");
 }
 
 nlohmann::json backend_json(const RenderOptions& o) {

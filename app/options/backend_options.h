@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/structure/backend_factory.h"
+#include "gpu/opencl_tracer.h"
 
 namespace ls {
 
@@ -20,6 +21,8 @@ void add_backend_options(CLI::App* cmd, RenderOptions& options);
 // --opencl-passes fused|wavefront (OpenClPasses): how the OpenCL backend runs
 // a frame's pixels.
 void add_opencl_passes_option(CLI::App* cmd, std::string& passes);
+// "fused" or "wavefront"; throws ls::Error for another name.
+OpenClPasses parse_opencl_passes(const std::string& name);
 
 // The options as the fields of a command's JSON: backend, structure ("bvh"
 // for Embree), line_space and layout (line space only), sort, trace, k,

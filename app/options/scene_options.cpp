@@ -17,6 +17,20 @@
 #include "common/scene_input/scene_loader.h"
 
 namespace ls {
+namespace {
+
+// "1000000", "512K", "300M", "2G" (powers of 1024; bytes without a suffix) for
+// --max-memory and --max-device-memory; ls::Error naming `option` otherwise.
+uint64_t parse_memory_size(const std::string& text, const std::string& option) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("([0-9]{1,15})([KMG]?)")) || std::stoull(m[1]) == 0)
+    throw Error(option + " expects a positive size in bytes or with K, M or G (e.g. 512M, 16G), got '" + text + "'");
+  const std::string unit = m[2];
+  const int shift = unit == "K" ? 10 : unit == "M" ? 20 : unit == "G" ? 30 : 0;
+  return std::stoull(m[1]) << shift;
+}
+
+}  // namespace
 
 GridRequest parse_grid(const std::string& text) {
   std::smatch m;
@@ -63,7 +77,7 @@ Scene load_scene_with(const std::string& argument, const SceneOverrides& o, cons
   const GridRequest grid = o.grid.empty() ? GridRequest{} : parse_grid(o.grid);
   const int patches = o.patches.empty() ? 0 : parse_patches(o.patches);
   const uint32_t min_candidates = line_space_min_candidates(line_space);
-  if (!o.max_memory.empty()) set_host_memory_limit(parse_memory_size(o.max_memory));
+  if (!o.max_memory.empty()) set_host_memory_limit(parse_memory_size(o.max_memory, "--max-memory"));
   if (!o.max_device_memory.empty())
     set_device_memory_limit(parse_memory_size(o.max_device_memory, "--max-device-memory"));
   const std::optional<Camera> camera = o.camera.empty() ? std::nullopt : std::optional(load_camera_file(o.camera));

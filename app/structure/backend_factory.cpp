@@ -9,6 +9,8 @@
 #include "common/compact_line_space.h"
 #include "common/error.h"
 #include "gpu/opencl_build.h"
+#include "app/options/backend_options.h"
+#include "app/options/sort_option.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"
 #include "gpu/opencl_sort.h"
