@@ -46,7 +46,9 @@ def main():
     ax.set_xlabel("render time per frame, ms (median, primary + shadow rays)")
     ax.set_ylabel("pixels with a wrong primitive id, % (vs Embree)")
     ax.set_yscale("symlog", linthresh=0.01)
-    ax.set_title(f"{result['scene']}: error against run time ({result['size'][0]}x{result['size'][1]}, "
+    # A report's second run of a scene (at the default settings) says so.
+    run = " (defaults)" if result.get("run") == "defaults" else ""
+    ax.set_title(f"{result['scene']}{run}: error against run time ({result['size'][0]}x{result['size'][1]}, "
                  f"grid {'x'.join(map(str, result['grid']))}, N={result['patches']})")
     # The legend goes to the right of the axes, outside them, so that it covers
     # no point on any scene, wherever the points fall.

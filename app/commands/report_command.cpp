@@ -46,10 +46,11 @@ const std::map<std::string, ThesisScene> kThesis = {
     {"dragon", {99551, 4268, 21, {{66, 65, 68}, {69, 69, 69}, {25, 23, 27}, {56, 54, 56}, {25, 25, 25}}}},
     {"sponza", {39157, 2443, 45, {{127, 130, 129}, {219, 221, 220}, {55, 54, 57}, {128, 128, 128}, {46, 50, 49}}}}};
 
-// The thesis scene a scene stands for: its own name, and any dragon (the full
-// 871k mesh, the reduced one) for the thesis' 1.13M-triangle dragon.
+// The thesis scene a scene stands for: its own name (cornell, teapot, bunny,
+// dragon: the reduced mesh, sponza), and dragon_full (the 871k mesh) for the
+// thesis' 1.13M-triangle dragon. Any other scene has no thesis columns.
 const ThesisScene* thesis_of(const std::string& scene) {
-  const std::string key = scene.rfind("dragon", 0) == 0 ? "dragon" : scene;
+  const std::string key = scene == "dragon_full" ? "dragon" : scene;  // scenes/dragon_full.json
   return kThesis.count(key) ? &kThesis.at(key) : nullptr;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -210,8 +211,11 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                 : std::unique_ptr<Tracer>(std::make_unique<GridTracer>(gs, grid));
   std::string held_sort = "none";  // the sort whose lists are built now
   bool held_fits = true;
+  std::set<std::string> sorts_done = {"none"};  // each sort is built once: its rows must be consecutive
   for (const RowSpec& spec : specs) {
     if (spec.sort != held_sort) {
+      if (!sorts_done.insert(spec.sort).second)
+        throw Error("accuracy: the rows of the " + spec.sort + " sort are not consecutive (internal error)");
       held_sort = spec.sort;
       held_fits = build_sort(spec.sort);
     }
