@@ -211,11 +211,14 @@ void OpenClTracer::check_camera_rays(const OpenClBuffer& bad_pixel, int width) c
 }
 
 OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with_rays) const {
-  if (frames_.pixels != pixels) {
+  // The buffers are kept for the largest frame so far: a smaller one (view's
+  // preview while moving) uses their beginning, so switching between the
+  // preview and the full frame allocates nothing.
+  if (pixels > frames_.capacity) {
     if (pixels > UINT32_MAX) throw Error("OpenCL render: too many pixels");
     frames_ = FrameBuffers();
     ctx_->require_memory(pixels * (3 + 4 + 4 + 4 + 16), pixels * 16, "rendering this frame");
-    frames_.pixels = pixels;
+    frames_.capacity = pixels;
     frames_.camera = ctx_->buffer(sizeof(ls_pinhole), "camera");
     frames_.bad_pixel = ctx_->buffer(sizeof(cl_uint), "bad pixel");
     frames_.rgb = ctx_->buffer(3 * pixels, "rgb");
@@ -227,9 +230,11 @@ OpenClTracer::FrameBuffers& OpenClTracer::frame_buffers(size_t pixels, bool with
     frames_.render_pixels = ctx_->kernel("trace.cl", "render_pixels");
     frames_.sum_counters = ctx_->kernel("trace.cl", "sum_counters");
   }
+  frames_.pixels = pixels;
   if (with_rays && !frames_.rays.get()) {
-    ctx_->require_memory(pixels * sizeof(ls_ray), pixels * sizeof(ls_ray), "uploading the rays of this frame");
-    frames_.rays = ctx_->buffer(pixels * sizeof(ls_ray), "primary rays");
+    const size_t bytes = frames_.capacity * sizeof(ls_ray);
+    ctx_->require_memory(bytes, bytes, "uploading the rays of this frame");
+    frames_.rays = ctx_->buffer(bytes, "primary rays");
   }
   return frames_;
 }
@@ -308,9 +313,9 @@ double OpenClTracer::run_fused(FrameBuffers& b, bool with_rays) const {
 
 void OpenClTracer::prepare_wavefront(FrameBuffers& b) const {
   if (b.scan) return;
-  ctx_->require_memory(b.pixels * (sizeof(ls_pixel) + 4), b.pixels * sizeof(ls_pixel), "the wavefront's pixel states");
-  b.pixel_states = ctx_->buffer(b.pixels * sizeof(ls_pixel), "pixel states");
-  b.shadow_start = ctx_->buffer(b.pixels * 4, "first shadow ray of each pixel");
+  ctx_->require_memory(b.capacity * (sizeof(ls_pixel) + 4), b.capacity * sizeof(ls_pixel), "the wavefront's pixel states");
+  b.pixel_states = ctx_->buffer(b.capacity * sizeof(ls_pixel), "pixel states");
+  b.shadow_start = ctx_->buffer(b.capacity * 4, "first shadow ray of each pixel");
   b.primary_pass = ctx_->kernel("trace.cl", "primary_pass");
   b.shadow_rays_pass = ctx_->kernel("trace.cl", "shadow_rays_pass");
   b.trace_rays = ctx_->kernel("trace.cl", "trace_rays");

@@ -107,7 +107,8 @@ class OpenClTracer : public Tracer {
   // kept for the frames after it, so that a frame moves only what changes:
   // the camera (or the rays) to the device, the outputs back.
   struct FrameBuffers {
-    size_t pixels = 0;
+    size_t capacity = 0;  // pixels the buffers hold: the largest frame so far
+    size_t pixels = 0;    // of the frame being traced (at most capacity)
     int width = 0;      // of the frame being traced, for the message of a bad camera ray
     OpenClBuffer rays;  // made at the first frame that comes as rays
     OpenClBuffer camera, bad_pixel, rgb, ids, depth, lit, counters;
@@ -122,13 +123,14 @@ class OpenClTracer : public Tracer {
     OpenClKernel primary_pass, shadow_rays_pass, trace_rays, shade_pass;
     std::unique_ptr<DeviceScan> scan;
   };
-  // frames_, made for `pixels` pixels (and rays) unless it is already.
+  // frames_, for a frame of `pixels` pixels (and its rays): made again only
+  // for a frame larger than any before.
   FrameBuffers& frame_buffers(size_t pixels, bool with_rays) const;
   // The frame's pixels into b's outputs and counters, from its rays or its
   // camera (already on the device); each returns the kernels' time in ms.
   double run_fused(FrameBuffers& b, bool with_rays) const;
   double run_wavefront(FrameBuffers& b, bool with_rays) const;
-  // The wavefront's buffers, made once for the frame size.
+  // The wavefront's buffers, made once for the buffers' capacity.
   void prepare_wavefront(FrameBuffers& b) const;
   // The sums of b's per-pixel counters, added up on the device.
   TraceCounters summed_on_device(FrameBuffers& b) const;

@@ -343,6 +343,30 @@ TEST_CASE("OpenCL build and frames equal the reference on the Cornell box", "[op
   check_sorts_and_methods(ctx, "cornell", small, primary_rays(scene.camera, small), built);
 }
 
+TEST_CASE("one OpenCL tracer renders frames of changing sizes as the reference does", "[opencl][preview]") {
+  // view's preview while moving: smaller frames between full ones, on buffers
+  // kept for the largest frame so far. Each frame equals the reference's at
+  // its size, camera rays on the device and given rays alike, both passes.
+  REQUIRE_OPENCL_OR_SKIP();
+  const GridScene gs = snapped("cornell", 0, 0, 64);
+  const Built built = check_builds(*ctx, "cornell", gs);
+  const Scene scene = load_scene("cornell");
+  const LineSpaceTracer reference(gs, built.grid, built.line_space);
+  OpenClTracer ocl(ctx, gs, built.grid, &built.line_space);
+  // Given rays come at the scene's size only (OpenClTracer::render).
+  const std::vector<ls_ray> scene_rays = primary_rays(scene.camera, gs);
+  const Frame scene_frame = render_frame(gs, scene_rays, reference);
+  for (const OpenClPasses passes : {OpenClPasses::wavefront, OpenClPasses::fused}) {
+    ocl.set_passes(passes);
+    for (const ImageSize size : {gs.image_size(), ImageSize{16, 16}, ImageSize{40, 24}, ImageSize{80, 72}, ImageSize{8, 8}}) {
+      INFO((passes == OpenClPasses::fused ? "fused " : "wavefront ") << size.width << "x" << size.height);
+      const Frame r = render_frame(gs, primary_rays(scene.camera, gs, size), reference, size);
+      require_same_frames("camera", r, ocl.render(scene.camera, size));
+      require_same_frames("rays at the scene's size", scene_frame, ocl.render(scene_rays));
+    }
+  }
+}
+
 TEST_CASE("OpenCL build and frames equal the reference on the teapot", "[opencl]") {
   REQUIRE_OPENCL_OR_SKIP();
   const std::string path = checkout_scene("teapot", "teapot.obj");
