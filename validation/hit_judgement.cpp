@@ -15,29 +15,6 @@ ExactVerdict verdict(const GridScene& gs, const ls_ray& r, uint32_t id) {
   return exact_ray_triangle(r, p[0], p[1], p[2]);
 }
 
-// Distance between the ray's line and the segment [a, b] (double).
-double line_segment_distance(const ls_ray& r, ls_vec3f a, ls_vec3f b) {
-  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
-  const double p[3] = {a.x, a.y, a.z}, e[3] = {(double)b.x - a.x, (double)b.y - a.y, (double)b.z - a.z};
-  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-  double w[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
-  const double dd = dot(d, d), de = dot(d, e), ee = dot(e, e), dw = dot(d, w), ew = dot(e, w);
-  // Minimise |p + s e - (o + t d)| over s in [0, 1], t free: t(s) = (dw + s de) / dd.
-  auto dist_at = [&](double s) {
-    const double t = (dw + s * de) / dd;
-    double q[3];
-    for (int k = 0; k < 3; ++k) q[k] = p[k] + s * e[k] - o[k] - t * d[k];
-    return std::sqrt(dot(q, q));
-  };
-  const double den = ee * dd - de * de;
-  double best = std::min(dist_at(0.0), dist_at(1.0));
-  if (ee > 0 && den > 0) {
-    const double s = std::clamp((de * dw - dd * ew) / den, 0.0, 1.0);
-    best = std::min(best, dist_at(s));
-  }
-  return best;
-}
-
 // The float resolution of a test of this ray against triangle p: a few ulps of
 // the magnitudes involved (the watertight test shears the translated vertices
 // in float, Embree does similar float work).
@@ -145,7 +122,7 @@ bool ray_near_boundary(const GridScene& gs, const ls_ray& r, uint32_t id) {
   const ls_vec3f* p = &gs.triangle_vertices[3 * static_cast<size_t>(id)];
   const double tol = float_tolerance(r, p);
   for (int i = 0; i < 3; ++i)
-    if (line_segment_distance(r, p[i], p[(i + 1) % 3]) <= tol) return true;
+    if (ray_part_segment_distance(r, -INFINITY, INFINITY, p[i], p[(i + 1) % 3]) <= tol) return true;  // the whole line
   return false;
 }
 

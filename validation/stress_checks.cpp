@@ -366,13 +366,14 @@ FrameCheck check_frame(const StressCase& c, const Frame& f, const Frame& e) {
 
 GridComparison compare_with_grid(const StressCase& c, const Frame& f, const Frame& g) {
   GridComparison out;
+  const std::vector<char>& tie_possible = exact_cache(c).tie_possible;
   for (size_t p = 0; p < c.rays.size(); ++p) {
     if (f.ids[p] == g.ids[p]) continue;
     ++out.differ;
     const HitJudgement j = judge_hits(c.grid_scene, c.rays[p], f.ids[p], g.ids[p]);
     out.method_wrong += j.a == HitSide::wrong;
     out.grid_wrong += j.b == HitSide::wrong;
-    const bool possible = exact_cache(c).tie_possible[p];
+    const bool possible = tie_possible[p];
     if (j.a == HitSide::right && j.b == HitSide::right) {
       ++out.ties;
       out.ties_without_cause += !possible;
