@@ -119,7 +119,7 @@ target_link_libraries(linespace_gpu PUBLIC linespace_common OpenCL::OpenCL)
 set(APP_PORTABLE_SOURCES structure/auto_settings structure/backend_factory options/backend_options commands/bench_command
     session/camera_moves session/camera_path commands/devices_command commands/dump_command options/layout_option
     options/line_space_rule commands/play_command session/preview measure/ray_sets commands/render_command options/scene_options
-    options/sort_option options/ray_kind_option
+    options/sort_option options/ray_kind_option options/trace_option
     measure/scene_rays measure/scene_summary structure/structure_builder)
 list(TRANSFORM APP_PORTABLE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/app/)
 list(TRANSFORM APP_PORTABLE_SOURCES APPEND .cpp)
@@ -181,7 +181,7 @@ endif()
 # test takes too long on 2 cores. Not built by default.
 add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/structure/backend_factory.cpp app/options/backend_options.cpp
             app/options/layout_option.cpp app/options/line_space_rule.cpp app/options/sort_option.cpp
-            app/commands/stress_command.cpp)
+            app/options/trace_option.cpp app/structure/structure_builder.cpp app/commands/stress_command.cpp)
 target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
 add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
 target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)

@@ -150,7 +150,7 @@ TEST_CASE("auto settings: the rule of --line-space enters the model", "[auto]") 
   // the rule of 16; with none, no shafts at all and the grid's tests.
   const ls::AutoSettingsChoice all = ls::predict_settings(s, occ, 8, 3, 1);
   const ls::AutoSettingsChoice rule = ls::predict_settings(s, occ, 8, 3, ls::kAutoLineSpaceMinCandidates);
-  const ls::AutoSettingsChoice none = ls::predict_settings(s, occ, 8, 3, ls::line_space_min_candidates("none"));
+  const ls::AutoSettingsChoice none = ls::predict_settings(s, occ, 8, 3, ls::LineSpaceRule{ls::LineSpaceRule::Kind::none, 0}.min_candidates());
   CHECK(all.line_space_voxels == occ.candidates.size());
   CHECK(all.line_space_voxels >= rule.line_space_voxels);
   CHECK(none.shafts == 0.0);

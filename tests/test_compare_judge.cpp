@@ -91,7 +91,7 @@ TEST_CASE("compare --judge counts and locates planted ties and proven-wrong pixe
   std::string err;
   REQUIRE(run_linespace("render " + scene + " -o " + (dir / "sq.png").string() + " --ids " + (dir / "sq.ids").string(), err) == 0);
   const std::vector<uint32_t> ids = ls::read_ids((dir / "sq.ids").string());
-  const ls::SceneRays s = ls::load_scene_rays(scene, {}, "auto");
+  const ls::SceneRays s = ls::load_scene_rays(scene, {}, ls::LineSpaceRule{});
   REQUIRE(ids.size() == 33u * 25u);
   REQUIRE(s.rays.size() == ids.size());
   const ls_vec3f* tri[2] = {&s.grid_scene.triangle_vertices[0], &s.grid_scene.triangle_vertices[3]};

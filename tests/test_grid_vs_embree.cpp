@@ -12,7 +12,8 @@ using namespace ls;
 
 namespace {
 void check_agreement(const std::string& scene, int size) {
-  const Comparison c = compare_backends(scene, size, RenderOptions{"reference", "grid"}, RenderOptions{"embree", "grid"});
+  const Comparison c = compare_backends(scene, size, render_options(Backend::reference, StructureKind::grid),
+                                        render_options(Backend::embree, StructureKind::grid));
   WARN(scene << " at " << size << "x" << size << ": " << c.id_differs << " of " << c.pixels
              << " pixels differ in id from Embree (" << c.ties << " ties at an edge or vertex or at the same depth, "
              << c.near_ties << " within float resolution; proven wrong: grid " << c.first_wrong << ", Embree "

@@ -54,9 +54,9 @@ Comparison render_and_compare(const Scene& scene, const RenderOptions& first, co
 void check_against_grid(const Scene& scene) {
   for (const char* rule : {"all", "auto"}) {
     INFO("--line-space " << rule);
-    RenderOptions line_space{"reference", "linespace"};
-    line_space.line_space = rule;
-    const Comparison c = render_and_compare(scene, line_space, RenderOptions{"reference", "grid"});
+    RenderOptions line_space = render_options(Backend::reference);
+    line_space.line_space = parse_line_space_rule(rule);
+    const Comparison c = render_and_compare(scene, line_space, render_options(Backend::reference, StructureKind::grid));
     WARN(scene.name << ", --line-space " << rule << ": line space vs grid: " << c.id_differs << " ids (" << c.ties
                     << " ties, " << c.near_ties << " near ties), " << c.shadow_differs << " shadow states, "
                     << c.rgb_differs << " colours differ of " << c.pixels << " pixels;" << c.non_ties);
@@ -67,7 +67,7 @@ void check_against_grid(const Scene& scene) {
     CHECK(c.shadow_second_wrong == 0);
     // Same id and same shadow state give the same colour: the hit distance is the same float computation.
     CHECK(c.rgb_differs <= c.id_differs + c.shadow_differs);
-    const Comparison e = render_and_compare(scene, line_space, RenderOptions{"embree", "grid"});
+    const Comparison e = render_and_compare(scene, line_space, render_options(Backend::embree, StructureKind::grid));
     WARN(scene.name << ", --line-space " << rule << ": line space vs Embree: " << e.id_differs << " ids (" << e.ties
                     << " ties, " << e.near_ties << " near ties, " << e.second_wrong << " proven Embree errors), "
                     << e.shadow_differs << " shadow states differ");
@@ -89,14 +89,14 @@ void check_layouts_and_rules(const Scene& scene) {
            std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0 &&
            a.counters.triangle_tests == b.counters.triangle_tests;
   };
-  const Frame grid = frame_of(RenderOptions{"reference", "grid"});
+  const Frame grid = frame_of(render_options(Backend::reference, StructureKind::grid));
   for (const char* rule : {"all", "auto", "none"}) {
     INFO("--line-space " << rule);
-    RenderOptions o{"reference", "linespace"};
-    o.line_space = rule;
-    o.layout = "thesis";
+    RenderOptions o = render_options(Backend::reference);
+    o.line_space = parse_line_space_rule(rule);
+    o.layout = Layout::thesis;
     const Frame thesis = frame_of(o);
-    o.layout = "compact";
+    o.layout = Layout::compact;
     const Frame compact = frame_of(o);
     CHECK(same(thesis, compact));
     if (std::string(rule) == "none") CHECK(same(thesis, grid));

@@ -114,10 +114,10 @@ TEST_CASE("accuracy rows of the OpenCL backend equal the reference's", "[accurac
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 48;
   AccuracyOptions options;
-  options.line_space = "all";  // the thesis' rule: the approximate methods work in every voxel
+  options.line_space = LineSpaceRule::all_voxels();  // the thesis' rule: the approximate methods work in every voxel
   options.frames = 1;
   const nlohmann::json reference = run_accuracy(scene, options);
-  options.backend = "opencl";
+  options.backend = Backend::opencl;
   const nlohmann::json opencl = run_accuracy(scene, options);
   REQUIRE(reference["rows"].size() == 22);
   REQUIRE(opencl["rows"].size() == reference["rows"].size());
@@ -138,7 +138,7 @@ nlohmann::json small_cornell_accuracy() {
   Scene scene = load_scene("cornell");
   scene.width = scene.height = 48;
   AccuracyOptions options;
-  options.line_space = "all";  // the thesis' rule: the approximate methods work in every voxel
+  options.line_space = LineSpaceRule::all_voxels();  // the thesis' rule: the approximate methods work in every voxel
   options.frames = 1;
   return run_accuracy(scene, options);
 }
@@ -216,8 +216,8 @@ TEST_CASE("accuracy --rays: every row answers the ao and bounce rays, the approx
   scene.width = scene.height = 32;
   AccuracyOptions options;
   options.frames = 1;
-  options.line_space = "all";
-  options.rays = {"ao", "bounce"};
+  options.line_space = LineSpaceRule::all_voxels();
+  options.rays = {RayKind::ao, RayKind::bounce};
   const nlohmann::json result = run_accuracy(scene, options);
   REQUIRE(result["rows"].size() == 22);
   bool approximate_errors = false;

@@ -57,7 +57,7 @@ constexpr double kZoomPerClick = 0.9;                    // eye distance per whe
 // reference build also prints its progress on the terminal).
 void show_building(const ViewSession& session, ViewerWindow& window, const RenderOptions& o) {
   window.begin_panel();
-  draw_view_panel(session, window, fmt::format("building {} {} (sort {}, trace {}) ...", o.backend, o.structure, o.sort, o.trace));
+  draw_view_panel(session, window, "building " + describe_build(o) + " ...");
   window.draw();
   window.present();
 }

@@ -5,6 +5,9 @@
 
 #include <imgui.h>
 
+#include "app/options/backend_options.h"
+#include "app/options/trace_option.h"
+
 namespace ls {
 namespace {
 
@@ -49,14 +52,15 @@ PanelRequests draw_view_panel(const ViewSession& session, const ViewerWindow& wi
 
   // The method.
   heading("Method");
-  choose("backend", "backend", o.backend, {"reference", "opencl", "embree"}, requests);
-  choose("structure", "structure", o.structure, {"linespace", "grid"}, requests);
-  choose("sort", "sort", o.sort, {"none", "intersection", "projection", "mean-projection", "depth-bound"}, requests);
-  choose("trace", "trace", o.trace, {"closest", "first-candidate", "first-nk", "first-hit", "exact-early-out"},
+  choose("backend", "backend", backend_name(o.backend), {"reference", "opencl", "embree"}, requests);
+  choose("structure", "structure", structure_name(o.structure), {"linespace", "grid"}, requests);
+  choose("sort", "sort", sort_method_name(o.sort), {"none", "intersection", "projection", "mean-projection", "depth-bound"},
          requests);
-  count("k", "k", o.k, requests);
-  count("min-candidates", "min-candidates", o.min_candidates, requests);
-  toggle("plane", "plane", o.plane, requests);
+  choose("trace", "trace", trace_method_name(o.trace.method),
+         {"closest", "first-candidate", "first-nk", "first-hit", "exact-early-out"}, requests);
+  count("k", "k", o.trace.k, requests);
+  count("min-candidates", "min-candidates", o.trace.min_candidates, requests);
+  toggle("plane", "plane", o.trace.plane != 0, requests);
   toggle("shadows", "shadows", s.shadows, requests);
 
   // The last frame.

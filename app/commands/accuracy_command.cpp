@@ -4,8 +4,11 @@
 
 #include "app/measure/accuracy.h"
 #include "commands.h"
+#include "app/options/backend_options.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"
+#include "app/options/parsed_option.h"
+#include "app/options/ray_kind_option.h"
 #include "common/error.h"
 #include "common/outputs/output_files.h"
 #include "app/options/scene_options.h"
@@ -30,8 +33,7 @@ void add_accuracy_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("accuracy", "Every method against the Embree truth: error against run time");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
   add_scene_options(cmd, args->overrides);
-  cmd->add_option("--backend", args->options.backend, "reference | opencl (Embree is always the truth)")
-      ->capture_default_str();
+  add_building_backend_option(cmd, args->options.backend, "reference | opencl (Embree is always the truth)");
   cmd->add_option("--device", args->options.device, "OpenCL device NAME or INDEX");
   cmd->add_option("--frames", args->options.frames, "Frames per method (median time)")->capture_default_str();
   cmd->add_option("--k", args->options.k, "first-nk: n/k")->capture_default_str();
@@ -39,15 +41,12 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "Write the rows and builds as JSON");
   cmd->add_option("--csv", args->csv, "Write the rows as CSV");
   cmd->add_option("--images", args->options.images, "Folder for each method's image and difference image");
-  cmd->add_option("--rays", args->options.rays,
-                  "Secondary ray kinds every row traces too, comma-separated: ao, bounce (common/secondary_rays.h)")
-      ->delimiter(',');
+  add_list_option(cmd, "--rays", args->options.rays, parse_ray_kind, ray_kind_name,
+                  "Secondary ray kinds every row traces too, comma-separated: ao, bounce (common/secondary_rays.h)");
   add_line_space_option(cmd, args->options.line_space);
   add_layout_option(cmd, args->options.layout);
   cmd->add_option("--plot", args->plot, "Write the error-against-time plot (PNG)");
   cmd->callback([args] {
-    line_space_min_candidates(args->options.line_space);  // a bad --line-space or --layout is refused before any work
-    parse_layout(args->options.layout);
     if (args->options.frames < 1 || args->options.k < 1 || args->options.min_candidates < 1)
       throw Error("--frames, --k and --min-candidates must be at least 1");
     const Scene scene = load_scene_with(args->scene, args->overrides, args->options.line_space);

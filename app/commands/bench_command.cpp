@@ -33,6 +33,9 @@
 #include "commands.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"
+#include "app/options/sort_option.h"
+#include "app/options/trace_option.h"
+#include "app/options/parsed_option.h"
 #include "app/measure/ray_sets.h"
 #include "common/camera_rays.h"
 #include "common/error.h"
@@ -50,41 +53,51 @@ struct BenchArgs {
   std::string scene = "cornell";
   SceneOverrides overrides;
   // Embree first for the ratios, where this build has it (the GPU bundle has not).
-  std::vector<std::string> backends = embree_in_build() ? std::vector<std::string>{"embree", "reference", "opencl"}
-                                                        : std::vector<std::string>{"reference", "opencl"};
+  std::vector<Backend> backends = embree_in_build() ? std::vector<Backend>{Backend::embree, Backend::reference, Backend::opencl}
+                                                    : std::vector<Backend>{Backend::reference, Backend::opencl};
   std::string device, json;
-  std::string opencl_passes = RenderOptions().opencl_passes;
-  std::string line_space = "auto";
-  std::string layout = "compact";
-  std::vector<std::string> rays{"primary+shadow"};
-  std::vector<std::string> traces{"closest"};  // the line space's trace methods
-  std::string sort = "none";                   // their lists' sort (exact-early-out: its own)
+  OpenClPasses opencl_passes = OpenClPasses::wavefront;
+  LineSpaceRule line_space;
+  Layout layout = Layout::compact;
+  std::vector<RayKind> rays{RayKind::primary_shadow};
+  // The line space's trace methods (LS_TRACE_*, k and min_candidates at
+  // their defaults) and their lists' sort (exact-early-out: its own).
+  std::vector<ls_trace_method> traces{RenderOptions().trace};
+  SortMethod sort = SortMethod::none;
   int frames = 3;
 };
 
 // One configuration of a backend: its structure and, for the line space, the
 // trace method and the sort its lists get.
 struct BenchConfig {
-  std::string structure, trace = "closest", sort = "none";
-  bool plane = false;  // the plane variant (--traces first-candidate+plane, first-nk+plane)
+  std::string structure;  // bvh (Embree), grid or linespace
+  ls_trace_method trace = RenderOptions().trace;
+  SortMethod sort = SortMethod::none;
 };
 
 // The spelling of a --traces entry's plane variant.
 constexpr const char* kPlaneSuffix = "+plane";
 
-// The configurations of `backend`, in the order bench runs them; throws
-// ls::Error for a bad --traces or --sort.
-std::vector<BenchConfig> bench_configs(const std::string& backend, const BenchArgs& args) {
-  if (backend == "embree") return {BenchConfig{"bvh"}};
+// A --traces entry: a trace method, NAME+plane for its plane variant; throws
+// ls::Error for an unknown method, and +plane on a method without a plane variant.
+ls_trace_method parse_bench_trace(const std::string& entry) {
+  ls_trace_method m = RenderOptions().trace;
+  const size_t n = std::strlen(kPlaneSuffix);
+  m.plane = entry.size() > n && entry.compare(entry.size() - n, n, kPlaneSuffix) == 0;
+  m.method = parse_trace_method(m.plane ? entry.substr(0, entry.size() - n) : entry);
+  check_trace_method(m);
+  return m;
+}
+
+// The configurations of `backend`, in the order bench runs them.
+std::vector<BenchConfig> bench_configs(Backend backend, const BenchArgs& args) {
+  if (backend == Backend::embree) return {BenchConfig{"bvh"}};
   std::vector<BenchConfig> configs{BenchConfig{"grid"}};
-  for (const std::string& entry : args.traces) {
+  for (const ls_trace_method& m : args.traces) {
     RenderOptions o;
-    const size_t n = std::strlen(kPlaneSuffix);
-    o.plane = entry.size() > n && entry.compare(entry.size() - n, n, kPlaneSuffix) == 0;
-    o.trace = o.plane ? entry.substr(0, entry.size() - n) : entry;
+    o.trace = m;
     o.sort = args.sort;
-    parse_trace_method(o);  // refuses an unknown method, and +plane on a method without a plane variant
-    configs.push_back(BenchConfig{"linespace", o.trace, sort_method_name(sort_for_trace(o)), o.plane});
+    configs.push_back(BenchConfig{"linespace", m, sort_for_trace(o)});
   }
   return configs;
 }
@@ -97,21 +110,17 @@ double median(std::vector<double>& v) {
 
 // " (trace, sort)" for a line space traced other than by closest hit on unsorted lists.
 std::string trace_label(const BenchConfig& c) {
-  if (c.trace == "closest" && c.sort == "none") return "";
-  return " (" + c.trace + (c.plane ? kPlaneSuffix : "") + (c.sort == "none" ? "" : ", " + c.sort + " sort") + ")";
+  if (c.trace.method == LS_TRACE_CLOSEST && c.sort == SortMethod::none) return "";
+  return " (" + std::string(trace_method_name(c.trace.method)) + (c.trace.plane ? kPlaneSuffix : "") +
+         (c.sort == SortMethod::none ? "" : ", " + std::string(sort_method_name(c.sort)) + " sort") + ")";
 }
 
 void run_bench(const BenchArgs& args) {
   if (args.frames < 1) throw Error("--frames must be at least 1");
-  line_space_min_candidates(args.line_space);  // a bad --line-space or --layout is refused before any work
-  parse_layout(args.layout);
-  parse_opencl_passes(args.opencl_passes);
-  bench_configs("reference", args);  // a bad --traces or --sort, too
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
-  std::vector<RayKind> kinds;
-  for (const std::string& name : args.rays) kinds.push_back(parse_ray_kind(name));
+  const std::vector<RayKind>& kinds = args.rays;
   std::vector<RaySet> ray_sets = make_ray_sets(kinds, gs, rays);
   const bool frame_rows = std::find(kinds.begin(), kinds.end(), RayKind::primary_shadow) != kinds.end();
   nlohmann::json out = scene_summary(scene, gs);
@@ -119,27 +128,25 @@ void run_bench(const BenchArgs& args) {
   out["runs"] = nlohmann::json::array();
 
   double embree_frame_ms = 0;
-  for (const std::string& backend : args.backends) {
-    if (backend != "embree" && backend != "reference" && backend != "opencl")
-      throw Error("unknown backend '" + backend + "' (choose embree, reference or opencl)");
+  for (const Backend backend : args.backends) {
+    const char* backend_label = backend_name(backend);
     BuiltBackend built;
     std::optional<BenchConfig> built_for;  // the configuration `built` holds the structure of
     for (const BenchConfig& c : bench_configs(backend, args)) {
       const std::string& structure = c.structure;
       RenderOptions options;
       options.backend = backend;
-      options.structure = structure == "bvh" ? "grid" : structure;
+      options.structure = structure == "linespace" ? StructureKind::linespace : StructureKind::grid;
       options.device = args.device;
       options.opencl_passes = args.opencl_passes;
       options.line_space = args.line_space;
       options.layout = args.layout;
       options.trace = c.trace;
       options.sort = c.sort;
-      options.plane = c.plane;
       try {
         // A method on the lists of the previous row is switched to, not built again.
         if (built_for && built_for->structure == c.structure && built_for->sort == c.sort && built.switch_method) {
-          built.switch_method(built, parse_trace_method(options));
+          built.switch_method(built, options.trace);
         } else {
           built = BuiltBackend{};  // the previous structure goes before the next is built
           built_for.reset();
@@ -148,23 +155,27 @@ void run_bench(const BenchArgs& args) {
         }
       } catch (const Error& e) {
         // No OpenCL device here: say so in the output and go on.
-        if (backend != "opencl") throw;
-        out["runs"].push_back({{"backend", backend}, {"structure", structure}, {"skipped", e.what()}});
-        std::fprintf(stderr, "bench: %s skipped: %s\n", backend.c_str(), e.what());
+        if (backend != Backend::opencl) throw;
+        out["runs"].push_back({{"backend", backend_label}, {"structure", structure}, {"skipped", e.what()}});
+        std::fprintf(stderr, "bench: %s skipped: %s\n", backend_label, e.what());
         break;
       }
       // What describes the configuration in each of its rows.
-      nlohmann::json config = {{"backend", backend}, {"structure", structure}, {"sort", c.sort}, {"trace", c.trace},
-                               {"plane", c.plane}, {"build_ms", built.total_build_ms()}};
-      if (backend == "opencl") config["opencl_passes"] = args.opencl_passes;
+      nlohmann::json config = {{"backend", backend_label},
+                               {"structure", structure},
+                               {"sort", sort_method_name(c.sort)},
+                               {"trace", trace_method_name(c.trace.method)},
+                               {"plane", c.trace.plane != 0},
+                               {"build_ms", built.total_build_ms()}};
+      if (backend == Backend::opencl) config["opencl_passes"] = opencl_passes_name(args.opencl_passes);
       if (structure == "linespace") {
-        config["line_space"] = args.line_space;
-        config["layout"] = args.layout;
+        config["line_space"] = line_space_rule_name(args.line_space);
+        config["layout"] = layout_name(args.layout);
       }
       for (RaySet& set : ray_sets) {
-        nlohmann::json row = trace_ray_set(set, *built.tracer, args.frames, backend == "embree");
+        nlohmann::json row = trace_ray_set(set, *built.tracer, args.frames, backend == Backend::embree);
         row.update(config);
-        std::fprintf(stderr, "bench %s: %s %s%s, %s rays: %.1f ms, %.2f Mrays/s\n", scene.name.c_str(), backend.c_str(),
+        std::fprintf(stderr, "bench %s: %s %s%s, %s rays: %.1f ms, %.2f Mrays/s\n", scene.name.c_str(), backend_label,
                      structure.c_str(), trace_label(c).c_str(), ray_kind_name(set.kind), row["frame_ms"].get<double>(),
                      row["rays_per_s"].get<double>() / 1e6);
         out["runs"].push_back(row);
@@ -183,7 +194,7 @@ void run_bench(const BenchArgs& args) {
         kernel_times.push_back(frame.kernel_ms);
       }
       const double frame_ms = median(times);
-      if (backend == "embree") embree_frame_ms = frame_ms;
+      if (backend == Backend::embree) embree_frame_ms = frame_ms;
       // The frame: primary and shadow rays, with the configuration's lists and trace method.
       nlohmann::json run = config;
       run.update({{"ray_kind", "primary+shadow"},
@@ -208,7 +219,7 @@ void run_bench(const BenchArgs& args) {
       }
       run["bytes_total"] = bytes_total;
       if (embree_frame_ms > 0) run["frame_time_vs_embree"] = frame_ms / embree_frame_ms;
-      std::fprintf(stderr, "bench %s: %s %s%s: build %.1f ms, frame %.1f ms\n", scene.name.c_str(), backend.c_str(),
+      std::fprintf(stderr, "bench %s: %s %s%s: build %.1f ms, frame %.1f ms\n", scene.name.c_str(), backend_label,
                    structure.c_str(), trace_label(c).c_str(), built.total_build_ms(), frame_ms);
       out["runs"].push_back(run);
     }
@@ -225,27 +236,25 @@ void add_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Build and frame times of every backend and exact structure (JSON)");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
   add_scene_options(cmd, args->overrides);
-  cmd->add_option("--backends", args->backends, "Backends to run, Embree first for the ratios")->delimiter(',')
-      ->capture_default_str();
+  add_list_option(cmd, "--backends", args->backends, parse_backend, backend_name,
+                  "Backends to run, Embree first for the ratios");
   cmd->add_option("--device", args->device, "OpenCL device NAME or INDEX");
   add_opencl_passes_option(cmd, args->opencl_passes);
   cmd->add_option("--frames", args->frames, "Frames per configuration (median)")->capture_default_str();
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
-  cmd->add_option("--traces", args->traces,
+  add_list_option(cmd, "--traces", args->traces, parse_bench_trace,
+                  [](const ls_trace_method& m) {
+                    return std::string(trace_method_name(m.method)) + (m.plane ? kPlaneSuffix : "");
+                  },
                   "Line-space trace methods, comma-separated, each a row: closest, first-candidate, first-nk, "
                   "first-hit, exact-early-out; first-candidate+plane and first-nk+plane for the plane variants "
-                  "(methods on the same lists share one build)")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--sort", args->sort,
+                  "(methods on the same lists share one build)");
+  add_sort_option(cmd, args->sort,
                   "Sort of the lists those methods read: none | intersection | projection | mean-projection | "
-                  "depth-bound (exact-early-out always sorts by its depth bound)")
-      ->capture_default_str();
-  cmd->add_option("--rays", args->rays,
-                  "Ray kinds, comma-separated: primary+shadow (the frame), ao, bounce (common/secondary_rays.h)")
-      ->delimiter(',')
-      ->capture_default_str();
+                  "depth-bound (exact-early-out always sorts by its depth bound)");
+  add_list_option(cmd, "--rays", args->rays, parse_ray_kind, ray_kind_name,
+                  "Ray kinds, comma-separated: primary+shadow (the frame), ao, bounce (common/secondary_rays.h)");
   cmd->add_option("--json", args->json, "Also write the JSON to this file");
   cmd->callback([args] { run_bench(*args); });
 }

@@ -3,11 +3,14 @@
 // wrong (validation/frame_judgement.h).
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "app/options/line_space_rule.h"
+#include "app/options/parsed_option.h"
 #include "app/options/scene_options.h"
 #include "app/measure/scene_rays.h"
 #include "app/measure/scene_summary.h"
@@ -22,7 +25,7 @@ struct CompareArgs {
   std::string a, b;
   std::string judge;  // scene whose primary rays the id maps answer ("" = only count)
   SceneOverrides overrides;
-  std::string line_space;  // the rule the maps were rendered with ("" = auto, render's default)
+  std::optional<LineSpaceRule> line_space;  // the rule the maps were rendered with (none given: auto, render's default)
   std::string json;
 };
 
@@ -44,7 +47,7 @@ void run_compare(const CompareArgs& args) {
   // Options that only mean something with --judge are refused without it.
   const SceneOverrides& o = args.overrides;
   if (args.judge.empty() && (!o.size.empty() || !o.grid.empty() || !o.patches.empty() || !o.camera.empty() ||
-                             o.no_shadows || !args.line_space.empty() || !args.json.empty()))
+                             o.no_shadows || args.line_space || !args.json.empty()))
     throw Error("compare: --size, --grid, --patches, --camera, --no-shadows, --line-space and --json need --judge SCENE");
 
   const auto a = read_ids(args.a);
@@ -60,7 +63,7 @@ void run_compare(const CompareArgs& args) {
 
   // Rebuild the rays `render SCENE` traced and check the maps answer them, with
   // the automatic settings `render` chose under the same --line-space rule.
-  const SceneRays s = load_scene_rays(args.judge, o, args.line_space.empty() ? "auto" : args.line_space);
+  const SceneRays s = load_scene_rays(args.judge, o, args.line_space.value_or(LineSpaceRule{}));
   const int width = s.scene.width, height = s.scene.height;
   if (a.size() != s.rays.size())
     throw Error("compare: the id maps have " + std::to_string(a.size()) + " pixels, but " + s.scene.name + " at " +
@@ -114,9 +117,10 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--judge", args->judge,
                   "Scene the maps were rendered from (as for render): judge each differing pixel exactly");
   add_scene_options(cmd, args->overrides);
-  cmd->add_option("--line-space", args->line_space,
-                  "With --judge: the --line-space rule the maps were rendered with (default auto; it decides the "
-                  "automatic grid and N)");
+  add_parsed_option(
+      cmd, "--line-space", args->line_space, parse_line_space_rule, [](const auto&) { return std::string(); },
+      "With --judge: the --line-space rule the maps were rendered with (default auto; it decides the automatic grid "
+      "and N)");
   cmd->add_option("--json", args->json, "With --judge: write the counts and example pixels as JSON");
   cmd->callback([args] { run_compare(*args); });
 }

@@ -26,7 +26,9 @@
 
 #include "app/options/sort_option.h"
 #include "commands.h"
+#include "app/options/backend_options.h"
 #include "app/options/layout_option.h"
+#include "app/options/parsed_option.h"
 #include "app/options/line_space_rule.h"
 #include "app/options/scene_options.h"
 #include "app/measure/scene_summary.h"
@@ -43,14 +45,14 @@ namespace {
 
 struct DumpArgs {
   std::string scene = "cornell";
-  std::string backend = "reference";
-  std::string structure = "linespace";
+  Backend backend = Backend::reference;
+  StructureKind structure = StructureKind::linespace;
   std::string device;
   SceneOverrides overrides;  // --grid, --patches
   std::string folder;
-  std::string sort = "none";
-  std::string line_space = "auto";
-  std::string layout = "compact";
+  SortMethod sort = SortMethod::none;
+  LineSpaceRule line_space;
+  Layout layout = Layout::compact;
 };
 
 // May dump replace `folder`? When it is a folder of index.json and .bin files
@@ -66,14 +68,13 @@ void write_floats(const std::string& path, const std::vector<float>& values) {
 }
 
 void run_dump(const DumpArgs& args) {
-  StructureBuilder builder(args.backend, args.device);  // refuses an unknown backend
-  if (args.structure != "grid" && args.structure != "linespace")
-    throw Error("unknown structure '" + args.structure + "' (choose grid or linespace)");
+  StructureBuilder builder(args.backend, args.device);
   if (args.folder.empty()) throw Error("dump needs an output folder: -o DIR");
-  const SortMethod sort = parse_sort_method(args.sort);
-  if (sort != SortMethod::none && args.structure != "linespace") throw Error("--sort needs --structure linespace");
-  const uint32_t min_candidates = line_space_min_candidates(args.line_space);
-  const bool compact = parse_layout(args.layout) == LS_LAYOUT_COMPACT;
+  const SortMethod sort = args.sort;
+  const bool with_line_space = args.structure == StructureKind::linespace;
+  if (sort != SortMethod::none && !with_line_space) throw Error("--sort needs --structure linespace");
+  const uint32_t min_candidates = args.line_space.min_candidates();
+  const bool compact = args.layout == Layout::compact;
   const Scene scene = load_scene_with(args.scene, args.overrides, args.line_space);
   // The buffers go into a folder of their own, put in place once all are
   // written; an existing DIR is replaced only if it holds an earlier dump.
@@ -93,7 +94,6 @@ void run_dump(const DumpArgs& args) {
   VoxelGridBuffers grid;
   LineSpaceBuffers line_space;
   SortedLineSpace sorted;
-  const bool with_line_space = args.structure == "linespace";
   builder.prepare(sort != SortMethod::none);
   setup_ms = lap();
   grid = builder.voxelize(gs);
@@ -145,12 +145,12 @@ void run_dump(const DumpArgs& args) {
   }
   nlohmann::json index = scene_summary(scene, gs);
   index["voxel_units"] = gs.grid.voxel_units;
-  index["structure"] = args.structure;
+  index["structure"] = structure_name(args.structure);
   if (with_line_space) {
     index["shafts_per_voxel"] = line_space.shafts_per_voxel;
-    index["line_space"] = args.line_space;
+    index["line_space"] = line_space_rule_name(args.line_space);
     index["line_space_min_candidates"] = line_space.min_candidates;
-    index["layout"] = args.layout;
+    index["layout"] = layout_name(args.layout);
   }
   index["sort"] = sort_method_name(sort);
   index["buffers"] = nlohmann::json::array();
@@ -174,8 +174,8 @@ void run_dump(const DumpArgs& args) {
   std::fprintf(stderr,
                "%s: %s build of %s in %.1f ms (voxel grid %.1f ms, line space %.1f ms, sort %s %.1f ms, %s layout %.1f "
                "ms; setup %.1f ms apart), %zu buffers -> %s\n",
-               scene.name.c_str(), args.backend.c_str(), args.structure.c_str(), ms, grid_ms, ls_ms,
-               sort_method_name(sort), sort_ms, args.layout.c_str(), compact_ms, setup_ms,
+               scene.name.c_str(), backend_name(args.backend), structure_name(args.structure), ms, grid_ms, ls_ms,
+               sort_method_name(sort), sort_ms, layout_name(args.layout), compact_ms, setup_ms,
                buffers.size() + float_buffers.size() + byte_buffers.size(), args.folder.c_str());
 }
 
@@ -185,16 +185,16 @@ void add_dump_command(CLI::App& app) {
   auto args = std::make_shared<DumpArgs>();
   CLI::App* cmd = app.add_subcommand("dump", "Build SCENE's buffers and write each as a raw little-endian file");
   cmd->add_option("scene", args->scene, "Built-in name (cornell), scene .json or mesh file")->capture_default_str();
-  cmd->add_option("--backend", args->backend, "reference | opencl")->capture_default_str();
-  cmd->add_option("--structure", args->structure, "grid | linespace (the grid's buffers, or all)")
-      ->capture_default_str();
+  add_building_backend_option(cmd, args->backend, "reference | opencl");
+  add_parsed_option(cmd, "--structure", args->structure, parse_structure, structure_name,
+                    "grid | linespace (the grid's buffers, or all)");
   cmd->add_option("--device", args->device, "OpenCL device: index or name (see 'linespace devices')");
   add_scene_options(cmd, args->overrides, /*with_frame=*/false);
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
-  cmd->add_option("--sort", args->sort,
-                  "none | intersection | projection | mean-projection | depth-bound: also write the sorted lists and distances")
-      ->capture_default_str();
+  add_sort_option(cmd, args->sort,
+                  "none | intersection | projection | mean-projection | depth-bound: also write the sorted lists and "
+                  "distances");
   cmd->add_option("-o,--output", args->folder, "Output folder (made whole at the end; replaces an earlier dump)")
       ->required();
   cmd->callback([args] { run_dump(*args); });

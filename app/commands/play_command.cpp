@@ -198,8 +198,9 @@ void run_play(const PlayArgs& args) {
                "%.2f tests/ray\n",
                scene.name.c_str(), cameras.size(), gs.width, gs.height,
                preview > 1 ? fmt::format(" (traced {}x{}, preview 1/{})", traced.width, traced.height, preview).c_str() : "",
-               args.options.backend.c_str(),
-               args.options.backend == "embree" ? "bvh" : args.options.structure.c_str(), built.total_build_ms(),
+               backend_name(args.options.backend),
+               args.options.backend == Backend::embree ? "bvh" : structure_name(args.options.structure),
+               built.total_build_ms(),
                1000.0 / median_ms, median_ms, 1000.0 / worst_ms, worst_ms, tests_per_ray);
 }
 

@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 
 #include "app/measure/accuracy.h"
+#include "app/options/backend_options.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"
 #include "app/options/scene_options.h"
@@ -245,9 +246,9 @@ struct ReportArgs {
   std::string dir;
   SceneOverrides overrides;
   int frames = 3;
-  std::string backend = "reference";
-  std::string line_space = "all";   // the thesis' tables: a line space in every voxel
-  std::string layout = "compact";   // the thesis' buffers: --layout thesis
+  Backend backend = Backend::reference;
+  LineSpaceRule line_space = LineSpaceRule::all_voxels();  // the thesis' tables: a line space in every voxel
+  Layout layout = Layout::compact;                         // the thesis' buffers: --layout thesis
   bool no_defaults = false;
   std::string from;  // --from DIR: write report.md again from an earlier report's JSON files
 };
@@ -291,7 +292,7 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->dir, "Output folder")->required();
   add_scene_options(cmd, args->overrides);
   cmd->add_option("--frames", args->frames, "Frames per method (median time)")->capture_default_str();
-  cmd->add_option("--backend", args->backend, "reference | opencl")->capture_default_str();
+  add_building_backend_option(cmd, args->backend, "reference | opencl");
   add_line_space_option(cmd, args->line_space);
   add_layout_option(cmd, args->layout);
   cmd->add_flag("--no-defaults", args->no_defaults,
@@ -315,12 +316,8 @@ void add_report_command(CLI::App& app) {
     }
     if (args->scenes.empty()) args->scenes.push_back("cornell");
     // Bad options and scenes are refused before the report folder is made.
-    line_space_min_candidates(args->line_space);
-    parse_layout(args->layout);
     if (args->frames < 1) throw Error("--frames must be at least 1");
-    if (args->backend != "reference" && args->backend != "opencl")
-      throw Error("report: unknown backend '" + args->backend + "' (choose reference or opencl)");
-    const bool at_defaults = args->line_space == "auto" && args->layout == "compact" &&
+    const bool at_defaults = args->line_space == LineSpaceRule{} && args->layout == Layout::compact &&
                              (args->overrides.grid.empty() || args->overrides.grid == "auto") &&
                              (args->overrides.patches.empty() || args->overrides.patches == "auto");
     // The report is written into a folder beside DIR and put in place when
@@ -341,9 +338,9 @@ void add_report_command(CLI::App& app) {
       options.layout = args->layout;
       runs.push_back({load_scene_with(s, args->overrides, args->line_space), options, false});
       if (args->no_defaults || at_defaults) continue;
-      options.line_space = "auto";
-      options.layout = "compact";
-      runs.push_back({load_scene_with(s, defaults_overrides, "auto"), options, true});
+      options.line_space = LineSpaceRule{};
+      options.layout = Layout::compact;
+      runs.push_back({load_scene_with(s, defaults_overrides, options.line_space), options, true});
     }
     const auto report_start = std::chrono::steady_clock::now();
     std::vector<nlohmann::json> results;
@@ -353,7 +350,8 @@ void add_report_command(CLI::App& app) {
       // Progress: which run, with what, and how long the report has taken so far.
       std::fprintf(stderr, "report: run %zu of %zu: %s%s (--layout %s --line-space %s), %.0f s so far\n", i + 1,
                    runs.size(), run.scene.name.c_str(), run.defaults ? " at the defaults" : "",
-                   run.options.layout.c_str(), run.options.line_space.c_str(), ms_since(report_start) / 1000.0);
+                   layout_name(run.options.layout), line_space_rule_name(run.options.line_space).c_str(),
+                   ms_since(report_start) / 1000.0);
       const auto run_start = std::chrono::steady_clock::now();
       run.options.images = out + "/" + stem;
       nlohmann::json result = run_accuracy(run.scene, run.options);

@@ -9,22 +9,15 @@
 
 #include <fmt/format.h>
 
-#include "app/options/sort_option.h"
+#include "app/options/trace_option.h"
 #include "app/structure/backend_factory.h"
-#include "app/options/line_space_rule.h"
 #include "commands.h"
 #include "common/elapsed.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
 #include "common/outputs/output_files.h"
-#include "gpu/opencl_build.h"
+#include "app/structure/structure_builder.h"
 #include "gpu/opencl_context.h"
-#include "gpu/opencl_tracer.h"
-#include "reference/linespace_build.h"
-#include "reference/sort_candidates.h"
-#include "reference/trace_grid.h"
-#include "reference/trace_linespace.h"
-#include "reference/voxelize.h"
 #include "app/measure/stress.h"
 #include "validation/bad_inputs.h"
 #include "validation/stress_checks.h"
@@ -32,31 +25,42 @@
 namespace ls {
 
 std::vector<StressMethod> stress_methods(bool approximate) {
-  std::vector<StressMethod> m = {{"grid", "grid", "none", "closest", false, true},
-                                 {"linespace", "linespace", "none", "closest", false, true}};
-  const char* sorts[] = {"intersection", "projection", "mean-projection"};
-  for (const char* sort : sorts) m.push_back({std::string(sort) + "_closest", "linespace", sort, "closest", false, true});
+  const ls_trace_method closest = RenderOptions().trace;
+  std::vector<StressMethod> m = {{"grid", StructureKind::grid, SortMethod::none, closest, true},
+                                 {"linespace", StructureKind::linespace, SortMethod::none, closest, true}};
+  const SortMethod sorts[] = {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection};
+  for (SortMethod sort : sorts)
+    m.push_back({std::string(sort_method_name(sort)) + "_closest", StructureKind::linespace, sort, closest, true});
   // The exact early-out (common/portable/early_out.h): must equal closest pixel for pixel.
-  m.push_back({"exact-early-out", "linespace", "depth-bound", "exact-early-out", false, true});
+  ls_trace_method early_out = closest;
+  early_out.method = LS_TRACE_EXACT_EARLY_OUT;
+  m.push_back({"exact-early-out", StructureKind::linespace, SortMethod::depth_bound, early_out, true});
   if (approximate)
-    for (const char* sort : sorts)
-      for (const auto& [trace, plane] : std::vector<std::pair<std::string, bool>>{
-               {"first-candidate", false}, {"first-candidate", true}, {"first-nk", false}, {"first-nk", true}, {"first-hit", false}})
-        m.push_back({fmt::format("{}_{}{}", sort, trace, plane ? "_plane" : ""), "linespace", sort, trace, plane, false});
+    for (SortMethod sort : sorts)
+      for (const auto& [method, plane] : std::vector<std::pair<int, int>>{{LS_TRACE_FIRST_CANDIDATE, 0},
+                                                                          {LS_TRACE_FIRST_CANDIDATE, 1},
+                                                                          {LS_TRACE_FIRST_NK, 0},
+                                                                          {LS_TRACE_FIRST_NK, 1},
+                                                                          {LS_TRACE_FIRST_HIT, 0}}) {
+        ls_trace_method trace = closest;
+        trace.method = method;
+        trace.plane = plane;
+        m.push_back({fmt::format("{}_{}{}", sort_method_name(sort), trace_method_name(method), plane ? "_plane" : ""),
+                     StructureKind::linespace, sort, trace, false});
+      }
   return m;
 }
 
 namespace {
 
-RenderOptions options_of(const StressMethod& m, const std::string& backend, const std::string& device) {
+RenderOptions options_of(const StressMethod& m, Backend backend, const std::string& device) {
   RenderOptions o;
   o.backend = backend;
   o.structure = m.structure;
   o.device = device;
   o.sort = m.sort;
   o.trace = m.trace;
-  o.plane = m.plane;
-  o.line_space = "all";  // as the reference rows: a line space in every non-empty voxel
+  o.line_space = LineSpaceRule::all_voxels();  // as the reference rows: a line space in every non-empty voxel
   return o;
 }
 
@@ -167,18 +171,18 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
   result["summary"] = nlohmann::json::array();
   uint64_t failures = 0;
 
-  // One OpenCL context for the whole run (kernels compiled once).
-  std::shared_ptr<OpenClContext> ctx;
+  // One builder per backend for the whole run (OpenCL: one context, its kernels compiled once).
+  StructureBuilder reference(Backend::reference, "");
+  std::unique_ptr<StructureBuilder> device;
   if (want_opencl) {
     if (list_opencl_devices().empty()) {
       if (o.backend == "opencl") throw Error("stress --backend opencl: no OpenCL platform or device");
       result["opencl"] = "no OpenCL platform or device: OpenCL skipped";
       if (progress) std::fprintf(progress, "stress: no OpenCL platform or device: OpenCL skipped\n");
     } else {
-      ctx = std::make_shared<OpenClContext>(o.device);
-      opencl_prepare_build(*ctx);
-      opencl_prepare_trace(*ctx);
-      result["opencl"] = ctx->device().name;
+      device = std::make_unique<StructureBuilder>(Backend::opencl, o.device);
+      device->prepare(/*with_sort=*/false, /*with_trace=*/true);
+      result["opencl"] = device->device_name();
     }
   }
 
@@ -212,10 +216,10 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
     };
 
     // The truth.
-    const BuiltBackend embree = build_backend(gs, RenderOptions{"embree"});
+    const BuiltBackend embree = build_backend(gs, render_options(Backend::embree));
     const Frame truth = embree.render(gs, c.rays);
     {
-      const StressMethod m{"embree", "bvh", "none", "closest", false, false};
+      const StressMethod m{"embree", StructureKind::grid, SortMethod::none, RenderOptions().trace, false};
       nlohmann::json row = row_of(c, "embree", m, check_frame(c, truth, truth), truth);
       row["triangles"] = gs.triangle_count();
       row["grid"] = {gs.grid.res[0], gs.grid.res[1], gs.grid.res[2]};
@@ -226,19 +230,38 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
 
     // The reference: grid, line space and sorts built once.
     const auto build_start = std::chrono::steady_clock::now();
-    const VoxelGridBuffers grid = voxelize(gs);
-    const LineSpaceBuffers line_space = build_line_space(gs, grid);
+    const uint32_t all_voxels = LineSpaceRule::all_voxels().min_candidates();
+    const VoxelGridBuffers grid = reference.voxelize(gs);
+    const LineSpaceBuffers line_space = reference.line_space(gs, grid, all_voxels);
     const double build_ms = ms_since(build_start);
     // The default rule (line spaces only in voxels of at least 16 candidates,
-    // app/options/line_space_rule.h) must give the same exact frame as a line space in every voxel.
-    const LineSpaceBuffers auto_line_space = build_line_space(gs, grid, nullptr, kAutoLineSpaceMinCandidates);
+    // LineSpaceRule) must give the same exact frame as a line space in every voxel.
+    const uint32_t auto_rule = LineSpaceRule{}.min_candidates();
+    const LineSpaceBuffers auto_line_space = reference.line_space(gs, grid, auto_rule);
     // The same lists in the compact layout must give the same frame, pixel for pixel.
     const CompactLineSpace compact_all = compact_line_space(line_space, line_space.lsCandList, grid);
     const CompactLineSpace compact_auto = compact_line_space(auto_line_space, auto_line_space.lsCandList, grid);
-    const ls_trace_method closest{LS_TRACE_CLOSEST, 2, 1, 0};
-    std::map<std::string, SortedLineSpace> sorted;
+    const ls_trace_method closest = RenderOptions().trace;
+    std::map<SortMethod, SortedLineSpace> sorted;
     for (const StressMethod& m : methods)
-      if (m.sort != "none" && !sorted.count(m.sort)) sorted.emplace(m.sort, sort_line_space(gs, line_space, parse_sort_method(m.sort)));
+      if (m.sort != SortMethod::none && !sorted.count(m.sort)) sorted.emplace(m.sort, reference.sort(gs, line_space, m.sort));
+    // The lists of a tracer: the grid alone, the thesis layout (with a sort's lists) or the compact layout.
+    auto grid_lists = [](const VoxelGridBuffers& g) {
+      TraceLists l;
+      l.grid = &g;
+      return l;
+    };
+    auto thesis_lists = [&](const VoxelGridBuffers& g, const LineSpaceBuffers& ls, const SortedLineSpace* s) {
+      TraceLists l = grid_lists(g);
+      l.line_space = &ls;
+      l.sorted = s;
+      return l;
+    };
+    auto compact_lists = [&](const VoxelGridBuffers& g, const CompactLineSpace& compact) {
+      TraceLists l = grid_lists(g);
+      l.compact = &compact;
+      return l;
+    };
     uint32_t largest_voxel = 0, largest_shaft = 0;
     for (uint32_t v = 0; v + 1 < grid.offset_VoxelCandList.size(); ++v) {
       largest_voxel = std::max(largest_voxel, grid.count(v));
@@ -252,20 +275,20 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
     std::map<std::string, Frame> reference_frames;
     if (want_reference)
       for (const StressMethod& m : methods) {
-        std::unique_ptr<Tracer> tracer;
-        if (m.structure == "grid") tracer = std::make_unique<GridTracer>(gs, grid);
-        else
-          tracer = std::make_unique<LineSpaceTracer>(gs, grid, line_space, m.sort == "none" ? nullptr : &sorted.at(m.sort),
-                                                     parse_trace_method(options_of(m, "reference", "")));
-        const Frame f = render_frame(gs, c.rays, *tracer);
+        const TraceLists lists =
+            m.structure == StructureKind::grid
+                ? grid_lists(grid)
+                : thesis_lists(grid, line_space, m.sort == SortMethod::none ? nullptr : &sorted.at(m.sort));
+        const Frame f = trace_frame(gs, c.rays, *reference.tracer(gs, lists, m.trace));
         nlohmann::json row = row_of(c, "reference", m, check_frame(c, f, truth), f);
-        if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, reference_frames.at("grid"));
-        if (m.trace == "exact-early-out") row["differ_from_closest"] = frame_differences(f, reference_frames.at("linespace"));
+        if (m.exact && m.structure == StructureKind::linespace) add_grid_comparison(row, c, f, reference_frames.at("grid"));
+        if (m.trace.method == LS_TRACE_EXACT_EARLY_OUT)
+          row["differ_from_closest"] = frame_differences(f, reference_frames.at("linespace"));
         if (m.name == "linespace") {
           row["differ_between_layouts"] =
-              frame_differences(f, render_frame(gs, c.rays, LineSpaceTracer(gs, grid, compact_all, false, nullptr, closest)));
-          add_auto_rule_comparison(row, c, f,
-                                   render_frame(gs, c.rays, LineSpaceTracer(gs, grid, compact_auto, false, nullptr, closest)));
+              frame_differences(f, trace_frame(gs, c.rays, *reference.tracer(gs, compact_lists(grid, compact_all), closest)));
+          add_auto_rule_comparison(
+              row, c, f, trace_frame(gs, c.rays, *reference.tracer(gs, compact_lists(grid, compact_auto), closest)));
           row["build_ms"] = build_ms;
           row["largest_voxel_list"] = largest_voxel;
           row["largest_shaft_list"] = largest_shaft;
@@ -275,12 +298,10 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
       }
 
     // OpenCL: its own buffers (compared with the reference's) and frames.
-    if (ctx) {
-      const VoxelGridBuffers ocl_grid = opencl_voxelize(*ctx, gs);
-      const LineSpaceBuffers ocl_ls = opencl_build_line_space(*ctx, gs, ocl_grid);
-      OpenClBuildOptions auto_options;
-      auto_options.min_candidates = kAutoLineSpaceMinCandidates;
-      const LineSpaceBuffers ocl_auto_ls = opencl_build_line_space(*ctx, gs, ocl_grid, auto_options);
+    if (device) {
+      const VoxelGridBuffers ocl_grid = device->voxelize(gs);
+      const LineSpaceBuffers ocl_ls = device->line_space(gs, ocl_grid, all_voxels);
+      const LineSpaceBuffers ocl_auto_ls = device->line_space(gs, ocl_grid, auto_rule);
       const CompactLineSpace ocl_compact_all = compact_line_space(ocl_ls, ocl_ls.lsCandList, ocl_grid);
       const CompactLineSpace ocl_compact_auto = compact_line_space(ocl_auto_ls, ocl_auto_ls.lsCandList, ocl_grid);
       const bool grid_same = same_buffer(grid.offset_VoxelCandList, ocl_grid.offset_VoxelCandList) &&
@@ -303,12 +324,12 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
       for (const StressMethod& m : methods) {
         Frame f;
         if (m.name == "grid" || m.name == "linespace") {
-          const OpenClTracer tracer(ctx, gs, ocl_grid, m.name == "grid" ? nullptr : &ocl_ls);
-          f = tracer.render(c.rays);
+          const TraceLists lists = m.name == "grid" ? grid_lists(ocl_grid) : thesis_lists(ocl_grid, ocl_ls, nullptr);
+          f = trace_frame(gs, c.rays, *device->tracer(gs, lists, closest));
         } else {
           if (!o.opencl_all_methods) continue;
           try {
-            const BuiltBackend built = build_backend(gs, options_of(m, "opencl", o.device));
+            const BuiltBackend built = build_backend(gs, options_of(m, Backend::opencl, o.device));
             f = built.render(gs, c.rays);
           } catch (const Error& e) {
             result["cases"].push_back({{"name", c.name}, {"backend", "opencl"}, {"method", m.name}, {"exact", m.exact},
@@ -318,16 +339,16 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
         }
         nlohmann::json row = row_of(c, "opencl", m, check_frame(c, f, truth), f);
         if (m.name == "grid") ocl_grid_frame = f;
-        else if (m.exact && m.structure == "linespace") add_grid_comparison(row, c, f, ocl_grid_frame);
+        else if (m.exact && m.structure == StructureKind::linespace) add_grid_comparison(row, c, f, ocl_grid_frame);
         if (m.name == "linespace") ocl_closest_frame = f;
-        if (m.trace == "exact-early-out") row["differ_from_closest"] = frame_differences(f, ocl_closest_frame);
+        if (m.trace.method == LS_TRACE_EXACT_EARLY_OUT) row["differ_from_closest"] = frame_differences(f, ocl_closest_frame);
         if (m.name == "linespace") {
-          row["differ_between_layouts"] =
-              frame_differences(f, OpenClTracer(ctx, gs, ocl_grid, ocl_compact_all, false, nullptr, closest).render(c.rays));
-          add_auto_rule_comparison(row, c, f,
-                                   OpenClTracer(ctx, gs, ocl_grid, ocl_compact_auto, false, nullptr, closest).render(c.rays));
+          row["differ_between_layouts"] = frame_differences(
+              f, trace_frame(gs, c.rays, *device->tracer(gs, compact_lists(ocl_grid, ocl_compact_all), closest)));
+          add_auto_rule_comparison(
+              row, c, f, trace_frame(gs, c.rays, *device->tracer(gs, compact_lists(ocl_grid, ocl_compact_auto), closest)));
         }
-        row["buffers_identical"] = m.structure == "grid" ? grid_same : grid_same && ls_same;
+        row["buffers_identical"] = m.structure == StructureKind::grid ? grid_same : grid_same && ls_same;
         if (reference_frames.count(m.name)) row["differ_from_reference"] = frame_differences(reference_frames.at(m.name), f);
         emit(row, "opencl/" + m.name, f);
       }

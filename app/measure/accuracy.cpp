@@ -20,24 +20,18 @@
 #include "common/frame.h"
 #include "common/host_memory.h"
 #include "common/outputs/output_files.h"
-#include "gpu/opencl_build.h"
-#include "gpu/opencl_sort.h"
-#include "gpu/opencl_tracer.h"
-#include "reference/linespace_build.h"
-#include "reference/sort_candidates.h"
-#include "reference/trace_grid.h"
-#include "reference/trace_linespace.h"
-#include "reference/voxelize.h"
+#include "app/structure/structure_builder.h"
+#include "common/buffer_bytes.h"
 #include "validation/any_hit_judgement.h"
 #include "validation/embree_tracer.h"
 #include "validation/flip_metric.h"
 #include "validation/frame_judgement.h"
 #include "validation/frame_metrics.h"
+#include "app/options/backend_options.h"
 #include "app/options/layout_option.h"
 #include "app/options/line_space_rule.h"
-#include "app/options/sort_option.h"
+#include "app/options/trace_option.h"
 #include "scene_summary.h"
-#include "app/options/ray_kind_option.h"
 
 namespace ls {
 namespace {
@@ -48,19 +42,13 @@ uint64_t total_bytes(const std::map<std::string, uint64_t>& bytes) {
   return sum;
 }
 
-// One frame with a host tracer, or on the device with the OpenCL tracer.
-Frame render_with(const GridScene& gs, const std::vector<ls_ray>& rays, const Tracer& tracer) {
-  if (const auto* device = dynamic_cast<const OpenClTracer*>(&tracer)) return device->render(rays);
-  return render_frame(gs, rays, tracer);
-}
-
 // Render `frames` frames; keep the last, report the median time.
 Frame timed_frames(const GridScene& gs, const std::vector<ls_ray>& rays, const Tracer& tracer, int frames,
                    double& median_ms) {
   std::vector<double> times;
   Frame frame;
   for (int i = 0; i < std::max(1, frames); ++i) {
-    frame = render_with(gs, rays, tracer);
+    frame = trace_frame(gs, rays, tracer);
     times.push_back(frame.render_ms);
   }
   std::sort(times.begin(), times.end());
@@ -69,113 +57,109 @@ Frame timed_frames(const GridScene& gs, const std::vector<ls_ray>& rays, const T
 }
 
 struct RowSpec {
-  std::string structure, sort, trace;
+  std::string structure;  // embree, grid or linespace
+  SortMethod sort;
+  int trace;  // LS_TRACE_*
   bool plane;
 };
 
 std::string row_name(const RowSpec& r) {
   if (r.structure != "linespace") return r.structure;
-  return fmt::format("{}_{}{}", r.sort, r.trace, r.plane ? "_plane" : "");
+  return fmt::format("{}_{}{}", sort_method_name(r.sort), trace_method_name(r.trace), r.plane ? "_plane" : "");
 }
 
 }  // namespace
 
 nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
-  std::vector<RayKind> kinds;  // a bad --rays is refused before any work
-  for (const std::string& name : opt.rays) kinds.push_back(parse_ray_kind(name));
+  const std::vector<RayKind>& kinds = opt.rays;
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
   const std::vector<ls_ray> rays = primary_rays(scene.camera, gs);
   if (!opt.images.empty()) std::filesystem::create_directories(opt.images);
   nlohmann::json result = scene_summary(scene, gs);
   result["mesh"] = scene.mesh;  // which mesh the rows used (the report names it)
   result["frames"] = opt.frames;
-  result["line_space"] = opt.line_space;
-  result["layout"] = opt.layout;
-  const bool compact = parse_layout(opt.layout) == LS_LAYOUT_COMPACT;
+  result["line_space"] = line_space_rule_name(opt.line_space);
+  result["layout"] = layout_name(opt.layout);
+  const bool compact = opt.layout == Layout::compact;
   result["rows"] = nlohmann::json::array();
   result["builds"] = nlohmann::json::array();
 
   // Build the structures: grid and line space now, each sort before its rows.
-  if (opt.backend != "reference" && opt.backend != "opencl")
-    throw Error("accuracy: unknown backend '" + opt.backend + "' (choose reference or opencl)");
-  const bool on_device = opt.backend == "opencl";
-  result["backend"] = opt.backend;
-  std::shared_ptr<OpenClContext> ctx;
-  if (on_device) {
-    ctx = std::make_shared<OpenClContext>(opt.device);
-    opencl_prepare_build(*ctx);
-    opencl_prepare_sort(*ctx);
-  }
-  std::fprintf(stderr, "accuracy %s: building (%s)\n", scene.name.c_str(), opt.backend.c_str());
+  if (opt.backend == Backend::embree) throw Error("accuracy: Embree is the truth, not a backend to measure");
+  result["backend"] = backend_name(opt.backend);
+  StructureBuilder builder(opt.backend, opt.device);
+  builder.prepare(/*with_sort=*/true, /*with_trace=*/true);
+  std::fprintf(stderr, "accuracy %s: building (%s)\n", scene.name.c_str(), backend_name(opt.backend));
   auto start = std::chrono::steady_clock::now();
   // The truth: Embree's hits, their distances from the hit triangles' planes
   // as our tracers take them (validation/embree_tracer.h).
   const EmbreeTracer embree(gs, EmbreeHitDistance::plane);
   const double embree_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
-  const VoxelGridBuffers grid = on_device ? opencl_voxelize(*ctx, gs) : voxelize(gs);
+  const VoxelGridBuffers grid = builder.voxelize(gs);
   const double grid_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
-  OpenClBuildOptions build_options;
-  build_options.min_candidates = line_space_min_candidates(opt.line_space);
-  const LineSpaceBuffers line_space = on_device ? opencl_build_line_space(*ctx, gs, grid, build_options)
-                                                : build_line_space(gs, grid, nullptr, build_options.min_candidates);
+  const LineSpaceBuffers line_space = builder.line_space(gs, grid, opt.line_space.min_candidates());
   const double ls_ms = ms_since(start);
   // With the compact layout, each sort's lists (and the projection sort's
   // back lists) are encoded too; its time counts in the build.
-  std::map<std::string, CompactLineSpace> compact_lists, compact_back;
-  auto encode = [&](const std::string& name, const SortedLineSpace* s) {
+  std::map<SortMethod, CompactLineSpace> compact_lists, compact_back;
+  auto encode = [&](SortMethod name, const SortedLineSpace* s) {
     if (!compact) return 0.0;
     const auto encode_start = std::chrono::steady_clock::now();
     compact_lists.emplace(name, compact_line_space(line_space, s ? s->lsCandList : line_space.lsCandList, grid));
     if (s && !s->lsCandListBack.empty()) compact_back.emplace(name, compact_line_space(line_space, s->lsCandListBack, grid));
     return ms_since(encode_start);
   };
-  // A line space tracer for a sort's lists ("none": unsorted) in the chosen
-  // layout; on the host unless `device` (the OpenCL backend's rows). The
-  // buffers' bytes are counted on a host tracer: the same buffers, no upload.
-  auto line_space_tracer = [&](const std::string& name, const SortedLineSpace* s, ls_trace_method method,
-                               bool device) -> std::unique_ptr<Tracer> {
-    if (!compact) {
-      if (device) return std::make_unique<OpenClTracer>(ctx, gs, grid, &line_space, s, method);
-      return std::make_unique<LineSpaceTracer>(gs, grid, line_space, s, method);
+  // The lists of a sort (none: unsorted) in the chosen layout, and their bytes.
+  auto lists_of = [&](SortMethod name, const SortedLineSpace* s) {
+    TraceLists lists;
+    lists.grid = &grid;
+    lists.sorted_lists = s != nullptr;
+    if (compact) {
+      lists.compact = &compact_lists.at(name);
+      lists.compact_back = compact_back.count(name) ? &compact_back.at(name) : nullptr;
+    } else {
+      lists.line_space = &line_space;
+      lists.sorted = s;
     }
-    const CompactLineSpace* back = compact_back.count(name) ? &compact_back.at(name) : nullptr;
-    if (device) return std::make_unique<OpenClTracer>(ctx, gs, grid, compact_lists.at(name), s != nullptr, back, method);
-    return std::make_unique<LineSpaceTracer>(gs, grid, compact_lists.at(name), s != nullptr, back, method);
+    return lists;
+  };
+  auto bytes_of = [&](const TraceLists& l) {
+    return total_bytes(line_space_buffer_bytes(gs, grid, l.line_space, l.sorted, l.compact, l.compact_back));
   };
   const ls_trace_method closest{LS_TRACE_CLOSEST, 2, 1, 0};
-  const double unsorted_encode_ms = encode("none", nullptr);
+  const double unsorted_encode_ms = encode(SortMethod::none, nullptr);
   result["builds"].push_back({{"sort", "none"},
                               {"build_ms", grid_ms + ls_ms + unsorted_encode_ms},
-                              {"bytes", total_bytes(line_space_tracer("none", nullptr, closest, false)->buffer_bytes())}});
+                              {"bytes", bytes_of(lists_of(SortMethod::none, nullptr))}});
   // One sort's lists at a time: each sort is built just before its rows and
   // freed after them, so that the largest scenes need the line space and one
   // sort, not all four. A sort that does not fit is a build with its refusal
   // and predicted bytes, and no rows; the others go on.
-  std::map<std::string, SortedLineSpace> sorted;
-  auto build_sort = [&](const std::string& name) -> bool {
+  std::map<SortMethod, SortedLineSpace> sorted;
+  auto build_sort = [&](SortMethod method) -> bool {
     // Free the previous sort's lists (the unsorted line space's stay).
     sorted.clear();
     for (auto it = compact_lists.begin(); it != compact_lists.end();)
-      it = it->first == "none" ? std::next(it) : compact_lists.erase(it);
+      it = it->first == SortMethod::none ? std::next(it) : compact_lists.erase(it);
     compact_back.clear();
-    std::fprintf(stderr, "accuracy %s: %s sort\n", scene.name.c_str(), name.c_str());
+    const char* name = sort_method_name(method);
+    std::fprintf(stderr, "accuracy %s: %s sort\n", scene.name.c_str(), name);
     start = std::chrono::steady_clock::now();
-    const SortMethod method = parse_sort_method(name);
     try {
-      sorted.emplace(name, on_device ? opencl_sort_line_space(*ctx, gs, line_space, method)
-                                     : sort_line_space(gs, line_space, method));
+      sorted.emplace(method, builder.sort(gs, line_space, method));
     } catch (const MemoryRefused& refused) {
       std::fprintf(stderr, "accuracy %s: the %s sort does not fit, its rows are left out: %s\n", scene.name.c_str(),
-                   name.c_str(), refused.what());
+                   name, refused.what());
       result["builds"].push_back({{"sort", name}, {"refused", refused.what()}, {"predicted_bytes", refused.need},
                                   {"limit_bytes", refused.limit}});
       return false;
     }
-    const double sort_ms = ms_since(start) + encode(name, &sorted.at(name));
-    result["builds"].push_back({{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
-                                {"bytes", total_bytes(line_space_tracer(name, &sorted.at(name), closest, false)->buffer_bytes())}});
+    const double sort_ms = ms_since(start) + encode(method, &sorted.at(method));
+    result["builds"].push_back(
+        {{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
+         {"bytes", bytes_of(lists_of(method, &sorted.at(method)))}});
     return true;
   };
 
@@ -191,31 +175,32 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   // Secondary rays (--rays): traced by Embree first, then by every row.
   std::vector<RaySet> ray_sets = make_ray_sets(kinds, gs, rays);
   for (RaySet& set : ray_sets) trace_ray_set(set, embree, 1, true);
-  std::vector<RowSpec> specs = {{"embree", "none", "closest", false}, {"grid", "none", "closest", false},
-                                {"linespace", "none", "closest", false}};
-  for (const char* sort : {"intersection", "projection", "mean-projection"})
-    for (const auto& [trace, plane] : std::vector<std::pair<std::string, bool>>{{"first-candidate", false},
-                                                                                {"first-candidate", true},
-                                                                                {"first-nk", false},
-                                                                                {"first-nk", true},
-                                                                                {"first-hit", false},
-                                                                                {"closest", false}})
+  std::vector<RowSpec> specs = {{"embree", SortMethod::none, LS_TRACE_CLOSEST, false},
+                                {"grid", SortMethod::none, LS_TRACE_CLOSEST, false},
+                                {"linespace", SortMethod::none, LS_TRACE_CLOSEST, false}};
+  for (SortMethod sort : {SortMethod::intersection, SortMethod::projection, SortMethod::mean_projection})
+    for (const auto& [trace, plane] : std::vector<std::pair<int, bool>>{{LS_TRACE_FIRST_CANDIDATE, false},
+                                                                        {LS_TRACE_FIRST_CANDIDATE, true},
+                                                                        {LS_TRACE_FIRST_NK, false},
+                                                                        {LS_TRACE_FIRST_NK, true},
+                                                                        {LS_TRACE_FIRST_HIT, false},
+                                                                        {LS_TRACE_CLOSEST, false}})
       specs.push_back({"linespace", sort, trace, plane});
   // Not the thesis': the exact early-out on its own sort (common/portable/early_out.h).
-  specs.push_back({"linespace", "depth-bound", "exact-early-out", false});
+  specs.push_back({"linespace", SortMethod::depth_bound, LS_TRACE_EXACT_EARLY_OUT, false});
 
-  // A tracer for a row: the reference's classes, or the OpenCL tracer with the
-  // same lists and method.
-  const std::unique_ptr<Tracer> grid_tracer =
-      on_device ? std::unique_ptr<Tracer>(std::make_unique<OpenClTracer>(ctx, gs, grid, nullptr))
-                : std::unique_ptr<Tracer>(std::make_unique<GridTracer>(gs, grid));
-  std::string held_sort = "none";  // the sort whose lists are built now
+  // The rows' tracers, on the chosen backend: the grid's, and each line-space row's.
+  TraceLists grid_lists;
+  grid_lists.grid = &grid;
+  const std::unique_ptr<Tracer> grid_tracer = builder.tracer(gs, grid_lists, closest);
+  SortMethod held_sort = SortMethod::none;  // the sort whose lists are built now
   bool held_fits = true;
-  std::set<std::string> sorts_done = {"none"};  // each sort is built once: its rows must be consecutive
+  std::set<SortMethod> sorts_done = {SortMethod::none};  // each sort is built once: its rows must be consecutive
   for (const RowSpec& spec : specs) {
     if (spec.sort != held_sort) {
       if (!sorts_done.insert(spec.sort).second)
-        throw Error("accuracy: the rows of the " + spec.sort + " sort are not consecutive (internal error)");
+        throw Error(std::string("accuracy: the rows of the ") + sort_method_name(spec.sort) +
+                    " sort are not consecutive (internal error)");
       held_sort = spec.sort;
       held_fits = build_sort(spec.sort);
     }
@@ -232,13 +217,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
       frame = timed_frames(gs, rays, *grid_tracer, opt.frames, render_ms);
       row_tracer = grid_tracer.get();
     } else {
-      ls_trace_method method{LS_TRACE_CLOSEST, opt.k, opt.min_candidates, spec.plane ? 1 : 0};
-      if (spec.trace == "first-candidate") method.method = LS_TRACE_FIRST_CANDIDATE;
-      if (spec.trace == "first-nk") method.method = LS_TRACE_FIRST_NK;
-      if (spec.trace == "first-hit") method.method = LS_TRACE_FIRST_HIT;
-      if (spec.trace == "exact-early-out") method.method = LS_TRACE_EXACT_EARLY_OUT;
-      const SortedLineSpace* s = spec.sort == "none" ? nullptr : &sorted.at(spec.sort);
-      line_space_row = line_space_tracer(spec.sort, s, method, on_device);
+      const ls_trace_method method{spec.trace, opt.k, opt.min_candidates, spec.plane ? 1 : 0};
+      const SortedLineSpace* s = spec.sort == SortMethod::none ? nullptr : &sorted.at(spec.sort);
+      line_space_row = builder.tracer(gs, lists_of(spec.sort, s), method);
       frame = timed_frames(gs, rays, *line_space_row, opt.frames, render_ms);
       row_tracer = line_space_row.get();
     }
@@ -254,8 +235,8 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
     if (with_flip) flip = mean_flip(frame.width, frame.height, truth.rgb, frame.rgb, flip_map);
     nlohmann::json row = {{"name", name},
                           {"structure", spec.structure},
-                          {"sort", spec.sort},
-                          {"trace", spec.trace},
+                          {"sort", sort_method_name(spec.sort)},
+                          {"trace", trace_method_name(spec.trace)},
                           {"k", opt.k},
                           {"min_candidates", opt.min_candidates},
                           {"plane", spec.plane},

@@ -18,20 +18,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/structure/render_options.h"
 #include "common/scene.h"
+#include "common/secondary_rays.h"
 
 namespace ls {
 
 struct AccuracyOptions {
-  std::string backend = "reference";  // reference | opencl: who builds and traces the rows
-  std::string device;                 // opencl: --device NAME|INDEX
+  Backend backend = Backend::reference;  // reference or opencl: who builds and traces the rows
+  std::string device;                    // opencl: --device NAME|INDEX
   int frames = 3;
   int k = 2;
   int min_candidates = 1;
-  std::string line_space = "auto";  // which voxels get a line space (line_space_rule.h)
-  std::string layout = "compact";   // the line space's buffers (layout_option.h)
+  LineSpaceRule line_space;         // which voxels get a line space
+  Layout layout = Layout::compact;  // the line space's buffers
   std::string images;  // folder for each method's image and difference image ("" = none)
-  std::vector<std::string> rays;  // secondary ray kinds (ao, bounce) traced by every row too
+  std::vector<RayKind> rays;  // secondary ray kinds (ao, bounce) traced by every row too
 };
 
 // {"scene":..., "rows":[...], "builds":[...]} as documented in README.md.

@@ -5,7 +5,7 @@
 
 namespace ls {
 
-SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides, const std::string& line_space) {
+SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides, const LineSpaceRule& line_space) {
   SceneRays s;
   s.scene = load_scene_with(argument, overrides, line_space);
   s.grid_scene = snap_to_lattice(s.scene, s.scene.grid, s.scene.patches);

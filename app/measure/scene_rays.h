@@ -21,8 +21,8 @@ struct SceneRays {
   std::vector<ls_ray> rays;  // row-major from the top-left pixel
 };
 
-// `line_space`: the --line-space rule of the build, for the automatic settings.
-SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides, const std::string& line_space);
+// `line_space`: the line-space rule of the build, for the automatic settings.
+SceneRays load_scene_rays(const std::string& argument, const SceneOverrides& overrides, const LineSpaceRule& line_space);
 
 }  // namespace ls
 

@@ -20,16 +20,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/structure/render_options.h"
 #include "validation/stress_cases.h"
 
 namespace ls {
 
 struct StressMethod {
-  std::string name;       // grid, linespace, <sort>_closest, <sort>_<trace>[_plane]
-  std::string structure;  // grid | linespace
-  std::string sort, trace;
-  bool plane = false;
-  bool exact = false;     // grid, unsorted line space, closest on a sort
+  std::string name;  // grid, linespace, <sort>_closest, <sort>_<trace>[_plane]
+  StructureKind structure = StructureKind::linespace;
+  SortMethod sort = SortMethod::none;
+  ls_trace_method trace = RenderOptions().trace;
+  bool exact = false;  // grid, unsorted line space, closest on a sort
 };
 // The exact methods, then (if `approximate`) every sort x first-candidate,
 // first-candidate plane, first-nk, first-nk plane, first-hit.

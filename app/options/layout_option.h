@@ -1,4 +1,5 @@
-// layout_option.h: --layout, the line space's buffer layout.
+// layout_option.h: --layout, the line space's buffer layout (Layout,
+// app/structure/render_options.h).
 //   compact  (the default) distinct shaft lists once per voxel, local indices,
 //            every number as narrow as its voxel allows (common/portable/compact_layout.h);
 //   thesis   the thesis' four buffers with 32-bit entries (common/portable/linespace_layout.h),
@@ -11,13 +12,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/structure/render_options.h"
+
 namespace ls {
 
-// LS_LAYOUT_COMPACT or LS_LAYOUT_THESIS; throws ls::Error naming a bad value.
-int parse_layout(const std::string& name);
+// The layout of a --layout value; throws ls::Error naming a bad value.
+Layout parse_layout(const std::string& spelling);
+// "compact" or "thesis".
+const char* layout_name(Layout layout);
 
 // Register --layout on `cmd`, into `layout` (default: its current value).
-void add_layout_option(CLI::App* cmd, std::string& layout);
+void add_layout_option(CLI::App* cmd, Layout& layout);
 
 }  // namespace ls
 

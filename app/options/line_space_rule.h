@@ -1,34 +1,32 @@
-// line_space_rule.h: which voxels get a line space (--line-space).
+// line_space_rule.h: --line-space, which voxels get a line space
+// (LineSpaceRule, app/structure/render_options.h).
 //
 // A line space pays only where testing a shaft's few candidates saves more
 // than the shaft lookup costs; below some candidate count the voxel's whole
-// list is cheaper to test. The build gives a line space to the voxels with at
-// least `min_candidates` candidates (ls_voxel_gets_line_space,
-// common/portable/linespace_layout.h); the others keep their voxel list.
-//   all   every non-empty voxel (min_candidates 1): the thesis' rule, kept for
-//         teaching and for the thesis' tables;
+// list is cheaper to test (docs/line_space_rule.md). The spellings:
+//   all   every non-empty voxel: the thesis' rule, kept for teaching and for
+//         the thesis' tables;
 //   none  no voxel: the line space traces exactly as the plain grid;
-//   auto  the measured rule (docs/line_space_rule.md);
+//   auto  the measured rule;
 //   N     (a positive integer) voxels of at least N candidates.
 #ifndef LINESPACE_APP_LINE_SPACE_RULE_H
 #define LINESPACE_APP_LINE_SPACE_RULE_H
 
-#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "app/structure/render_options.h"
+
 namespace ls {
 
-// The voxels of fewer candidates than this keep their voxel list under
-// --line-space auto (measured: docs/line_space_rule.md).
-constexpr uint32_t kAutoLineSpaceMinCandidates = 16;
-
-// min_candidates of a --line-space value; throws ls::Error naming a bad value.
-uint32_t line_space_min_candidates(const std::string& rule);
+// The rule of a --line-space value; throws ls::Error naming a bad value.
+LineSpaceRule parse_line_space_rule(const std::string& spelling);
+// Its spelling in outputs: auto, all, none or the count.
+std::string line_space_rule_name(const LineSpaceRule& rule);
 
 // Register --line-space on `cmd`, into `rule` (default: its current value).
-void add_line_space_option(CLI::App* cmd, std::string& rule);
+void add_line_space_option(CLI::App* cmd, LineSpaceRule& rule);
 
 }  // namespace ls
 

@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "app/structure/auto_settings.h"
-#include "line_space_rule.h"
 #include "common/host_memory.h"
 #include "common/scene_input/camera_file.h"
 #include "common/error.h"
@@ -72,11 +71,10 @@ void add_scene_options(CLI::App* cmd, SceneOverrides& o, bool with_frame, const 
   cmd->add_flag("--no-shadows", o.no_shadows, "Cast no shadow rays: every light facing a surface reaches it");
 }
 
-Scene load_scene_with(const std::string& argument, const SceneOverrides& o, const std::string& line_space) {
+Scene load_scene_with(const std::string& argument, const SceneOverrides& o, const LineSpaceRule& line_space) {
   // Refuse bad option values before the (possibly large) mesh is loaded.
   const GridRequest grid = o.grid.empty() ? GridRequest{} : parse_grid(o.grid);
   const int patches = o.patches.empty() ? 0 : parse_patches(o.patches);
-  const uint32_t min_candidates = line_space_min_candidates(line_space);
   if (!o.max_memory.empty()) set_host_memory_limit(parse_memory_size(o.max_memory, "--max-memory"));
   if (!o.max_device_memory.empty())
     set_device_memory_limit(parse_memory_size(o.max_device_memory, "--max-device-memory"));
@@ -96,7 +94,7 @@ Scene load_scene_with(const std::string& argument, const SceneOverrides& o, cons
   if (!o.patches.empty()) scene.patches = patches;
   // The scene is usable: say what the loader worked around.
   for (const LoadWarning& w : scene.warnings) std::fprintf(stderr, "warning: %s\n", w.message.c_str());
-  resolve_auto_settings(scene, min_candidates);
+  resolve_auto_settings(scene, line_space.min_candidates());
   return scene;
 }
 

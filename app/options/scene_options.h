@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/structure/render_options.h"
 #include "common/scene.h"
 
 namespace ls {
@@ -30,11 +31,11 @@ void add_scene_options(CLI::App* cmd, SceneOverrides& overrides, bool with_frame
 
 // load_scene(argument) with the overrides applied (a --camera replaces the
 // scene's camera and leaves its lights where they are) and what is left "auto"
-// (grid, patches) chosen by app/structure/auto_settings.h for the --line-space rule
+// (grid, patches) chosen by app/structure/auto_settings.h for the line-space rule
 // `line_space` the command builds with; ls::Error on bad values. Prints the
 // scene's load warnings on stderr, one line each ("warning: ..."), and the
 // automatic choice ("auto settings: ...").
-Scene load_scene_with(const std::string& argument, const SceneOverrides& overrides, const std::string& line_space);
+Scene load_scene_with(const std::string& argument, const SceneOverrides& overrides, const LineSpaceRule& line_space);
 
 // "--grid 32", "--grid 32x16x8" or "--grid auto" (an empty, automatic request).
 GridRequest parse_grid(const std::string& text);

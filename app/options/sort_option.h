@@ -6,13 +6,19 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "common/sorted_line_space.h"
 
 namespace ls {
 
 // "none", "intersection", "projection", "mean-projection", "depth-bound"
 // (sort_method_name's spellings); ls::Error naming the accepted values otherwise.
-SortMethod parse_sort_method(const std::string& name);
+SortMethod parse_sort_method(const std::string& spelling);
+
+// Register --sort on `cmd`, into `sort` (default: its current value), with
+// the command's own help text.
+void add_sort_option(CLI::App* cmd, SortMethod& sort, const std::string& help);
 
 }  // namespace ls
 

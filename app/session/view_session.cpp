@@ -6,6 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "app/options/backend_options.h"
+#include "app/options/layout_option.h"
+#include "app/options/line_space_rule.h"
+#include "app/options/sort_option.h"
+#include "app/options/trace_option.h"
 #include "app/session/preview.h"
 #include "common/error.h"
 
@@ -20,13 +25,14 @@ constexpr size_t kKeptBuilds = 4;
 std::string build_key(const ViewSettings& s) {
   const RenderOptions& o = s.options;
   // The sort the build makes (exact-early-out takes its own, backend_factory.h).
-  return fmt::format("{}|{}|{}|{}|{}|{}|{}", o.backend, o.device, o.structure, o.line_space, o.layout,
-                     sort_method_name(sort_for_trace(o)), s.shadows);
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}", backend_name(o.backend), o.device, structure_name(o.structure),
+                     line_space_rule_name(o.line_space), layout_name(o.layout), sort_method_name(sort_for_trace(o)),
+                     s.shadows);
 }
 
 // What a build traces with: the trace method and its parameters.
 std::string method_key(const RenderOptions& o) {
-  return fmt::format("{}|{}|{}|{}", o.trace, o.k, o.min_candidates, o.plane);
+  return fmt::format("{}|{}|{}|{}", o.trace.method, o.trace.k, o.trace.min_candidates, o.trace.plane);
 }
 
 bool parse_switch(const std::string& name, const std::string& value) {
@@ -79,15 +85,14 @@ const BuiltBackend& ViewSession::built_for(const ViewSettings& s) {
       // Another trace method on the same line space: a new tracer, no build
       // (the grid and Embree have only one method: nothing to switch).
       if (kept.method != method && kept.built->switch_method) {
-        kept.built->switch_method(*kept.built, parse_trace_method(s.options));
-        std::fprintf(stderr, "view: trace %s on the structure built\n", s.options.trace.c_str());
+        kept.built->switch_method(*kept.built, s.options.trace);
+        std::fprintf(stderr, "view: trace %s on the structure built\n", trace_method_name(s.options.trace.method));
       }
       kept.method = method;
       return *kept.built;
     }
   // Not built yet: build (the OpenCL tracer keeps the shading of the scene it was built with).
-  std::fprintf(stderr, "view: building %s %s (sort %s, trace %s) ...\n", s.options.backend.c_str(),
-               s.options.structure.c_str(), s.options.sort.c_str(), s.options.trace.c_str());
+  std::fprintf(stderr, "view: building %s ...\n", describe_build(s.options).c_str());
   grid_scene_.shading.cast_shadows = s.shadows ? 1 : 0;
   auto built = std::make_shared<BuiltBackend>(build_backend(grid_scene_, s.options));
   std::fprintf(stderr, "view: built in %.1f ms\n", built->total_build_ms());
@@ -112,15 +117,15 @@ void ViewSession::apply(const ViewSettings& settings) {
 ViewSettings with_setting(const ViewSettings& settings, const std::string& name, const std::string& value) {
   ViewSettings s = settings;
   RenderOptions& o = s.options;
-  if (name == "backend") o.backend = value;
-  else if (name == "structure") o.structure = value;
-  else if (name == "line-space") o.line_space = value;
-  else if (name == "layout") o.layout = value;
-  else if (name == "sort") o.sort = value;
-  else if (name == "trace") o.trace = value;
-  else if (name == "k") o.k = parse_count(name, value);
-  else if (name == "min-candidates") o.min_candidates = parse_count(name, value);
-  else if (name == "plane") o.plane = parse_switch(name, value);
+  if (name == "backend") o.backend = parse_backend(value);
+  else if (name == "structure") o.structure = parse_structure(value);
+  else if (name == "line-space") o.line_space = parse_line_space_rule(value);
+  else if (name == "layout") o.layout = parse_layout(value);
+  else if (name == "sort") o.sort = parse_sort_method(value);
+  else if (name == "trace") o.trace.method = parse_trace_method(value);
+  else if (name == "k") o.trace.k = parse_count(name, value);
+  else if (name == "min-candidates") o.trace.min_candidates = parse_count(name, value);
+  else if (name == "plane") o.trace.plane = parse_switch(name, value) ? 1 : 0;
   else if (name == "shadows") s.shadows = parse_switch(name, value);
   else if (name == "overlay") s.overlay = parse_switch(name, value);
   else throw Error("no setting named '" + name + "'");
@@ -137,8 +142,7 @@ bool ViewSession::needs_build(const ViewSettings& settings) const {
 }
 
 bool ViewSession::approximate() const {
-  return settings_.options.backend != "embree" && settings_.options.trace != "closest" &&
-         settings_.options.trace != "exact-early-out";
+  return settings_.options.backend != Backend::embree && !ls_is_exact_method(settings_.options.trace);
 }
 
 bool ViewSession::update(int preview) {
@@ -154,9 +158,7 @@ bool ViewSession::update(int preview) {
   if (approximate() && shown_preview_ == 1) {
     // Embree's frame at the same camera: the truth for the live error.
     if (!embree_) {
-      RenderOptions truth;
-      truth.backend = "embree";
-      embree_ = std::make_shared<BuiltBackend>(build_backend(grid_scene_, truth));
+      embree_ = std::make_shared<BuiltBackend>(build_backend(grid_scene_, render_options(Backend::embree)));
     }
     const Frame truth = embree_->render(grid_scene_, camera_);
     error_ = frame_error(frame_, truth);

@@ -1,4 +1,4 @@
-// backend_factory.cpp: the reference grid and Embree behind one interface.
+// backend_factory.cpp: see backend_factory.h.
 #include "backend_factory.h"
 
 #include <chrono>
@@ -8,18 +8,8 @@
 #include "common/camera_rays.h"
 #include "common/compact_line_space.h"
 #include "common/error.h"
-#include "gpu/opencl_build.h"
-#include "app/options/backend_options.h"
-#include "app/options/sort_option.h"
-#include "app/options/layout_option.h"
-#include "app/options/line_space_rule.h"
-#include "gpu/opencl_sort.h"
 #include "gpu/opencl_tracer.h"
-#include "reference/linespace_build.h"
-#include "reference/sort_candidates.h"
-#include "reference/trace_grid.h"
-#include "reference/trace_linespace.h"
-#include "reference/voxelize.h"
+#include "structure_builder.h"
 #include "validation/embree_backend.h"
 
 namespace ls {
@@ -39,12 +29,26 @@ void count_line_spaces(const LineSpaceBuffers& ls, std::map<std::string, uint64_
   counts["shaft_candidates"] = ls.lsCandList.size();
 }
 
-// The host buffers a tracer refers to, kept alive as long as the backend.
+// The host buffers a tracer refers to, kept alive as long as the backend,
+// with the builder that makes its tracers.
 struct KeptBuffers {
+  std::shared_ptr<StructureBuilder> builder;
   std::shared_ptr<VoxelGridBuffers> grid;
   std::shared_ptr<LineSpaceBuffers> line_space;
   std::shared_ptr<SortedLineSpace> sorted;
   std::shared_ptr<CompactLineSpace> compact, compact_back;
+
+  // The lists the tracers read: the compact layout's where it was encoded.
+  TraceLists lists(bool sorted_lists) const {
+    TraceLists l;
+    l.grid = grid.get();
+    l.line_space = line_space.get();
+    l.sorted = sorted.get();
+    l.compact = compact.get();
+    l.compact_back = compact_back.get();
+    l.sorted_lists = sorted_lists;
+    return l;
+  }
 };
 
 // The compact layout of the lists the trace method reads: the sorted lists
@@ -64,63 +68,12 @@ void encode_compact(const VoxelGridBuffers& grid, KeptBuffers& kept, BuiltBacken
   kept.sorted.reset();
 }
 
-// The OpenCL backend: build and sort on the device (gpu/opencl_build.h,
-// gpu/opencl_sort.h), trace whole frames on it (gpu/opencl_tracer.h), with
-// the same sorts and trace methods as the reference.
-BuiltBackend build_opencl_backend(const GridScene& scene, const RenderOptions& options) {
-  const ls_trace_method method = parse_trace_method(options);
-  const SortMethod sort = sort_for_trace(options);
+// Embree's BVH: the truth, one structure and one method.
+BuiltBackend build_embree_backend(const GridScene& scene) {
   BuiltBackend built;
-  auto start = std::chrono::steady_clock::now();
-  auto ctx = std::make_shared<OpenClContext>(options.device);
-  opencl_prepare_build(*ctx);
-  if (sort != SortMethod::none) opencl_prepare_sort(*ctx);
-  opencl_prepare_trace(*ctx);
-  built.build_ms["opencl_setup"] = ms_since(start);  // context and kernel compilation
-  start = std::chrono::steady_clock::now();
-  auto grid = std::make_shared<VoxelGridBuffers>(opencl_voxelize(*ctx, scene));
-  built.build_ms["voxel_grid"] = ms_since(start);
-  uint32_t nonempty = 0;
-  for (uint32_t v = 0; v + 1 < grid->offset_VoxelCandList.size(); ++v) nonempty += grid->count(v) > 0;
-  built.counts["nonempty_voxels"] = nonempty;
-  built.counts["voxel_candidates"] = grid->voxelCandList.size();
-  std::shared_ptr<LineSpaceBuffers> line_space;
-  std::shared_ptr<SortedLineSpace> sorted;
-  if (options.structure == "linespace") {
-    start = std::chrono::steady_clock::now();
-    OpenClBuildOptions build_options;
-    build_options.min_candidates = line_space_min_candidates(options.line_space);
-    line_space = std::make_shared<LineSpaceBuffers>(opencl_build_line_space(*ctx, scene, *grid, build_options));
-    built.build_ms["line_space"] = ms_since(start);
-    count_line_spaces(*line_space, built.counts);
-    if (sort != SortMethod::none) {
-      start = std::chrono::steady_clock::now();
-      sorted = std::make_shared<SortedLineSpace>(opencl_sort_line_space(*ctx, scene, *line_space, sort));
-      built.build_ms["sort"] = ms_since(start);
-    }
-  }
-  auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
-  const bool compact = line_space && parse_layout(options.layout) == LS_LAYOUT_COMPACT;
-  if (compact) encode_compact(*grid, *kept, built);
-  // The device tracer of a trace method on these buffers (uploaded), rendering whole frames.
-  const bool sorted_lists = sorted != nullptr;
-  const OpenClPasses passes = parse_opencl_passes(options.opencl_passes);
-  auto install = [ctx, &scene, kept, compact, sorted_lists, passes](BuiltBackend& b, ls_trace_method m) {
-    auto tracer = compact ? std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, *kept->compact, sorted_lists,
-                                                           kept->compact_back.get(), m)
-                          : std::make_unique<OpenClTracer>(ctx, scene, *kept->grid, kept->line_space.get(),
-                                                           kept->sorted.get(), m);
-    tracer->set_passes(passes);
-    const OpenClTracer* device_tracer = tracer.get();
-    b.camera_renderer = [device_tracer](const Camera& camera, ImageSize size) { return device_tracer->render(camera, size); };
-    b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
-    b.tracer = std::move(tracer);
-  };
-  start = std::chrono::steady_clock::now();
-  install(built, method);
-  built.build_ms["opencl_upload"] = ms_since(start);
-  if (line_space) built.switch_method = install;
-  built.buffers = kept;
+  const auto start = std::chrono::steady_clock::now();
+  built.tracer = make_embree_tracer(scene);
+  built.build_ms["embree_bvh"] = ms_since(start);
   return built;
 }
 
@@ -145,104 +98,94 @@ double BuiltBackend::total_build_ms() const {
   return sum;
 }
 
-ls_trace_method parse_trace_method(const RenderOptions& o) {
-  ls_trace_method m{LS_TRACE_CLOSEST, o.k, o.min_candidates, o.plane ? 1 : 0};
-  if (o.trace == "closest") m.method = LS_TRACE_CLOSEST;
-  else if (o.trace == "first-candidate") m.method = LS_TRACE_FIRST_CANDIDATE;
-  else if (o.trace == "first-nk") m.method = LS_TRACE_FIRST_NK;
-  else if (o.trace == "first-hit") m.method = LS_TRACE_FIRST_HIT;
-  else if (o.trace == "exact-early-out") m.method = LS_TRACE_EXACT_EARLY_OUT;
-  else
-    throw Error("unknown trace method '" + o.trace +
-                "' (choose closest, first-candidate, first-nk, first-hit or exact-early-out)");
-  if (o.k < 1) throw Error("--k must be at least 1");
-  if (o.min_candidates < 1) throw Error("--min-candidates must be at least 1");
-  if (o.plane && m.method != LS_TRACE_FIRST_CANDIDATE && m.method != LS_TRACE_FIRST_NK)
+void check_trace_method(const ls_trace_method& m) {
+  if (m.k < 1) throw Error("--k must be at least 1");
+  if (m.min_candidates < 1) throw Error("--min-candidates must be at least 1");
+  if (m.plane && m.method != LS_TRACE_FIRST_CANDIDATE && m.method != LS_TRACE_FIRST_NK)
     throw Error("--plane applies to first-candidate and first-nk only");
-  return m;
 }
 
 SortMethod sort_for_trace(const RenderOptions& options) {
   // The exact early-out needs the depth-bound order (common/portable/early_out.h).
-  return options.trace == "exact-early-out" ? SortMethod::depth_bound : parse_sort_method(options.sort);
+  return options.trace.method == LS_TRACE_EXACT_EARLY_OUT ? SortMethod::depth_bound : options.sort;
 }
 
 void check_render_options(const RenderOptions& options) {
-  if (options.backend == "embree") return;  // Embree builds its BVH whatever the other options say
-  if (options.backend != "reference" && options.backend != "opencl")
-    throw Error("unknown backend '" + options.backend + "' (choose reference, embree or opencl)");
-  if (options.structure != "grid" && options.structure != "linespace")
-    throw Error("unknown structure '" + options.structure + "' (choose grid or linespace)");
-  line_space_min_candidates(options.line_space);
-  parse_layout(options.layout);
-  parse_opencl_passes(options.opencl_passes);
-  const ls_trace_method method = parse_trace_method(options);
-  const SortMethod sort = parse_sort_method(options.sort);
-  if (options.structure == "grid" && (sort != SortMethod::none || method.method != LS_TRACE_CLOSEST))
+  if (options.backend == Backend::embree) return;  // Embree builds its BVH whatever the other options say
+  check_trace_method(options.trace);
+  if (options.structure == StructureKind::grid &&
+      (options.sort != SortMethod::none || options.trace.method != LS_TRACE_CLOSEST))
     throw Error("--sort and --trace need --structure linespace");
 }
 
 BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options) {
   check_render_options(options);  // a bad option is refused before any build
-  if (options.backend != "embree" && sort_for_trace(options) != parse_sort_method(options.sort) &&
-      parse_sort_method(options.sort) != SortMethod::none)
+  if (options.backend != Backend::embree && sort_for_trace(options) != options.sort && options.sort != SortMethod::none)
     std::fprintf(stderr, "linespace: note: --trace exact-early-out sorts by its depth bound; --sort %s is not used\n",
-                 options.sort.c_str());
-  BuiltBackend built;
-  if (options.backend == "embree") {
-    const auto start = std::chrono::steady_clock::now();
-    built.tracer = make_embree_tracer(scene);
-    built.build_ms["embree_bvh"] = ms_since(start);
-    return built;
-  }
-  if (options.backend == "opencl") return build_opencl_backend(scene, options);
+                 sort_method_name(options.sort));
+  if (options.backend == Backend::embree) return build_embree_backend(scene);
 
-  const auto start = std::chrono::steady_clock::now();
-  auto grid = std::make_shared<VoxelGridBuffers>(voxelize(scene));
+  // OpenCL: the context and the kernels first, timed apart.
+  BuiltBackend built;
+  const bool on_device = options.backend == Backend::opencl;
+  const bool with_line_space = options.structure == StructureKind::linespace;
+  const SortMethod sort = with_line_space ? sort_for_trace(options) : SortMethod::none;
+  auto kept = std::make_shared<KeptBuffers>();
+  kept->builder = std::make_shared<StructureBuilder>(options.backend, options.device);
+  StructureBuilder& builder = *kept->builder;
+  auto start = std::chrono::steady_clock::now();
+  if (on_device) {
+    builder.prepare(sort != SortMethod::none, /*with_trace=*/true);
+    built.build_ms["opencl_setup"] = ms_since(start);
+  }
+
+  // The voxel grid (thesis §3.1).
+  start = std::chrono::steady_clock::now();
+  kept->grid = std::make_shared<VoxelGridBuffers>(builder.voxelize(scene));
   built.build_ms["voxel_grid"] = ms_since(start);
   uint32_t nonempty = 0;
-  for (uint32_t v = 0; v + 1 < grid->offset_VoxelCandList.size(); ++v) nonempty += grid->count(v) > 0;
+  for (uint32_t v = 0; v + 1 < kept->grid->offset_VoxelCandList.size(); ++v) nonempty += kept->grid->count(v) > 0;
   built.counts["nonempty_voxels"] = nonempty;
-  built.counts["voxel_candidates"] = grid->voxelCandList.size();
-  const ls_trace_method method = parse_trace_method(options);
-  const SortMethod sort = sort_for_trace(options);
-  if (options.structure == "grid") {
-    built.tracer = std::make_unique<GridTracer>(scene, *grid);
-    built.buffers = grid;
-    return built;
+  built.counts["voxel_candidates"] = kept->grid->voxelCandList.size();
+
+  // The line space on top of it (§3.2), its lists sorted (§3.2.3) and, in the
+  // compact layout, encoded.
+  if (with_line_space) {
+    start = std::chrono::steady_clock::now();
+    ShaftClipStats clip;
+    kept->line_space = std::make_shared<LineSpaceBuffers>(
+        builder.line_space(scene, *kept->grid, options.line_space.min_candidates(), &clip));
+    built.build_ms["line_space"] = ms_since(start);
+    count_line_spaces(*kept->line_space, built.counts);
+    if (!on_device) {
+      built.counts["clip_pairs"] = clip.pairs;              // shafts decided one by one (adjacent faces)
+      built.counts["clip_block_tests"] = clip.block_tests;  // blocks of shafts decided whole
+      built.counts["opposite_rows"] = clip.opposite_rows;   // rows of opposite faces' shafts decided at once
+      built.counts["clip_cgal_runs"] = clip.clipped;
+    }
+    if (sort != SortMethod::none) {
+      start = std::chrono::steady_clock::now();
+      kept->sorted = std::make_shared<SortedLineSpace>(builder.sort(scene, *kept->line_space, sort));
+      built.build_ms["sort"] = ms_since(start);
+    }
+    if (options.layout == Layout::compact) encode_compact(*kept->grid, *kept, built);
   }
 
-  // The line space on top of the grid.
-  const auto ls_start = std::chrono::steady_clock::now();
-  ShaftClipStats clip;
-  auto line_space = std::make_shared<LineSpaceBuffers>(
-      build_line_space(scene, *grid, &clip, line_space_min_candidates(options.line_space)));
-  built.build_ms["line_space"] = ms_since(ls_start);
-  count_line_spaces(*line_space, built.counts);
-  built.counts["clip_pairs"] = clip.pairs;              // shafts decided one by one (adjacent faces)
-  built.counts["clip_block_tests"] = clip.block_tests;  // blocks of shafts decided whole
-  built.counts["opposite_rows"] = clip.opposite_rows;   // rows of opposite faces' shafts decided at once
-  built.counts["clip_cgal_runs"] = clip.clipped;
-  std::shared_ptr<SortedLineSpace> sorted;
-  if (sort != SortMethod::none) {
-    const auto sort_start = std::chrono::steady_clock::now();
-    sorted = std::make_shared<SortedLineSpace>(sort_line_space(scene, *line_space, sort));
-    built.build_ms["sort"] = ms_since(sort_start);
-  }
-  auto kept = std::make_shared<KeptBuffers>(KeptBuffers{grid, line_space, sorted, nullptr, nullptr});
-  const bool compact = parse_layout(options.layout) == LS_LAYOUT_COMPACT;
-  if (compact) encode_compact(*grid, *kept, built);
-  // The tracer of a trace method on these buffers.
-  const bool sorted_lists = sorted != nullptr;
-  auto install = [&scene, kept, compact, sorted_lists](BuiltBackend& b, ls_trace_method m) {
-    if (compact)
-      b.tracer = std::make_unique<LineSpaceTracer>(scene, *kept->grid, *kept->compact, sorted_lists,
-                                                   kept->compact_back.get(), m);
-    else
-      b.tracer = std::make_unique<LineSpaceTracer>(scene, *kept->grid, *kept->line_space, kept->sorted.get(), m);
+  // The tracer of a trace method on these buffers (OpenCL: uploaded, and
+  // rendering whole frames on the device).
+  const bool sorted_lists = sort != SortMethod::none;
+  const OpenClPasses passes = options.opencl_passes;
+  auto install = [&scene, kept, sorted_lists, passes, on_device](BuiltBackend& b, ls_trace_method m) {
+    b.tracer = kept->builder->tracer(scene, kept->lists(sorted_lists), m, passes);
+    if (!on_device) return;
+    const auto* device_tracer = static_cast<const OpenClTracer*>(b.tracer.get());
+    b.camera_renderer = [device_tracer](const Camera& camera, ImageSize size) { return device_tracer->render(camera, size); };
+    b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
   };
-  install(built, method);
-  built.switch_method = install;
+  start = std::chrono::steady_clock::now();
+  install(built, options.trace);
+  if (on_device) built.build_ms["opencl_upload"] = ms_since(start);
+  if (with_line_space) built.switch_method = install;
   built.buffers = kept;
   return built;
 }

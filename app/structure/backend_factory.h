@@ -15,28 +15,17 @@
 #include "common/grid_scene.h"
 #include "common/portable/trace_methods.h"
 #include "common/tracer.h"
+#include "app/structure/render_options.h"
 #include "reference/sort_candidates.h"
 
 namespace ls {
 
-struct RenderOptions {
-  std::string backend = "reference";   // reference | embree | opencl
-  std::string structure = "linespace";  // grid | linespace
-  std::string line_space = "auto";      // auto | all | none | N: which voxels get one (line_space_rule.h)
-  std::string layout = "compact";       // compact | thesis: the line space's buffers (common/portable/compact_layout.h)
-  std::string device = "";              // opencl: --device NAME|INDEX ("" = default)
-  std::string opencl_passes = "wavefront";  // opencl: wavefront | fused (gpu/opencl_tracer.h: OpenClPasses)
-  std::string sort = "none";            // none | intersection | projection | mean-projection | depth-bound
-  std::string trace = "closest";        // closest | first-candidate | first-nk | first-hit | exact-early-out
-  int k = 2;                            // first-nk
-  int min_candidates = 1;               // first-nk
-  bool plane = false;                   // plane variant of first-candidate and first-nk
-};
-
-// The trace method named by the options; throws ls::Error for unknown names.
-ls_trace_method parse_trace_method(const RenderOptions& options);
-// The sort the build makes: --sort's, except that exact-early-out always takes
-// its depth-bound sort (build_backend notes on stderr when --sort named another).
+// ls::Error where a trace method's parameters do not fit it: k or
+// min_candidates below 1, the plane variant of a method that has none.
+void check_trace_method(const ls_trace_method& method);
+// The sort the build makes: the options', except that exact-early-out always
+// takes its depth-bound sort (build_backend notes on stderr when the options
+// named another).
 SortMethod sort_for_trace(const RenderOptions& options);
 
 struct BuiltBackend {
@@ -66,8 +55,8 @@ struct BuiltBackend {
   Frame render(const GridScene& scene, const std::vector<ls_ray>& rays) const;
 };
 
-// ls::Error for an unknown backend, structure, line-space rule, layout, sort or
-// trace method, or a combination no backend builds; nothing is built.
+// ls::Error for a combination no backend builds (check_trace_method, a sort
+// or trace method on the plain grid); nothing is built.
 void check_render_options(const RenderOptions& options);
 
 // check_render_options, then the build.
