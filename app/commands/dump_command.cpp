@@ -34,6 +34,7 @@
 #include "app/measure/scene_summary.h"
 #include "app/structure/structure_builder.h"
 #include "common/compact_line_space.h"
+#include "common/elapsed.h"
 #include "common/error.h"
 #include "common/grid_scene.h"
 #include "common/outputs/output_files.h"
@@ -81,27 +82,22 @@ void run_dump(const DumpArgs& args) {
   StagedFolder staged(args.folder, earlier_dump, "is not an earlier dump (index.json and .bin files only)");
   const GridScene gs = snap_to_lattice(scene, scene.grid, scene.patches);
 
-  // Build with the chosen backend, timing each step (OpenCL: the context and
-  // kernel compilation are timed apart, as "setup").
-  auto start = std::chrono::steady_clock::now();
-  auto lap = [&start] {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - start).count();
-    start = now;
-    return ms;
-  };
-  double setup_ms = 0, grid_ms = 0, ls_ms = 0, sort_ms = 0;
+  // Build with the chosen backend, which times each step (OpenCL: the context
+  // and kernel compilation apart, as "setup").
   VoxelGridBuffers grid;
   LineSpaceBuffers line_space;
   SortedLineSpace sorted;
   builder.prepare(sort != SortMethod::none);
-  setup_ms = lap();
   grid = builder.voxelize(gs);
-  grid_ms = lap();
   if (with_line_space) line_space = builder.line_space(gs, grid, min_candidates);
-  ls_ms = lap();
   if (sort != SortMethod::none) sorted = builder.sort(gs, line_space, sort);
-  sort_ms = lap();
+  auto step = [&builder](const char* name) {
+    const auto it = builder.step_ms().find(name);
+    return it == builder.step_ms().end() ? 0.0 : it->second;
+  };
+  const double setup_ms = step("opencl_setup"), grid_ms = step("voxel_grid"), ls_ms = step("line_space"),
+               sort_ms = step("sort");
+  const auto compact_start = std::chrono::steady_clock::now();
   // The compact layout: the same encoding for both backends (common/compact_line_space.h).
   CompactLineSpace compact_unsorted, compact_sorted, compact_back;
   if (compact && with_line_space) {
@@ -109,7 +105,7 @@ void run_dump(const DumpArgs& args) {
     if (sort != SortMethod::none) compact_sorted = compact_line_space(line_space, sorted.lsCandList, grid);
     if (has_back_lists(sort)) compact_back = compact_line_space(line_space, sorted.lsCandListBack, grid);
   }
-  const double compact_ms = lap();
+  const double compact_ms = ms_since(compact_start);
   const double ms = grid_ms + ls_ms + sort_ms + compact_ms;
 
   // Write the buffers, then the index.

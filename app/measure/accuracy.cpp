@@ -95,12 +95,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   // as our tracers take them (validation/embree_tracer.h).
   const EmbreeTracer embree(gs, EmbreeHitDistance::plane);
   const double embree_ms = ms_since(start);
-  start = std::chrono::steady_clock::now();
   const VoxelGridBuffers grid = builder.voxelize(gs);
-  const double grid_ms = ms_since(start);
-  start = std::chrono::steady_clock::now();
   const LineSpaceBuffers line_space = builder.line_space(gs, grid, opt.line_space.min_candidates());
-  const double ls_ms = ms_since(start);
+  const double grid_ms = builder.step_ms().at("voxel_grid"), ls_ms = builder.step_ms().at("line_space");
   // With the compact layout, each sort's lists (and the projection sort's
   // back lists) are encoded too; its time counts in the build.
   std::map<SortMethod, CompactLineSpace> compact_lists, compact_back;
@@ -146,7 +143,6 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
     compact_back.clear();
     const char* name = sort_method_name(method);
     std::fprintf(stderr, "accuracy %s: %s sort\n", scene.name.c_str(), name);
-    start = std::chrono::steady_clock::now();
     try {
       sorted.emplace(method, builder.sort(gs, line_space, method));
     } catch (const MemoryRefused& refused) {
@@ -156,7 +152,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
                                   {"limit_bytes", refused.limit}});
       return false;
     }
-    const double sort_ms = ms_since(start) + encode(method, &sorted.at(method));
+    const double sort_ms = builder.step_ms().at("sort") + encode(method, &sorted.at(method));
     result["builds"].push_back(
         {{"sort", name}, {"build_ms", grid_ms + ls_ms + sort_ms}, {"sort_ms", sort_ms},
          {"bytes", bytes_of(lists_of(method, &sorted.at(method)))}});

@@ -133,16 +133,10 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   auto kept = std::make_shared<KeptBuffers>();
   kept->builder = std::make_shared<StructureBuilder>(options.backend, options.device);
   StructureBuilder& builder = *kept->builder;
-  auto start = std::chrono::steady_clock::now();
-  if (on_device) {
-    builder.prepare(sort != SortMethod::none, /*with_trace=*/true);
-    built.build_ms["opencl_setup"] = ms_since(start);
-  }
+  builder.prepare(sort != SortMethod::none, /*with_trace=*/true);
 
   // The voxel grid (thesis §3.1).
-  start = std::chrono::steady_clock::now();
   kept->grid = std::make_shared<VoxelGridBuffers>(builder.voxelize(scene));
-  built.build_ms["voxel_grid"] = ms_since(start);
   uint32_t nonempty = 0;
   for (uint32_t v = 0; v + 1 < kept->grid->offset_VoxelCandList.size(); ++v) nonempty += kept->grid->count(v) > 0;
   built.counts["nonempty_voxels"] = nonempty;
@@ -151,11 +145,9 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
   // The line space on top of it (§3.2), its lists sorted (§3.2.3) and, in the
   // compact layout, encoded.
   if (with_line_space) {
-    start = std::chrono::steady_clock::now();
     ShaftClipStats clip;
     kept->line_space = std::make_shared<LineSpaceBuffers>(
         builder.line_space(scene, *kept->grid, options.line_space.min_candidates(), &clip));
-    built.build_ms["line_space"] = ms_since(start);
     count_line_spaces(*kept->line_space, built.counts);
     if (!on_device) {
       built.counts["clip_pairs"] = clip.pairs;              // shafts decided one by one (adjacent faces)
@@ -163,13 +155,11 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
       built.counts["opposite_rows"] = clip.opposite_rows;   // rows of opposite faces' shafts decided at once
       built.counts["clip_cgal_runs"] = clip.clipped;
     }
-    if (sort != SortMethod::none) {
-      start = std::chrono::steady_clock::now();
+    if (sort != SortMethod::none)
       kept->sorted = std::make_shared<SortedLineSpace>(builder.sort(scene, *kept->line_space, sort));
-      built.build_ms["sort"] = ms_since(start);
-    }
-    if (options.layout == Layout::compact) encode_compact(*kept->grid, *kept, built);
   }
+  built.build_ms = builder.step_ms();
+  if (kept->line_space && options.layout == Layout::compact) encode_compact(*kept->grid, *kept, built);
 
   // The tracer of a trace method on these buffers (OpenCL: uploaded, and
   // rendering whole frames on the device).
@@ -182,7 +172,7 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     b.camera_renderer = [device_tracer](const Camera& camera, ImageSize size) { return device_tracer->render(camera, size); };
     b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
   };
-  start = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
   install(built, options.trace);
   if (on_device) built.build_ms["opencl_upload"] = ms_since(start);
   if (with_line_space) built.switch_method = install;

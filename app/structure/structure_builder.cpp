@@ -1,6 +1,9 @@
 // structure_builder.cpp: see structure_builder.h.
 #include "structure_builder.h"
 
+#include <chrono>
+
+#include "common/elapsed.h"
 #include "common/error.h"
 #include "gpu/opencl_build.h"
 #include "gpu/opencl_context.h"
@@ -21,6 +24,9 @@ StructureBuilder::~StructureBuilder() = default;
 
 void StructureBuilder::prepare(bool with_sort, bool with_trace) {
   if (backend_ != Backend::opencl) return;
+  if (build_ready_ && (sort_ready_ || !with_sort) && (trace_ready_ || !with_trace)) return;
+  // What is made now counts in the setup time, with what earlier calls made.
+  const auto start = std::chrono::steady_clock::now();
   if (!ctx_) ctx_ = std::make_shared<OpenClContext>(device_);
   if (!build_ready_) opencl_prepare_build(*ctx_);
   build_ready_ = true;
@@ -28,6 +34,7 @@ void StructureBuilder::prepare(bool with_sort, bool with_trace) {
   sort_ready_ = sort_ready_ || with_sort;
   if (with_trace && !trace_ready_) opencl_prepare_trace(*ctx_);
   trace_ready_ = trace_ready_ || with_trace;
+  step_ms_["opencl_setup"] += ms_since(start);
 }
 
 std::string StructureBuilder::device_name() {
@@ -37,24 +44,33 @@ std::string StructureBuilder::device_name() {
 }
 
 VoxelGridBuffers StructureBuilder::voxelize(const GridScene& scene) {
-  if (backend_ == Backend::reference) return ls::voxelize(scene);
   prepare(false);
-  return opencl_voxelize(*ctx_, scene);
+  const auto start = std::chrono::steady_clock::now();
+  VoxelGridBuffers grid = backend_ == Backend::reference ? ls::voxelize(scene) : opencl_voxelize(*ctx_, scene);
+  step_ms_["voxel_grid"] = ms_since(start);
+  return grid;
 }
 
 LineSpaceBuffers StructureBuilder::line_space(const GridScene& scene, const VoxelGridBuffers& grid,
                                               uint32_t min_candidates, ShaftClipStats* stats) {
-  if (backend_ == Backend::reference) return build_line_space(scene, grid, stats, min_candidates);
   prepare(false);
+  const auto start = std::chrono::steady_clock::now();
   OpenClBuildOptions options;
   options.min_candidates = min_candidates;
-  return opencl_build_line_space(*ctx_, scene, grid, options);
+  LineSpaceBuffers line_space = backend_ == Backend::reference
+                                    ? build_line_space(scene, grid, stats, min_candidates)
+                                    : opencl_build_line_space(*ctx_, scene, grid, options);
+  step_ms_["line_space"] = ms_since(start);
+  return line_space;
 }
 
 SortedLineSpace StructureBuilder::sort(const GridScene& scene, const LineSpaceBuffers& line_space, SortMethod method) {
-  if (backend_ == Backend::reference) return sort_line_space(scene, line_space, method);
   prepare(true);
-  return opencl_sort_line_space(*ctx_, scene, line_space, method);
+  const auto start = std::chrono::steady_clock::now();
+  SortedLineSpace sorted = backend_ == Backend::reference ? sort_line_space(scene, line_space, method)
+                                                          : opencl_sort_line_space(*ctx_, scene, line_space, method);
+  step_ms_["sort"] = ms_since(start);
+  return sorted;
 }
 
 std::unique_ptr<Tracer> StructureBuilder::tracer(const GridScene& scene, const TraceLists& lists,

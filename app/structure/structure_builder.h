@@ -14,6 +14,7 @@
 #define LINESPACE_APP_STRUCTURE_BUILDER_H
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,6 +73,11 @@ class StructureBuilder {
   std::unique_ptr<Tracer> tracer(const GridScene& scene, const TraceLists& lists, ls_trace_method method,
                                  OpenClPasses passes = OpenClPasses::wavefront);
 
+  // Milliseconds of the latest call of each step, by the name every command's
+  // output gives it: voxel_grid, line_space, sort; and for OpenCL
+  // opencl_setup, all the time spent making the context and the kernels.
+  const std::map<std::string, double>& step_ms() const { return step_ms_; }
+
   Backend backend() const { return backend_; }
   // OpenCL: the device's name (the context is made if it is not yet).
   std::string device_name();
@@ -81,6 +87,7 @@ class StructureBuilder {
   std::string device_;
   std::shared_ptr<OpenClContext> ctx_;
   bool build_ready_ = false, sort_ready_ = false, trace_ready_ = false;
+  std::map<std::string, double> step_ms_;
 };
 
 // One frame of `rays` (one per pixel) with `tracer`: on the device in one go
