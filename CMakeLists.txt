@@ -12,6 +12,20 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# A compiler cache where one is installed (build.sh installs ccache): a file
+# that did not change compiles once, in any checkout. With CCACHE_BASEDIR the
+# checkout's own path drops out of the cache key (the paths that reach an
+# object at all are in LINESPACE_PATH_DEFINITIONS below), so fresh clones in
+# other folders, as CI makes, share it. The cache returns what the compiler
+# gave for the same preprocessed input and flags. -DLINESPACE_CCACHE=OFF
+# compiles everything afresh.
+option(LINESPACE_CCACHE "Compile through ccache where it is installed" ON)
+find_program(LINESPACE_CCACHE_PROGRAM ccache)
+if(LINESPACE_CCACHE AND LINESPACE_CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1
+      ${LINESPACE_CCACHE_PROGRAM})
+endif()
+
 option(LINESPACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(LINESPACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -161,8 +175,9 @@ enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp tests/fuzz/*.cpp)
 add_executable(linespace_tests ${TEST_SOURCES})
 target_link_libraries(linespace_tests PRIVATE linespace_app Catch2::Catch2)
-target_compile_definitions(linespace_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>"
-                           ${LINESPACE_PATH_DEFINITIONS})
+# The paths reach tests/test_paths.cpp alone (tests/test_paths.h).
+set_source_files_properties(tests/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "LINESPACE_BINARY=\"$<TARGET_FILE:linespace>\";${LINESPACE_PATH_DEFINITIONS}")
 add_dependencies(linespace_tests linespace)
 include(Catch)
 # A test case that lacks an input (a mesh, an OpenCL device) exits with 77:
@@ -183,10 +198,8 @@ add_library(linespace_stress_app STATIC EXCLUDE_FROM_ALL app/structure/backend_f
             app/options/layout_option.cpp app/options/line_space_rule.cpp app/options/sort_option.cpp
             app/options/trace_option.cpp app/structure/structure_builder.cpp app/commands/stress_command.cpp)
 target_link_libraries(linespace_stress_app PUBLIC linespace_reference linespace_validation linespace_gpu CLI11::CLI11)
-add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp)
+add_executable(linespace_stress_tests EXCLUDE_FROM_ALL tests/test_main.cpp tests/test_stress.cpp tests/test_paths.cpp)
 target_link_libraries(linespace_stress_tests PRIVATE linespace_stress_app Catch2::Catch2)
-target_compile_definitions(linespace_stress_tests PRIVATE LINESPACE_BINARY="$<TARGET_FILE:linespace>"
-                           ${LINESPACE_PATH_DEFINITIONS})
 
 # tests/fuzz/: libFuzzer targets of every input parser (docs/fuzzing.md), in a
 # clang build folder of their own; off by default.

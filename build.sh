@@ -13,13 +13,14 @@
 # fails without them. The viewer (`linespace view`) needs GLFW, OpenGL and Dear ImGui; its test runs
 # it under Xvfb (xvfb-run needs xauth) with Mesa's software OpenGL (libgl1-mesa-dri). The fuzz
 # targets of CI (tests/fuzz/, docs/fuzzing.md) need clang with libFuzzer (clang-14, libfuzzer-14-dev).
+# ccache lets a file that did not change compile once, in any checkout (CMakeLists.txt: LINESPACE_CCACHE).
 set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make libembree-dev libcgal-dev libgmp-dev libmpfr-dev libopenmesh-dev libopenimageio-dev
           openimageio-tools catch2 ocl-icd-opencl-dev opencl-headers pocl-opencl-icd nlohmann-json3-dev
           libcli11-dev libfmt-dev zlib1g-dev python3-matplotlib python3-venv
-          libglfw3-dev libgl-dev libimgui-dev xvfb xauth libgl1-mesa-dri clang-14 libfuzzer-14-dev)
+          libglfw3-dev libgl-dev libimgui-dev xvfb xauth libgl1-mesa-dri clang-14 libfuzzer-14-dev ccache)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

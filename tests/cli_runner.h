@@ -1,7 +1,7 @@
 // cli_runner.h: run the built linespace binary from a test, as a user would.
 //
 // The tests that check the command line (its outputs, its messages, its exit
-// status) call the binary CMake built (LINESPACE_BINARY) through the shell,
+// status) call the binary CMake built (test_binary_path()) through the shell,
 // in a scratch folder of their own process (ctest runs test cases in
 // parallel).
 #ifndef LINESPACE_TESTS_CLI_RUNNER_H
@@ -15,6 +15,8 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "test_paths.h"
 
 namespace ls::test {
 
@@ -49,7 +51,7 @@ inline CliResult run_command(const std::string& command_line) {
 
 // Run `linespace ARGUMENTS`.
 inline CliResult run_linespace(const std::string& arguments) {
-  return run_command(std::string(LINESPACE_BINARY) + " " + arguments);
+  return run_command(std::string(test_binary_path()) + " " + arguments);
 }
 
 // Run `linespace ARGUMENTS`, which writes the output folder `folder`, and
@@ -61,7 +63,7 @@ inline bool killed_while_writing(const std::string& arguments, const std::filesy
                                  const std::string& pattern) {
   const std::string d = folder.string();
   const CliResult killed = run_command(
-      "(" + std::string(LINESPACE_BINARY) + " " + arguments + " & pid=$!; while kill -0 $pid; do if ls " + d + "/" +
+      "(" + std::string(test_binary_path()) + " " + arguments + " & pid=$!; while kill -0 $pid; do if ls " + d + "/" +
       pattern + " > /dev/null 2>&1 || ls " + d + ".*/" + pattern + " > /dev/null 2>&1; " +
       "then kill -9 $pid && echo killed; break; fi; sleep 0.005; done; wait $pid) 2> /dev/null");
   std::error_code ignored;

@@ -16,6 +16,7 @@
 #include "common/scene_input/scene_loader.h"
 #include "validation/exact_ray_check.h"
 #include "validation/frame_judgement.h"
+#include "test_paths.h"
 
 namespace ls {
 
@@ -129,9 +130,9 @@ inline Comparison compare_backends(const std::string& scene_arg, int size, const
 
 // Path of a scene file of this checkout, or "" when its mesh is not available.
 inline std::string checkout_scene(const std::string& name, const std::string& mesh) {
-  const std::string shared = LINESPACE_SHARED_SCENES;
+  const std::string shared = test_shared_scenes_dir();
   if (!std::filesystem::exists(shared + "/" + mesh)) return "";
-  return std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + name + ".json";
+  return std::string(test_source_dir()) + "/scenes/" + name + ".json";
 }
 
 }  // namespace ls

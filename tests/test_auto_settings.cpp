@@ -19,6 +19,7 @@
 #include "common/grid_scene.h"
 #include "common/scene_input/scene_loader.h"
 #include "cli_runner.h"
+#include "test_paths.h"
 
 namespace {
 
@@ -198,10 +199,10 @@ TEST_CASE("auto settings: printed, in render --json, and explicit values overrid
   CHECK(j["auto_settings"]["patches"] == "auto");
 
   // A scene file's explicit settings stay; --grid auto replaces them.
-  r = run_linespace("render " + std::string(LINESPACE_SOURCE_DIR) + "/scenes/cornell.json" + out);
+  r = run_linespace("render " + std::string(test_source_dir()) + "/scenes/cornell.json" + out);
   REQUIRE(r.status == 0);
   CHECK(read_json(dir / "s.json")["auto_settings"].is_null());
-  r = run_linespace("render " + std::string(LINESPACE_SOURCE_DIR) + "/scenes/cornell.json --grid auto --patches auto" + out);
+  r = run_linespace("render " + std::string(test_source_dir()) + "/scenes/cornell.json --grid auto --patches auto" + out);
   REQUIRE(r.status == 0);
   CHECK(read_json(dir / "s.json")["auto_settings"]["grid"] == "auto");
 }

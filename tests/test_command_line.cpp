@@ -23,6 +23,7 @@
 #include "common/scene_input/scene_loader.h"
 #include "cli_runner.h"
 #include "test_inputs.h"
+#include "test_paths.h"
 
 namespace {
 
@@ -489,7 +490,7 @@ TEST_CASE("bench times the line space with each method of --traces on the lists 
 TEST_CASE("the compact layout takes at most a quarter of the thesis layout's bytes on the teapot", "[cli][compact]") {
   // The target of issue 11, on a shared scene at its own settings (grid 32 x N 5,
   // a line space in every non-empty voxel): every buffer of the frame's structure.
-  const std::string teapot = std::string(LINESPACE_SOURCE_DIR) + "/scenes/teapot.json";
+  const std::string teapot = std::string(test_source_dir()) + "/scenes/teapot.json";
   LS_SKIP_UNLESS(!ls::test::shared_scene_file("teapot.obj").empty(), "teapot.obj under ../shared/scenes");
   std::map<std::string, uint64_t> bytes;
   for (const char* layout : {"thesis", "compact"}) {

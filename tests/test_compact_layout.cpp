@@ -16,6 +16,7 @@
 #include "reference/sort_candidates.h"
 #include "test_inputs.h"
 #include "test_scenes.h"
+#include "test_paths.h"
 
 using namespace ls;
 
@@ -204,7 +205,7 @@ TEST_CASE("the compact layout holds at most 25% of the thesis layout's bytes on 
   // bytes_total), at the scene file's grid and N. docs/compact_layout.md
   // measured 17.5% on the teapot (auto rule) and 14.6-20.2% elsewhere.
   LS_SKIP_UNLESS(!ls::test::shared_scene_file("teapot.obj").empty(), "teapot.obj under ../shared/scenes");
-  const std::string scene = std::string(LINESPACE_SOURCE_DIR) + "/scenes/teapot.json";
+  const std::string scene = std::string(test_source_dir()) + "/scenes/teapot.json";
   auto bytes_of = [&](const std::string& layout) {
     const std::filesystem::path json = ls::test::cli_scratch() / ("compact_bytes_" + layout + ".json");
     const ls::test::CliResult r =

@@ -15,6 +15,7 @@
 
 #include "cli_runner.h"
 #include "test_inputs.h"
+#include "test_paths.h"
 
 namespace {
 
@@ -28,7 +29,7 @@ using ls::test::run_linespace;
 void check_dump(const std::string& scene, const std::string& layout, const std::string& backend) {
   const fs::path out = ls::test::cli_scratch() / ("history-" + scene + "-" + layout + "-" + backend);
   fs::remove_all(out);
-  const std::string scene_file = std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + scene + ".json";
+  const std::string scene_file = std::string(test_source_dir()) + "/scenes/" + scene + ".json";
   const ls::test::CliResult dump = run_linespace("dump " + scene_file + " --backend " + backend + " --layout " +
                                                  layout + " --line-space all -o " + out.string());
   INFO(scene << ", " << layout << ", " << backend << ": " << dump.err);
@@ -36,7 +37,7 @@ void check_dump(const std::string& scene, const std::string& layout, const std::
   const ls::test::CliResult hashes = run_command("cd " + out.string() + " && sha256sum * | sort -k2");
   REQUIRE(hashes.status == 0);
   const std::string expected =
-      read_text_file(fs::path(LINESPACE_SOURCE_DIR) / "tests" / "dump_hashes" / (scene + "-" + layout + ".sha256"));
+      read_text_file(fs::path(test_source_dir()) / "tests" / "dump_hashes" / (scene + "-" + layout + ".sha256"));
   REQUIRE(!expected.empty());
   CHECK(hashes.out == expected);
   fs::remove_all(out);

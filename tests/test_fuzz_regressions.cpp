@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fuzz/fuzz_input.h"
+#include "test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -84,9 +85,9 @@ TEST_CASE("fuzz: every target of tests/fuzz/ is registered", "[fuzz]") {
 }
 
 TEST_CASE("fuzz: each regression input is parsed or refused with an ls::Error", "[fuzz]") {
-  CHECK(replay(fs::path(LINESPACE_SOURCE_DIR) / "tests/fuzz/regressions") > 0);
+  CHECK(replay(fs::path(test_source_dir()) / "tests/fuzz/regressions") > 0);
 }
 
 TEST_CASE("fuzz: each seed input is parsed or refused with an ls::Error", "[fuzz]") {
-  CHECK(replay(fs::path(LINESPACE_SOURCE_DIR) / "tests/fuzz/corpus") > 0);
+  CHECK(replay(fs::path(test_source_dir()) / "tests/fuzz/corpus") > 0);
 }

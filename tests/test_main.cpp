@@ -10,6 +10,7 @@
 #include <string>
 
 #include "test_inputs.h"
+#include "test_paths.h"
 
 namespace ls::test {
 
@@ -27,7 +28,7 @@ void mark_skipped() { skipped = true; }
 bool any_skipped() { return skipped; }
 
 std::string shared_scene_file(const std::string& file) {
-  const std::filesystem::path path = std::filesystem::path(LINESPACE_SHARED_SCENES) / file;
+  const std::filesystem::path path = std::filesystem::path(test_shared_scenes_dir()) / file;
   return std::filesystem::exists(path) ? path.string() : std::string();
 }
 

@@ -33,6 +33,7 @@
 #include "render_comparison.h"
 #include "test_inputs.h"
 #include "test_scenes.h"
+#include "test_paths.h"
 
 using namespace ls;
 
@@ -761,7 +762,7 @@ TEST_CASE("dump writes identical buffers for the reference and OpenCL", "[opencl
           (sort == "all-voxels" ? "--line-space all" : "--sort " + sort) + " --layout " + layout;
       const fs::path out = dir / layout / sort;
       for (const char* backend : {"reference", "opencl"}) {
-        const std::string command = std::string(LINESPACE_BINARY) + " dump cornell --grid 4 --patches 2 --backend " +
+        const std::string command = std::string(test_binary_path()) + " dump cornell --grid 4 --patches 2 --backend " +
                                     backend + " " + options + " -o " + (out / backend).string() + " 2> /dev/null";
         REQUIRE(std::system(command.c_str()) == 0);
       }

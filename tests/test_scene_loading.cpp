@@ -26,6 +26,7 @@
 #include "common/scene.h"
 #include "common/scene_input/scene_loader.h"
 #include "test_inputs.h"
+#include "test_paths.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -192,7 +193,7 @@ TEST_CASE("scene: built-in Cornell box", "[scene]") {
 
   // The name and the scene file give the same scene.
   CHECK(ls::load_scene("cornell").triangles.size() == 36);
-  ls::Scene from_file = ls::load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/cornell.json");
+  ls::Scene from_file = ls::load_scene(std::string(test_source_dir()) + "/scenes/cornell.json");
   CHECK(from_file.name == "cornell");
   CHECK(from_file.triangles == s.triangles);
   CHECK(from_file.grid.longest_axis == 8);
@@ -244,7 +245,7 @@ namespace {
 // One test case per scene file of scenes/, skipped when its mesh is missing.
 void check_scene_file(const std::string& file, const std::string& mesh, size_t triangles, int grid) {
   LS_SKIP_UNLESS(!ls::test::shared_scene_file(mesh).empty(), mesh << " under ../shared/scenes");
-  ls::Scene s = ls::load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/" + file);
+  ls::Scene s = ls::load_scene(std::string(test_source_dir()) + "/scenes/" + file);
   CHECK(s.triangles.size() == triangles);
   CHECK(s.mesh == mesh);
   CHECK(s.grid.longest_axis == grid);
@@ -617,7 +618,7 @@ TEST_CASE("scene: meshes are searched next to the scene, then LINESPACE_SCENE_PA
   CHECK_THAT(message, Contains("mesh 'elsewhere.obj' not found"));
   CHECK_THAT(message, Contains((scenes.path / "elsewhere.obj").string()));
   CHECK_THAT(message, Contains("/nonexistent/folder/elsewhere.obj"));
-  CHECK_THAT(message, Contains((fs::path(LINESPACE_SHARED_SCENES) / "elsewhere.obj").lexically_normal().string()));
+  CHECK_THAT(message, Contains((fs::path(test_shared_scenes_dir()) / "elsewhere.obj").lexically_normal().string()));
 
   // The scene's own folder comes first.
   scenes.write("elsewhere.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");

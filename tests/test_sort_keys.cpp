@@ -24,6 +24,7 @@
 #include "common/portable/sort_keys.h"
 #include "reference/sort_candidates.h"
 #include "test_scenes.h"
+#include "test_paths.h"
 
 using namespace ls;
 
@@ -428,7 +429,7 @@ TEST_CASE("sort method names", "[sort]") {
 // Hidden (not run by ctest): sort time and memory of each method on the teapot,
 // for thesis Tables 2-4. Run with: linespace_tests "[sort-timing]"
 TEST_CASE("sort time and memory on the teapot", "[.][sort-timing]") {
-  const Scene scene = load_scene(std::string(LINESPACE_SOURCE_DIR) + "/scenes/teapot.json");
+  const Scene scene = load_scene(std::string(test_source_dir()) + "/scenes/teapot.json");
   const GridScene grid_scene = snap_to_lattice(scene, scene.grid, scene.patches);
   const VoxelGridBuffers grid = voxelize(grid_scene);
   std::clock_t cpu = std::clock();

@@ -26,6 +26,7 @@
 #include "validation/bad_inputs.h"
 #include "validation/stress_checks.h"
 #include "test_inputs.h"
+#include "test_paths.h"
 
 using namespace ls;
 
@@ -309,7 +310,7 @@ TEST_CASE("stress: bad inputs are refused with a clear error before tracing", "[
 TEST_CASE("stress command prints the table and writes JSON", "[stress][cli]") {
   namespace fs = std::filesystem;
   const fs::path json = fs::temp_directory_path() / ("linespace_stress_" + std::to_string(::getpid()) + ".json");
-  const std::string command = std::string(LINESPACE_BINARY) + " stress --only grid_1x1x1 --exact-only --json " +
+  const std::string command = std::string(test_binary_path()) + " stress --only grid_1x1x1 --exact-only --json " +
                               json.string() + " > /dev/null 2>&1";
   REQUIRE(std::system(command.c_str()) == 0);
   std::ifstream in(json);
@@ -320,6 +321,6 @@ TEST_CASE("stress command prints the table and writes JSON", "[stress][cli]") {
   for (const char* key : {"name", "backend", "method", "rays", "differ_from_embree", "embree_proven_wrong", "holes", "leaks",
                           "acne", "worst_depth_rel_err"})
     CHECK(result["cases"][0].contains(key));
-  const std::string bad = std::string(LINESPACE_BINARY) + " stress --size huge > /dev/null 2>&1";
+  const std::string bad = std::string(test_binary_path()) + " stress --size huge > /dev/null 2>&1";
   CHECK(std::system(bad.c_str()) != 0);
 }

@@ -22,6 +22,7 @@
 #include "common/outputs/output_files.h"
 #include "gpu/opencl_context.h"
 #include "test_inputs.h"
+#include "test_paths.h"
 
 namespace {
 
@@ -43,7 +44,7 @@ std::string xvfb_run() {
 
 // `linespace view ARGUMENTS` under Xvfb.
 ls::test::CliResult run_view(const std::string& arguments) {
-  return run_command(xvfb_run() + std::string(LINESPACE_BINARY) + " view " + arguments);
+  return run_command(xvfb_run() + std::string(test_binary_path()) + " view " + arguments);
 }
 
 // How many lines of `text` start with `prefix`.
@@ -208,7 +209,7 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
   std::ofstream(dir / "value.txt") << "screenshot " << (dir / "never.png").string() << "\nset trace nearest\n";
   std::ofstream(dir / "combination.txt") << "set structure grid\nset sort projection\n";
   std::ofstream(dir / "window.txt") << "window 800 0.5\n";
-  const std::string bin = LINESPACE_BINARY;
+  const std::string bin = test_binary_path();
   std::vector<std::pair<std::string, std::string>> cases = {
       {"env -u DISPLAY -u WAYLAND_DISPLAY " + bin + " view cornell --size 32x32 --script " + (dir / "ok.txt").string(),
        "DISPLAY is not set"},
