@@ -88,6 +88,33 @@ TEST_CASE("render rejects bad input with one clear line", "[cli]") {
   check_fails("render cornell --line-space 0", "--line-space");
 }
 
+TEST_CASE("a bad option value is refused as the command line is read, before the scene is loaded", "[cli]") {
+  // The scene does not exist: a refusal that names the option, not the
+  // missing mesh, was made before anything was loaded, whatever the backend.
+  const std::string missing = (scratch() / "missing.obj").string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"render " + missing + " --sort bogus", "unknown sort method 'bogus'"},
+      {"render " + missing + " --backend embree --layout bogus", "unknown layout 'bogus'"},
+      {"render " + missing + " --trace bogus", "unknown trace method 'bogus'"},
+      {"render " + missing + " --opencl-passes bogus", "--opencl-passes 'bogus'"},
+      {"play " + missing + " --path orbit:2 --line-space some", "--line-space"},
+      {"bench " + missing + " --backends reference,vulkan", "unknown backend 'vulkan'"},
+      {"bench " + missing + " --traces closest,bogus", "unknown trace method 'bogus'"},
+      {"bench " + missing + " --rays fog", "unknown ray kind 'fog'"},
+      {"accuracy " + missing + " --backend embree", "choose reference or opencl"},
+      {"dump " + missing + " --structure tree -o " + (scratch() / "dump_never").string(), "unknown structure 'tree'"},
+      {"explain " + missing + " --sort bogus -o " + (scratch() / "explain_never").string(), "unknown sort method"},
+  };
+  for (const auto& [arguments, mentions] : cases) {
+    const Result r = run_linespace(arguments);
+    INFO("linespace " << arguments << " -> " << r.err);
+    CHECK(r.status == 1);
+    CHECK(line_count(r.err) == 1);
+    CHECK(r.err.find(mentions) != std::string::npos);
+    CHECK(r.err.find("missing.obj") == std::string::npos);
+  }
+}
+
 TEST_CASE("render writes the image, ids and statistics of the frame it traced", "[cli]") {
   const fs::path dir = scratch();
   const Result r = run_linespace("render cornell --size 64x48 -o " + (dir / "c.png").string() + " --ids " +
