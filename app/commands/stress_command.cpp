@@ -245,22 +245,9 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
     std::map<SortMethod, SortedLineSpace> sorted;
     for (const StressMethod& m : methods)
       if (m.sort != SortMethod::none && !sorted.count(m.sort)) sorted.emplace(m.sort, reference.sort(gs, line_space, m.sort));
-    // The lists of a tracer: the grid alone, the thesis layout (with a sort's lists) or the compact layout.
-    auto grid_lists = [](const VoxelGridBuffers& g) {
-      TraceLists l;
-      l.grid = &g;
-      return l;
-    };
-    auto thesis_lists = [&](const VoxelGridBuffers& g, const LineSpaceBuffers& ls, const SortedLineSpace* s) {
-      TraceLists l = grid_lists(g);
-      l.line_space = &ls;
-      l.sorted = s;
-      return l;
-    };
-    auto compact_lists = [&](const VoxelGridBuffers& g, const CompactLineSpace& compact) {
-      TraceLists l = grid_lists(g);
-      l.compact = &compact;
-      return l;
+    // The unsorted lists of a compact layout.
+    auto compact_lists = [](const VoxelGridBuffers& g, const CompactLineSpace& compact) {
+      return TraceLists::compact_layout(g, compact, false, nullptr);
     };
     uint32_t largest_voxel = 0, largest_shaft = 0;
     for (uint32_t v = 0; v + 1 < grid.offset_VoxelCandList.size(); ++v) {
@@ -277,8 +264,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
       for (const StressMethod& m : methods) {
         const TraceLists lists =
             m.structure == StructureKind::grid
-                ? grid_lists(grid)
-                : thesis_lists(grid, line_space, m.sort == SortMethod::none ? nullptr : &sorted.at(m.sort));
+                ? TraceLists::grid_only(grid)
+                : TraceLists::thesis(grid, line_space, m.sort == SortMethod::none ? nullptr : &sorted.at(m.sort));
         const Frame f = trace_frame(gs, c.rays, *reference.tracer(gs, lists, m.trace));
         nlohmann::json row = row_of(c, "reference", m, check_frame(c, f, truth), f);
         if (m.exact && m.structure == StructureKind::linespace) add_grid_comparison(row, c, f, reference_frames.at("grid"));
@@ -324,7 +311,8 @@ nlohmann::json run_stress(const StressOptions& o, std::FILE* progress) {
       for (const StressMethod& m : methods) {
         Frame f;
         if (m.name == "grid" || m.name == "linespace") {
-          const TraceLists lists = m.name == "grid" ? grid_lists(ocl_grid) : thesis_lists(ocl_grid, ocl_ls, nullptr);
+          const TraceLists lists = m.name == "grid" ? TraceLists::grid_only(ocl_grid)
+                                                    : TraceLists::thesis(ocl_grid, ocl_ls, nullptr);
           f = trace_frame(gs, c.rays, *device->tracer(gs, lists, closest));
         } else {
           if (!o.opencl_all_methods) continue;

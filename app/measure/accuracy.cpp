@@ -110,17 +110,9 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   };
   // The lists of a sort (none: unsorted) in the chosen layout, and their bytes.
   auto lists_of = [&](SortMethod name, const SortedLineSpace* s) {
-    TraceLists lists;
-    lists.grid = &grid;
-    lists.sorted_lists = s != nullptr;
-    if (compact) {
-      lists.compact = &compact_lists.at(name);
-      lists.compact_back = compact_back.count(name) ? &compact_back.at(name) : nullptr;
-    } else {
-      lists.line_space = &line_space;
-      lists.sorted = s;
-    }
-    return lists;
+    if (!compact) return TraceLists::thesis(grid, line_space, s);
+    return TraceLists::compact_layout(grid, compact_lists.at(name), s != nullptr,
+                                      compact_back.count(name) ? &compact_back.at(name) : nullptr);
   };
   auto bytes_of = [&](const TraceLists& l) {
     return total_bytes(line_space_buffer_bytes(gs, grid, l.line_space, l.sorted, l.compact, l.compact_back));
@@ -186,9 +178,7 @@ nlohmann::json run_accuracy(const Scene& scene, const AccuracyOptions& opt) {
   specs.push_back({"linespace", SortMethod::depth_bound, LS_TRACE_EXACT_EARLY_OUT, false});
 
   // The rows' tracers, on the chosen backend: the grid's, and each line-space row's.
-  TraceLists grid_lists;
-  grid_lists.grid = &grid;
-  const std::unique_ptr<Tracer> grid_tracer = builder.tracer(gs, grid_lists, closest);
+  const std::unique_ptr<Tracer> grid_tracer = builder.tracer(gs, TraceLists::grid_only(grid), closest);
   SortMethod held_sort = SortMethod::none;  // the sort whose lists are built now
   bool held_fits = true;
   std::set<SortMethod> sorts_done = {SortMethod::none};  // each sort is built once: its rows must be consecutive

@@ -40,14 +40,9 @@ struct KeptBuffers {
 
   // The lists the tracers read: the compact layout's where it was encoded.
   TraceLists lists(bool sorted_lists) const {
-    TraceLists l;
-    l.grid = grid.get();
-    l.line_space = line_space.get();
-    l.sorted = sorted.get();
-    l.compact = compact.get();
-    l.compact_back = compact_back.get();
-    l.sorted_lists = sorted_lists;
-    return l;
+    if (compact) return TraceLists::compact_layout(*grid, *compact, sorted_lists, compact_back.get());
+    if (line_space) return TraceLists::thesis(*grid, *line_space, sorted.get());
+    return TraceLists::grid_only(*grid);
   }
 };
 
@@ -89,7 +84,7 @@ Frame BuiltBackend::render(const GridScene& scene, const Camera& camera, ImageSi
 }
 
 Frame BuiltBackend::render(const GridScene& scene, const std::vector<ls_ray>& rays) const {
-  return frame_renderer ? frame_renderer(rays) : render_frame(scene, rays, *tracer);
+  return trace_frame(scene, rays, *tracer);
 }
 
 double BuiltBackend::total_build_ms() const {
@@ -170,7 +165,6 @@ BuiltBackend build_backend(const GridScene& scene, const RenderOptions& options)
     if (!on_device) return;
     const auto* device_tracer = static_cast<const OpenClTracer*>(b.tracer.get());
     b.camera_renderer = [device_tracer](const Camera& camera, ImageSize size) { return device_tracer->render(camera, size); };
-    b.frame_renderer = [device_tracer](const std::vector<ls_ray>& rays) { return device_tracer->render(rays); };
   };
   const auto start = std::chrono::steady_clock::now();
   install(built, options.trace);

@@ -33,14 +33,12 @@ struct BuiltBackend {
   std::shared_ptr<void> buffers;            // whatever the tracer reads
   std::map<std::string, double> build_ms;   // per build step
   std::map<std::string, uint64_t> counts;   // structure statistics for --json
-  // Set by backends that render a whole frame at once (opencl): the frame of
-  // a camera (its rays made where the frame is traced) and the frame of given
-  // rays; else null and common/frame.h's render_frame drives the tracer.
+  // Set by the backend that makes a camera's rays where it traces the frame
+  // (opencl); else null and primary_rays makes them on the host.
   std::function<Frame(const Camera&, ImageSize)> camera_renderer;
-  std::function<Frame(const std::vector<ls_ray>&)> frame_renderer;
   // Where the structure serves every trace method (the line space: a method
   // only chooses which candidates of its lists are tested), this replaces
-  // the tracer (and the frame renderer) by one for another method, without
+  // the tracer (and the camera renderer) by one for another method, without
   // building anything again; null where there is one method only (the grid,
   // Embree).
   std::function<void(BuiltBackend&, ls_trace_method)> switch_method;

@@ -45,6 +45,28 @@ struct TraceLists {
   const CompactLineSpace* compact = nullptr;
   const CompactLineSpace* compact_back = nullptr;
   bool sorted_lists = false;
+
+  static TraceLists grid_only(const VoxelGridBuffers& grid) {
+    TraceLists l;
+    l.grid = &grid;
+    return l;
+  }
+  static TraceLists thesis(const VoxelGridBuffers& grid, const LineSpaceBuffers& line_space,
+                           const SortedLineSpace* sorted) {
+    TraceLists l = grid_only(grid);
+    l.line_space = &line_space;
+    l.sorted = sorted;
+    l.sorted_lists = sorted != nullptr;
+    return l;
+  }
+  static TraceLists compact_layout(const VoxelGridBuffers& grid, const CompactLineSpace& lists, bool sorted_lists,
+                                   const CompactLineSpace* back) {
+    TraceLists l = grid_only(grid);
+    l.compact = &lists;
+    l.compact_back = back;
+    l.sorted_lists = sorted_lists;
+    return l;
+  }
 };
 
 class StructureBuilder {
@@ -78,7 +100,6 @@ class StructureBuilder {
   // opencl_setup, all the time spent making the context and the kernels.
   const std::map<std::string, double>& step_ms() const { return step_ms_; }
 
-  Backend backend() const { return backend_; }
   // OpenCL: the device's name (the context is made if it is not yet).
   std::string device_name();
 
