@@ -208,6 +208,18 @@ void ShaftClipper::add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_
       }
   }
   edge_masks_.push_back(mask);
+  // The hull's edges as corner pairs, for the slice test: sat's pairs of
+  // distinct points, each point named by its first corner (sat keeps the
+  // points in that order).
+  int first[8];
+  for (int i = 0; i < sat.npts; ++i)
+    for (int k = 7; k >= 0; --k)
+      if (ls_equall(v[k], sat.pts[i])) first[i] = k;
+  uint64_t edges = 0;
+  for (int i = 0; i < sat.npts; ++i)
+    for (int j = i + 1; j < sat.npts; ++j)
+      if ((sat.edge_pairs >> (8 * i + j)) & 1) edges |= uint64_t{1} << (8 * first[i] + first[j]);
+  edge_pairs_.push_back(edges);
 }
 
 ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), units_(voxel_units) {
@@ -306,6 +318,7 @@ ShaftClipper::Triangle ShaftClipper::prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c)
   t.a = a;
   t.b = b;
   t.c = c;
+  t.normal = ls_crossl(ls_subl(b, a), ls_subl(c, a));
   const ls_i64 size = units_ / n_;
   for (int k = 0; k < 3; ++k) {
     const ls_i64 pa = ls_compl(a, k), pb = ls_compl(b, k), pc = ls_compl(c, k);
@@ -473,7 +486,38 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
     if (stats) stats->vertex_accepts++;
     return true;
   }
-  // The cutting planes: some vertex strictly outside.
+  // The triangle's plane against the shaft's corners: all strictly on one side
+  // means no. Products of lattice differences (below 2^20) stay below
+  // 3 * 2^61: exact in int64.
+  ls_vec3l v[8];
+  corners(hull, v);
+  const ls_vec3l tn = t.normal;
+  ls_i64 side[8];
+  if (!ls_is_zerol(tn)) {
+    bool above = false, below = false;
+    for (int m = 0; m < 8; ++m) {
+      side[m] = ls_dotl(tn, ls_subl(v[m], a));
+      above |= side[m] > 0;
+      below |= side[m] < 0;
+    }
+    if (!above || !below) {
+      bool on = false;
+      for (int m = 0; m < 8; ++m) on |= side[m] == 0;
+      if (!on) {
+        if (stats) stats->triangle_plane_rejects++;
+        return false;
+      }
+    } else {
+      // Corners strictly on both sides: the triangle's plane cuts the
+      // shaft's interior, no facet separated, so a triangle edge separates
+      // the slice or nothing does (the slice test, shaft_predicates.h).
+      const bool separated = ls_triangle_edge_separates_slice(a, b, c, v, side, 8, edge_pairs_[hull]);
+      if (stats) ++(separated ? stats->slice_rejects : stats->slice_accepts);
+      return !separated;
+    }
+  }
+  // Left: a degenerate triangle, or a triangle's plane that touches the
+  // shaft without cutting it. The cutting planes: some vertex strictly outside.
   int cutting[kMaxPlanes];
   ls_i64 dist[3][kMaxPlanes];
   int ncut = 0;
@@ -490,25 +534,6 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
       if (stats) stats->edge_accepts++;
       return true;
     }
-  // The triangle's plane against the shaft's corners: all strictly on one side
-  // means no. Products of lattice differences (below 2^20) stay below
-  // 3 * 2^61: exact in int64.
-  ls_vec3l v[8];
-  corners(hull, v);
-  const ls_vec3l tn = ls_crossl(ls_subl(b, a), ls_subl(c, a));
-  ls_i64 side[8];
-  if (!ls_is_zerol(tn)) {
-    bool pos = false, neg = false;
-    for (int m = 0; m < 8; ++m) {
-      side[m] = ls_dotl(tn, ls_subl(v[m], a));
-      pos |= side[m] >= 0;
-      neg |= side[m] <= 0;
-    }
-    if (!pos || !neg) {
-      if (stats) stats->triangle_plane_rejects++;
-      return false;
-    }
-  }
   // A separating axis (triangle edge) x (shaft edge) proves a miss; exact
   // int64 (shaft_predicates.h for the bound). These are the pairs that only
   // an edge-edge axis separates: without it they would all go to CGAL. (It

@@ -55,6 +55,8 @@ struct ShaftClipStats {
   uint64_t edge_accepts = 0;    // a triangle edge meets the shaft (exact 1D clipping)
   uint64_t triangle_plane_rejects = 0;  // all shaft corners strictly on one side of the triangle's plane
   uint64_t shaft_segment_accepts = 0;   // a segment between shaft corners crosses the triangle
+  uint64_t slice_rejects = 0;   // the triangle's plane cuts the shaft, a triangle edge separates the slice
+  uint64_t slice_accepts = 0;   // ... and none does
   uint64_t edge_axis_rejects = 0;       // an axis (triangle edge) x (shaft edge) separates
   uint64_t clipped = 0;         // CGAL clipping ran (against the cutting planes only)
   uint64_t clipped_hits = 0;    // ... and something remained
@@ -161,6 +163,7 @@ class ShaftClipper {
   // units is the box test on lattice units, exactly.
   struct Triangle {
     ls_vec3l a, b, c;
+    ls_vec3l normal;                   // (b - a) x (c - a)
     int32_t cell_min[3], cell_max[3];  // ceil(min / s), floor(max / s) per axis
   };
   Triangle prepare(ls_vec3l a, ls_vec3l b, ls_vec3l c) const;
@@ -209,6 +212,7 @@ class ShaftClipper {
   std::vector<uint8_t> corners_;
   void corners(int hull, ls_vec3l out[8]) const;
   std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
+  std::vector<uint64_t> edge_pairs_;   // per hull: bit 8 i + j (i < j) for each edge, corners i and j (the slice test)
   struct Lines {  // a shaft's phase and its odd coordinates among (ia, ja, ib, jb), common/portable/shaft_blocks.h
     uint8_t phase;              // how many of the 4 coordinates are odd
     uint8_t coord[4];           // coord[0 .. phase): the odd coordinates' values

@@ -102,11 +102,13 @@ struct Harness {
     std::printf("  %-27s %8ld cases %8ld intersecting %8ld with full clipping, %ld mismatches\n", "total", total, hits,
                 full, mismatches);
     std::printf(
-        "  ShaftClipper paths: %lu bbox rejects, %lu plane rejects, %lu vertex accepts, %lu edge accepts, "
-        "%lu triangle-plane rejects, %lu CGAL clippings (%lu intersecting)\n",
+        "  ShaftClipper paths: %lu bbox rejects, %lu plane rejects, %lu vertex accepts, %lu triangle-plane rejects, "
+        "%lu slice rejects, %lu slice accepts, %lu edge accepts, %lu edge-axis rejects, %lu CGAL clippings "
+        "(%lu intersecting)\n",
         (unsigned long)stats.bbox_rejects, (unsigned long)stats.plane_rejects, (unsigned long)stats.vertex_accepts,
-        (unsigned long)stats.edge_accepts, (unsigned long)stats.triangle_plane_rejects, (unsigned long)stats.clipped,
-        (unsigned long)stats.clipped_hits);
+        (unsigned long)stats.triangle_plane_rejects, (unsigned long)stats.slice_rejects,
+        (unsigned long)stats.slice_accepts, (unsigned long)stats.edge_accepts, (unsigned long)stats.edge_axis_rejects,
+        (unsigned long)stats.clipped, (unsigned long)stats.clipped_hits);
     for (const auto& f : failures) std::printf("  MISMATCH %s\n", f.c_str());
   }
 

@@ -57,7 +57,11 @@
 // proofs of a common point: a triangle vertex inside all facet half-spaces of
 // S lies in S (S is the intersection of its facet half-spaces); a triangle
 // edge whose 1D clip by those half-spaces is not empty
-// (ls_segment_meets_planes). (The reference's ShaftClipper also accepts a
+// (ls_segment_meets_planes). The precomputed variant decides most pairs in 2D
+// instead: when the triangle's plane cuts S's interior, the slice test
+// (ls_triangle_edge_separates_slice) settles what the facets leave open, and
+// only a plane that touches S without cutting it, or a degenerate triangle,
+// goes on to the edge clip and the edge-edge axes. (The reference's ShaftClipper also accepts a
 // segment between two shaft points, inside S, which is convex, that crosses
 // the closed triangle (ls_line_meets_triangle); here the edge-edge axes
 // decide those pairs: they run anyway, and such pairs are rare.)
@@ -202,6 +206,7 @@ typedef struct {
   ls_i64 face_max[LS_SHAFT_MAX_FACES];         // max over the shaft of face_n . x (the facet plane)
   ls_i64 face_min[LS_SHAFT_MAX_FACES];         // min over the shaft of face_n . x
   ls_vec3l edge_d[LS_SHAFT_MAX_EDGES];         // edge directions, divided by gcd, sign-normalised, distinct
+  ls_u64 edge_pairs;                           // the edges as point pairs: bit 8 i + j (i < j) for pts[i] pts[j]
   ls_i32 npts, nfaces, nedges;
 } ls_shaft_sat;
 
@@ -284,9 +289,10 @@ LS_FN void ls_shaft_sat_init(const ls_vec3l shaft[8], ls_shaft_sat* out) {
       }
     }
   }
-  // Edges: segments between two points lying on two different facets; the
-  // direction is kept once (up to sign).
+  // Edges: segments between two points lying on two different facets, each
+  // kept as a pair; the direction is kept once (up to sign).
   out->nedges = 0;
+  out->edge_pairs = 0;
   for (int i = 0; i < np; ++i) {
     for (int j = i + 1; j < np; ++j) {
       int on_faces = 0;
@@ -294,6 +300,7 @@ LS_FN void ls_shaft_sat_init(const ls_vec3l shaft[8], ls_shaft_sat* out) {
         on_faces += ls_dotl(out->face_n[f], p[i]) == out->face_max[f] &&
                     ls_dotl(out->face_n[f], p[j]) == out->face_max[f];
       if (on_faces < 2) continue;
+      out->edge_pairs |= (ls_u64)1 << (8 * i + j);
       ls_vec3l d = ls_primitivel(ls_subl(p[j], p[i]));
       if (d.x < 0 || (d.x == 0 && (d.y < 0 || (d.y == 0 && d.z < 0)))) d = ls_v3l(-d.x, -d.y, -d.z);
       int dup = 0;
@@ -367,6 +374,58 @@ LS_FN int ls_line_meets_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b,
   return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
 }
 
+// THE SLICE TEST: the last step of a complete decision, once every facet of
+// the hull has been tried (the plane loop of the callers).
+// Let T = (a, b, c) be a non-degenerate triangle in the plane P, with
+// h(x) = n . (x - a), n = (b - a) x (c - a), and let the hull H = conv(p[0..np))
+// have points with h > 0 and points with h < 0. Then P passes through H's
+// interior, and the slice H ∩ P is a convex polygon with nonempty interior
+// whose edges lie in facets F of H (its half-planes are F's half-spaces
+// within P). Two convex polygons are disjoint iff one lies strictly beyond
+// the line of an edge of the other ((1) above, in 2D: a facet of their
+// Minkowski difference separates 0). T beyond a slice edge is "all 3 vertices
+// strictly outside a facet": the plane loop. The slice beyond a triangle edge
+// is tested here. The slice's vertices are the points x where P meets an
+// edge p_i p_j of H with h(p_i) > 0 >= h(p_j) (a corner on P is the meeting
+// point of one of its edges to a corner above: were all its neighbours at
+// h <= 0, so would be H, which lies in the cone of its edges). The orientation
+//   o = (q - p) . ((a - p) x (b - p)),  p = p_i, q = p_j,
+// does not change as p moves along the line pq, so o = (q - p) . ((a - x) x (b - x));
+// (a - x) x (b - x) = k n with k > 0 iff x lies on c's side of the line ab,
+// and (q - p) . n = h(q) - h(p) < 0: x is strictly beyond the edge ab iff o > 0.
+// Returns 1 when one triangle edge has every such x strictly beyond it (the
+// two are disjoint: a miss, as no facet separated), 0 otherwise (a hit).
+// side[m] = h(p[m]); edges: H's edges as point pairs, bit 8 i + j (i < j).
+// Exact int64: o is ls_orientation_sign's determinant.
+LS_FN int ls_triangle_edge_separates_slice(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l* p,
+                                           const ls_i64* side, int np, ls_u64 edges) {
+  ls_vec3l v[3];
+  v[0] = a;
+  v[1] = b;
+  v[2] = c;
+  int beyond = 7;  // bit e: every meeting point so far lies strictly beyond edge (v[e], v[e + 1])
+  for (int i = 0; i < np && beyond != 0; ++i) {
+    for (int j = i + 1; j < np && beyond != 0; ++j) {
+      if (((edges >> (8 * i + j)) & 1) == 0) continue;
+      int above, other;  // the edge's end with h > 0, and its other end (h <= 0)
+      if (side[i] > 0 && side[j] <= 0) {
+        above = i;
+        other = j;
+      } else if (side[j] > 0 && side[i] <= 0) {
+        above = j;
+        other = i;
+      } else {
+        continue;  // the edge does not meet P, or lies in it
+      }
+      const ls_vec3l pa = p[above], d = ls_subl(p[other], pa);
+      for (int e = 0; e < 3; ++e)
+        if ((beyond >> e) & 1)
+          if (ls_dotl(d, ls_crossl(ls_subl(v[e], pa), ls_subl(v[(e + 1) % 3], pa))) <= 0) beyond &= ~(1 << e);
+    }
+  }
+  return beyond != 0;
+}
+
 // 1 iff the closed triangle and the closed shaft share a point (same answer as
 // ls_triangle_overlaps_shaft on the same points).
 LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat* s) {
@@ -394,23 +453,28 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
     dist[2][f] = (ls_i64)((ls_u64)pc - (ls_u64)mx);
   }
   if (in_a | in_b | in_c) return 1;  // a vertex inside the shaft
-  // A triangle edge that meets the shaft (the intersection of its facet
-  // half-spaces): exact 1D clipping of the edge.
-  for (int e = 0; e < 3; ++e)
-    if (ls_segment_meets_planes(dist[e], dist[(e + 1) % 3], s->nfaces)) return 1;
   const ls_vec3l* p = s->pts;
   int np = s->npts;
   // The shaft's points against the triangle's plane: all strictly on one side
-  // separates (the triangle's normal, case (ii)).
+  // separates (the triangle's normal, case (ii)); points strictly on both
+  // sides leave the slice test, which decides.
   if (!ls_is_zerol(t->n)) {
-    int pos = 0, neg = 0;
+    ls_i64 side[8];
+    int above = 0, below = 0, on = 0;
     for (int m = 0; m < np; ++m) {
-      ls_i64 side = ls_dotl(t->n, ls_subl(p[m], a));
-      pos |= side >= 0;
-      neg |= side <= 0;
+      side[m] = ls_dotl(t->n, ls_subl(p[m], a));
+      above |= side[m] > 0;
+      below |= side[m] < 0;
+      on |= side[m] == 0;
     }
-    if (!pos || !neg) return 0;
+    if (above && below) return !ls_triangle_edge_separates_slice(a, b, c, p, side, np, s->edge_pairs);
+    if (!on) return 0;
   }
+  // Left: a degenerate triangle, or a plane that touches the shaft without
+  // cutting it. A triangle edge that meets the shaft (the intersection of its
+  // facet half-spaces): exact 1D clipping of the edge.
+  for (int e = 0; e < 3; ++e)
+    if (ls_segment_meets_planes(dist[e], dist[(e + 1) % 3], s->nfaces)) return 1;
   // The facet normals (the plane loop above) and the triangle's normal did
   // not separate; the edge-edge axes, case (iii), are the last candidates:
   // if none separates either, the two share a point.

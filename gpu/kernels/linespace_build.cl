@@ -108,6 +108,7 @@ void ls_load_hull(__global const ls_shaft_sat* src, ls_shaft_sat* dst) {
   dst->npts = src->npts;
   dst->nfaces = src->nfaces;
   dst->nedges = src->nedges;
+  dst->edge_pairs = src->edge_pairs;
   for (int i = 0; i < dst->npts; ++i) dst->pts[i] = src->pts[i];
   for (int f = 0; f < dst->nfaces; ++f) {
     dst->face_n[f] = src->face_n[f];
