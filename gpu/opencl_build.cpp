@@ -312,7 +312,7 @@ LineSpaceBuffers opencl_build_line_space(OpenClContext& ctx, const GridScene& sc
       ctx.run(cull, static_cast<size_t>(chunk_voxels) * ls_block_count(n, k), group);
     }
     count_opposite.arg("shafts", S).arg("bit_base", bases).arg("bits", bits).arg("counts", counts);
-    ctx.run(count_opposite, static_cast<size_t>(chunk_voxels) * 3 * (2 * n - 1) * (2 * n - 1) * n, group);
+    ctx.run(count_opposite, static_cast<size_t>(chunk_voxels) * 3 * (2 * n - 1) * (2 * n - 1), group);
     count.arg("shafts", S)
         .arg("phase_order", phase_shafts)
         .arg("blocks_total", H)

@@ -265,45 +265,47 @@ __kernel void count_shafts(uint chunk_first, uint chunk_voxels, __global const u
   counts[(size_t)k * shafts + s] = hits;
 }
 
-// One work-item per (chunk voxel, opposite face pair, direction (di, dj), row
-// ja): the shafts (ia, ja; ia + di, ja + dj) of the 3 pairs of opposite faces,
-// a row at a time, as the reference decides them (common/portable/opposite_shafts.h:
+// One work-item per (chunk voxel, opposite face pair, direction (di, dj)):
+// the shafts (ia, ja; ia + di, ja + dj) of the 3 pairs of opposite faces, a
+// row at a time, as the reference decides them (common/portable/opposite_shafts.h:
 // such shafts are boxes in sheared coordinates, a row's hits one run of ia).
-// Each shaft belongs to one row, so the work-item writes its shafts' bits and
-// counts alone; count_shafts and cull_blocks leave these pairs out.
+// Per candidate the triangle, its column and row ranges and the direction are
+// prepared once, then every row of the direction is read from them (one
+// work-item per row, as before, prepared them again for each of the N rows).
+// Each shaft belongs to one direction, so the work-item writes its shafts'
+// bits and counts alone; count_shafts and cull_blocks leave these pairs out.
 __kernel void count_opposite_shafts(uint chunk_first, uint chunk_voxels, __global const uint* nonempty_voxels,
                                     __global const uint* offset_VoxelCandList, __global const uint* voxelCandList,
                                     __global const int* tri, int rx, int ry, int voxel_units, int patches,
                                     uint shafts, __global const ulong* bit_base, __global uint* bits,
                                     __global uint* counts) {
   const int n = patches, sides = 2 * patches - 1;
-  const uint per_voxel = 3u * (uint)(sides * sides * n);
+  const uint per_voxel = 3u * (uint)(sides * sides);
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)chunk_voxels * per_voxel) return;
   const uint k = (uint)(gid / per_voxel);
   uint rest = (uint)(gid % per_voxel);
-  const int ja = (int)(rest % (uint)n);
-  rest /= (uint)n;
   const int di = (int)(rest % (uint)sides) - (n - 1);
   rest /= (uint)sides;
   const int dj = (int)(rest % (uint)sides) - (n - 1);
   const int axis = (int)(rest / (uint)sides);  // the pair of faces 2 axis and 2 axis + 1
-  // The row's valid shafts: both ends on their faces.
+  // The direction's valid shafts: both ends on their faces.
   int ia_first, ia_last, ja_first, ja_last;
   ls_opposite_valid_range(n, di, &ia_first, &ia_last);
   ls_opposite_valid_range(n, dj, &ja_first, &ja_last);
-  if (ja < ja_first || ja > ja_last) return;
   const int pair = ls_face_pair_index(2 * axis, 2 * axis + 1);
   ls_vec3l lo;
   uint first, count;
   ls_chunk_voxel(k, chunk_first, nonempty_voxels, offset_VoxelCandList, rx, ry, voxel_units, &lo, &first, &count);
   __global uint* word_base = bits + bit_base[k];
-  uint hits[LS_OPPOSITE_MAX_PATCHES];
-  for (int ia = ia_first; ia <= ia_last; ++ia) hits[ia] = 0;
+  __global uint* count_base = counts + (size_t)k * shafts;
+  for (int ja = ja_first; ja <= ja_last; ++ja)
+    for (int ia = ia_first; ia <= ia_last; ++ia) count_base[ls_opposite_shaft_id(pair, n, ia, ja, di, dj)] = 0;
   const uint words = (count + 31) / 32;
   for (uint w = 0; w < words; ++w) {
-    uint word[LS_OPPOSITE_MAX_PATCHES];
-    for (int ia = ia_first; ia <= ia_last; ++ia) word[ia] = 0;
+    uint word[LS_OPPOSITE_MAX_PATCHES * LS_OPPOSITE_MAX_PATCHES];  // bit of each candidate, shaft (ia, ja) at ja n + ia
+    for (int ja = ja_first; ja <= ja_last; ++ja)
+      for (int ia = ia_first; ia <= ia_last; ++ia) word[ja * n + ia] = 0;
     const uint end = (w + 1) * 32 < count ? 32 : count - w * 32;
     for (uint bit = 0; bit < end; ++bit) {  // ascending candidate order
       __global const int* p = tri + 9 * (size_t)voxelCandList[first + w * 32 + bit];
@@ -315,21 +317,24 @@ __kernel void count_opposite_shafts(uint chunk_first, uint chunk_voxels, __globa
       if (!ls_opposite_pair_reached(&t, voxel_units)) continue;
       int jlo, jhi, ilo, ihi;
       ls_opposite_index_range(&t, t.nv3, n, voxel_units, dj, &jlo, &jhi);
-      if (ja < jlo || ja > jhi) continue;
+      if (jlo > jhi) continue;
       ls_opposite_index_range(&t, t.nu3, n, voxel_units, di, &ilo, &ihi);
       if (ilo > ihi) continue;
       ls_opposite_direction d;
       ls_opposite_direction_init(&t, n, voxel_units, di, dj, &d);
-      int rlo, rhi;
-      ls_opposite_row(&d, ja, ilo, ihi, &rlo, &rhi);
-      for (int ia = rlo; ia <= rhi; ++ia) word[ia] |= 1u << bit;
+      for (int ja = jlo; ja <= jhi; ++ja) {
+        int rlo, rhi;
+        ls_opposite_row(&d, ja, ilo, ihi, &rlo, &rhi);
+        for (int ia = rlo; ia <= rhi; ++ia) word[ja * n + ia] |= 1u << bit;
+      }
     }
-    for (int ia = ia_first; ia <= ia_last; ++ia) {
-      word_base[(size_t)w * shafts + (uint)ls_opposite_shaft_id(pair, n, ia, ja, di, dj)] = word[ia];
-      hits[ia] += popcount(word[ia]);
-    }
+    for (int ja = ja_first; ja <= ja_last; ++ja)
+      for (int ia = ia_first; ia <= ia_last; ++ia) {
+        const uint id = (uint)ls_opposite_shaft_id(pair, n, ia, ja, di, dj);
+        word_base[(size_t)w * shafts + id] = word[ja * n + ia];
+        count_base[id] += popcount(word[ja * n + ia]);
+      }
   }
-  for (int ia = ia_first; ia <= ia_last; ++ia) counts[(size_t)k * shafts + (uint)ls_opposite_shaft_id(pair, n, ia, ja, di, dj)] = hits[ia];
 }
 
 // line_spaces: the chunk's counts after the per-line-space prefix sums;
