@@ -538,8 +538,8 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
   // int64 (shaft_predicates.h for the bound). These are the pairs that only
   // an edge-edge axis separates: without it they would all go to CGAL. (It
   // runs before the costlier search for a crossing shaft segment below,
-  // which accepts far fewer pairs than this rejects: on the teapot 36,000
-  // against 1.4 million.)
+  // which accepted far fewer pairs than this rejected when every pair came
+  // this way, before the slice test: on the teapot 36,000 against 1.4 million.)
   {
     ls_vec3l dirs[LS_SHAFT_MAX_EDGES];
     int ndirs = 0;

@@ -78,19 +78,27 @@ struct ShaftClipStats {
 //   * a vertex inside (or on) every plane -> yes (it is a common point); this
 //     covers "exactly one plane cuts the triangle": a vertex on that plane's
 //     kept side exists and is inside every other plane;
-//   * a triangle edge meets the shaft -> yes: the edge is clipped in 1D, exact
-//     (ls_segment_meets_planes: the crossing parameters dp / (dp - dq) are
-//     compared as fractions by exact 128-bit products);
 //   * all 8 shaft corners strictly on one side of the triangle's plane -> no;
-//   * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
-//     (ls_edge_axes_separate, common/portable/shaft_predicates.h: int64, exact; on the
-//     teapot this decided all of the 5.5 million pairs that went to CGAL
-//     before, every one of them a miss);
-//   * a segment between two shaft corners crosses the closed triangle -> yes;
-//   * otherwise CGAL clips the triangle by the cutting planes, in order (with
-//     the steps above it ran for no pair of cornell, teapot or bunny, nor of
-//     the random tests: the int64 steps are, in effect, a complete decision;
-//     CGAL stays the fallback of the definition).
+//   * corners strictly on both sides (the plane cuts the shaft's interior,
+//     nearly every pair left): the slice test decides, yes or no
+//     (ls_triangle_edge_separates_slice, common/portable/shaft_predicates.h:
+//     with no facet separating, the triangle and the slice polygon are
+//     disjoint iff a triangle edge has every point where the plane meets a
+//     shaft edge strictly beyond it; int64, exact);
+//   * left: a degenerate triangle, or a plane that touches the shaft without
+//     cutting it:
+//     * a triangle edge meets the shaft -> yes: the edge is clipped in 1D, exact
+//       (ls_segment_meets_planes: the crossing parameters dp / (dp - dq) are
+//       compared as fractions by exact 128-bit products);
+//     * an axis (triangle edge) x (shaft edge) strictly separates the two -> no
+//       (ls_edge_axes_separate, common/portable/shaft_predicates.h: int64,
+//       exact; on the teapot it once decided all of the 5.5 million pairs that
+//       went to CGAL, every one of them a miss);
+//     * a segment between two shaft corners crosses the closed triangle -> yes;
+//     * otherwise CGAL clips the triangle by the cutting planes, in order (with
+//       the steps above it ran for no pair of cornell, teapot or bunny, nor of
+//       the random tests: the int64 steps are, in effect, a complete decision;
+//       CGAL stays the fallback of the definition).
 // Plane tests are n . (v - p0) with n and v - p0 below 2^41 and 2^20 in
 // magnitude, so int64 is exact (see shaft_predicates.h for the bound).
 // Thread safety: the member functions are const, keep no mutable state and
