@@ -494,20 +494,12 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
   const ls_vec3l tn = t.normal;
   ls_i64 side[8];
   if (!ls_is_zerol(tn)) {
-    bool above = false, below = false;
-    for (int m = 0; m < 8; ++m) {
-      side[m] = ls_dotl(tn, ls_subl(v[m], a));
-      above |= side[m] > 0;
-      below |= side[m] < 0;
+    const int cut = ls_plane_cuts_points(tn, a, v, 8, side);
+    if (cut < 0) {
+      if (stats) stats->triangle_plane_rejects++;
+      return false;
     }
-    if (!above || !below) {
-      bool on = false;
-      for (int m = 0; m < 8; ++m) on |= side[m] == 0;
-      if (!on) {
-        if (stats) stats->triangle_plane_rejects++;
-        return false;
-      }
-    } else {
+    if (cut > 0) {
       // Corners strictly on both sides: the triangle's plane cuts the
       // shaft's interior, no facet separated, so a triangle edge separates
       // the slice or nothing does (the slice test, shaft_predicates.h).

@@ -374,6 +374,24 @@ LS_FN int ls_line_meets_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b,
   return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
 }
 
+// The plane through a with normal n (nonzero) against the points p[0..np):
+// side[m] = n . (p[m] - a). Returns 1 when points lie strictly on both sides
+// (the plane cuts the interior of their hull: the slice test below decides),
+// -1 when all lie strictly on one side (the plane separates, case (ii)), 0
+// when the plane only touches the hull. Exact int64: for a triangle's normal
+// and lattice points, n . (p - a) is below 3 * 2^61 (P3).
+LS_FN int ls_plane_cuts_points(ls_vec3l n, ls_vec3l a, const ls_vec3l* p, int np, ls_i64* side) {
+  int above = 0, below = 0, on = 0;
+  for (int m = 0; m < np; ++m) {
+    side[m] = ls_dotl(n, ls_subl(p[m], a));
+    above |= side[m] > 0;
+    below |= side[m] < 0;
+    on |= side[m] == 0;
+  }
+  if (above && below) return 1;
+  return on ? 0 : -1;
+}
+
 // THE SLICE TEST: the last step of a complete decision, once every facet of
 // the hull has been tried (the plane loop of the callers).
 // Let T = (a, b, c) be a non-degenerate triangle in the plane P, with
@@ -460,15 +478,9 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
   // sides leave the slice test, which decides.
   if (!ls_is_zerol(t->n)) {
     ls_i64 side[8];
-    int above = 0, below = 0, on = 0;
-    for (int m = 0; m < np; ++m) {
-      side[m] = ls_dotl(t->n, ls_subl(p[m], a));
-      above |= side[m] > 0;
-      below |= side[m] < 0;
-      on |= side[m] == 0;
-    }
-    if (above && below) return !ls_triangle_edge_separates_slice(a, b, c, p, side, np, s->edge_pairs);
-    if (!on) return 0;
+    const int cut = ls_plane_cuts_points(t->n, a, p, np, side);
+    if (cut > 0) return !ls_triangle_edge_separates_slice(a, b, c, p, side, np, s->edge_pairs);
+    if (cut < 0) return 0;
   }
   // Left: a degenerate triangle, or a plane that touches the shaft without
   // cutting it. A triangle edge that meets the shaft (the intersection of its
