@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/structure/auto_settings.h"
 #include "cli_runner.h"
 #include "common/compact_line_space.h"
 #include "common/host_memory.h"
@@ -122,6 +123,29 @@ TEST_CASE("compact layout decodes every shaft of a built line space", "[compact]
                    compact_line_space(*s.line_space, sorted.lsCandList, *s.grid));
   check_round_trip(*s.line_space, sorted.lsCandListBack, *s.grid,
                    compact_line_space(*s.line_space, sorted.lsCandListBack, *s.grid));
+}
+
+TEST_CASE("the automatic settings' bound on a compact record holds for every voxel", "[compact][auto]") {
+  // app/structure/auto_settings.h prices a voxel's record as if each shaft
+  // had a list of its own; the encoder stores each distinct list once, so
+  // every record must fit the bound of its candidates, shafts and entries.
+  for (unsigned seed : {5u, 9u}) {
+    TestScene s = make_test_scene(random_soup(seed, 120), 3, 60, 4);
+    s.build_line_space();
+    const CompactLineSpace c = compact_line_space(*s.line_space, s.line_space->lsCandList, *s.grid);
+    const int32_t shafts = s.line_space->shafts_per_voxel;
+    int records = 0;
+    for (uint32_t v = 0; v < c.offset_LS.size(); ++v) {
+      if (!c.has_line_space(v)) continue;
+      const ls_compact_record r = ls_compact_read_record(c.lsCompact.data(), c.offset_LS[v], shafts);
+      const double stored = r.entries + r.total * ls_narrow_width(s.grid->count(v) - 1u) - c.offset_LS[v];
+      const double entries = s.line_space->offset_LSCandList[v + 1] - s.line_space->offset_LSCandList[v];
+      INFO("seed " << seed << ", voxel " << v << ": " << stored << " bytes stored");
+      CHECK(stored <= ls::compact_record_bytes_bound(s.grid->count(v), shafts, entries));
+      ++records;
+    }
+    CHECK(records > 0);
+  }
 }
 
 TEST_CASE("compact layout chooses 1, 2 and 4-byte fields as the voxel needs", "[compact]") {

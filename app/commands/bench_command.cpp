@@ -204,6 +204,9 @@ void run_bench(const BenchArgs& args) {
                             {"rays_per_s", frame.counters.rays / (frame_ms / 1000.0)},
                             {"triangle_tests_per_ray",
                              frame.counters.rays ? static_cast<double>(frame.counters.triangle_tests) / frame.counters.rays
+                                                 : 0.0},
+                            {"shaft_lookups_per_ray",
+                             frame.counters.rays ? static_cast<double>(frame.counters.shaft_lookups) / frame.counters.rays
                                                  : 0.0}});
       // OpenCL: the frame split into the kernel and the rest (uploading the
       // rays, reading the results back); null where there is no split (host).

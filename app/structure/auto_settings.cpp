@@ -36,16 +36,20 @@ constexpr double kVoxelsPerRay = 1.8;
 // unit length for directions of every kind; R for a cube of R^3 voxels.
 constexpr double kLookupCost = 16.0;
 constexpr double kStepCost = 0.6;
-// Reference build (single thread): milliseconds per shaft and per entry.
-constexpr double kBuildMsPerShaft = 2.7e-3;
-constexpr double kBuildMsPerEntry = 1.4e-4;
-// Budgets: bytes at most kBytesPerTriangleBudget per triangle (the issue's
-// target is 50 x 36 B; half of it leaves room for the model's error); the
-// reference build at most kBuildMsFloor + kBuildMsPerTriangle per triangle.
+// Reference build (single thread): milliseconds per shaft and per entry (the
+// line space step, 2.05e-4 ms per entry, and the compact encoding, 1.1e-5).
+constexpr double kBuildMsPerShaft = 2.5e-5;
+constexpr double kBuildMsPerEntry = 2.16e-4;
+// Budgets: bytes (compact layout, a bound) at most kBytesPerTriangleBudget per
+// triangle (the target is 50 x 36 B; half of it leaves room for the model's
+// error); the reference build at most kBuildMsFloor + kBuildMsPerTriangle per
+// triangle (7 s at 100k triangles, under 10 s with the build constants' error
+// of up to 1.21x), and at most kBuildMsCap.
 constexpr double kBytesPerTriangleBudget = 25.0 * 36.0;
 constexpr double kBytesFloor = 1.0e6;
 constexpr double kBuildMsFloor = 1000.0;
-constexpr double kBuildMsPerTriangle = 0.03;
+constexpr double kBuildMsPerTriangle = 0.06;
+constexpr double kBuildMsCap = 40000.0;
 // Settings within this fraction of the cheapest ray count as equal; of those
 // the one of fewest bytes wins.
 constexpr double kCostTolerance = 0.03;
@@ -121,15 +125,18 @@ VoxelOccupancy estimate_occupancy(const Scene& scene, int longest_axis) {
   return occ;
 }
 
-double predicted_bytes(size_t triangles, const std::array<int, 3>& resolution, double voxel_candidates,
-                       double line_space_voxels, double shafts, double shaft_candidates) {
-  (void)line_space_voxels;  // the thesis layout stores nothing per voxel beyond its offsets
+double predicted_grid_bytes(size_t triangles, const std::array<int, 3>& resolution, double voxel_candidates) {
   const double voxels = static_cast<double>(resolution[0]) * resolution[1] * resolution[2];
   const double triangle_bytes = 36.0 * static_cast<double>(triangles);
-  const double voxel_grid = 4.0 * (voxels + 1) * 2 + 4.0 * voxel_candidates;  // offsets, voxelCandList
-  const double line_space = 4.0 * voxels + 4.0 * (voxels + 1)                // offset_LS, offset_LSCandList
-                            + 4.0 * shafts + 4.0 * shaft_candidates;          // lineSpaces, lsCandList
-  return triangle_bytes + voxel_grid + line_space;
+  const double voxel_grid = 4.0 * (voxels + 1) + voxels + 4.0 * voxel_candidates;  // offsets, emptyDistance, lists
+  return triangle_bytes + voxel_grid + 4.0 * voxels;                                // offset_LS
+}
+
+double compact_record_bytes_bound(double candidates, double shafts, double entries) {
+  // The record | L | E | list number of each shaft | list starts | entries |
+  // with L distinct lists of E entries in all: L <= shafts and E <= entries.
+  auto width = [](double largest) { return largest < 256.0 ? 1.0 : (largest < 65536.0 ? 2.0 : 4.0); };
+  return 8.0 + shafts * width(shafts - 1.0) + shafts * width(entries) + entries * width(candidates - 1.0);
 }
 
 double bytes_budget(size_t triangles) {
@@ -137,7 +144,7 @@ double bytes_budget(size_t triangles) {
 }
 
 double build_ms_budget(size_t triangles) {
-  return kBuildMsFloor + kBuildMsPerTriangle * static_cast<double>(triangles);
+  return std::min(kBuildMsCap, kBuildMsFloor + kBuildMsPerTriangle * static_cast<double>(triangles));
 }
 
 AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& occ, int longest_axis, int patches,
@@ -147,7 +154,7 @@ AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& oc
   p.resolution = occ.resolution;
   p.patches = patches;
   const double n = patches, shafts_per_voxel = 15.0 * n * n * n * n;
-  double voxel_candidates = 0.0, tests = 0.0, lookups = 0.0;
+  double voxel_candidates = 0.0, tests = 0.0, lookups = 0.0, record_bytes = 0.0;
   for (size_t i = 0; i < occ.candidates.size(); ++i) {
     const double c = occ.candidates[i];
     voxel_candidates += c;
@@ -163,6 +170,7 @@ AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& oc
     p.line_space_voxels += 1.0;
     p.shafts += shafts_per_voxel;
     p.shaft_candidates += shafts_per_voxel * per_shaft;
+    record_bytes += compact_record_bytes_bound(c, shafts_per_voxel, shafts_per_voxel * per_shaft);
     tests += per_shaft;
     lookups += 1.0;
   }
@@ -174,8 +182,7 @@ AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& oc
                                 static_cast<double>(r[2]) * r[0]);
   const double steps = 6.0 * volume / surface;
   p.expected_cost_per_ray = p.expected_tests_per_ray + kVoxelsPerRay * kLookupCost * lookups / nonempty + kStepCost * steps;
-  p.expected_bytes =
-      predicted_bytes(scene.triangles.size(), r, voxel_candidates, p.line_space_voxels, p.shafts, p.shaft_candidates);
+  p.expected_bytes = predicted_grid_bytes(scene.triangles.size(), r, voxel_candidates) + record_bytes;
   p.expected_build_ms = kBuildMsPerShaft * p.shafts + kBuildMsPerEntry * p.shaft_candidates;
   return p;
 }

@@ -37,10 +37,13 @@ VoxelOccupancy estimate_occupancy(const Scene& scene, int longest_axis);
 AutoSettingsChoice predict_settings(const Scene& scene, const VoxelOccupancy& occupancy, int longest_axis,
                                     int patches, uint32_t min_candidates);
 
-// Bytes of all buffers of the line space (thesis layout, linespace_layout.h):
-// the one place to change when the layout changes.
-double predicted_bytes(size_t triangles, const std::array<int, 3>& resolution, double voxel_candidates,
-                       double line_space_voxels, double shafts, double shaft_candidates);
+// Bytes of the compact layout (docs/compact_layout.md), the default: the
+// triangles, the voxel grid and offset_LS; and a bound on one voxel's record
+// of `shafts` shafts holding `entries` candidates in all, each one of the
+// voxel's `candidates` (as if every shaft had a list of its own: the distinct
+// lists are fewer).
+double predicted_grid_bytes(size_t triangles, const std::array<int, 3>& resolution, double voxel_candidates);
+double compact_record_bytes_bound(double candidates, double shafts, double entries);
 
 // Budgets a setting must keep (docs/auto_settings.md): bytes and reference
 // build time, both growing with the triangle count.
