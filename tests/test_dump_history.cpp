@@ -8,6 +8,9 @@
 // The Cornell box and the teapot run with the suite; the bunny, the dragon
 // and Sponza take minutes each and run on request:
 //   build/linespace_tests "[dump-history-large]"
+// and the full dragon (871k triangles; its thesis-layout dump is 2.1 GB,
+// about 10 minutes) on its own request:
+//   build/linespace_tests "[dump-history-full-dragon]"
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -72,4 +75,8 @@ TEST_CASE("dump: the dragon's buffers are those of before issue 23", "[.][dump-h
 
 TEST_CASE("dump: Sponza's buffers are those of before issue 23", "[.][dump-history-large]") {
   check_scene("sponza", "sponza_dabrovic.obj");
+}
+
+TEST_CASE("dump: the full dragon's buffers are those of before issue 23", "[.][dump-history-full-dragon]") {
+  check_scene("dragon_full", "dragon_full_draco11.ply");
 }
