@@ -32,19 +32,17 @@ using ls::test::run_linespace;
 
 fs::path scratch() { return ls::test::cli_scratch() / "view"; }
 
-bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+bool have_xvfb() { return std::system("command -v Xvfb > /dev/null 2>&1") == 0; }
 
-// A virtual X server of 24-bit colour for the command after it. The
-// authority file is named (in this process' scratch folder): without one
-// xvfb-run makes a temporary folder, and its removal at exit sometimes fails
-// (a race with the server), which replaces the command's exit status by 5.
-std::string xvfb_run() {
-  return "xvfb-run -a -f " + (ls::test::cli_scratch() / "Xauthority").string() + " -s '-screen 0 1280x1024x24' ";
-}
+// A private virtual X server of 24-bit colour for the command after it
+// (tests/with_xvfb.sh: the server picks a free display, so parallel tests do
+// not race for one; xvfb-run's clean-up sometimes replaced a command's exit
+// status by 5).
+std::string with_xvfb() { return std::string("sh ") + test_source_dir() + "/tests/with_xvfb.sh "; }
 
 // `linespace view ARGUMENTS` under Xvfb.
 ls::test::CliResult run_view(const std::string& arguments) {
-  return run_command(xvfb_run() + std::string(test_binary_path()) + " view " + arguments);
+  return run_command(with_xvfb() + std::string(test_binary_path()) + " view " + arguments);
 }
 
 // How many lines of `text` start with `prefix`.
@@ -114,7 +112,7 @@ void check_screenshots_equal_render(const std::string& backend) {
 }  // namespace
 
 TEST_CASE("view: scripted screenshots equal render of the same camera and settings", "[view][cli]") {
-  LS_SKIP_UNLESS(have_xvfb(), "xvfb-run (Debian package xvfb)");
+  LS_SKIP_UNLESS(have_xvfb(), "Xvfb (Debian package xvfb)");
   SECTION("reference") { check_screenshots_equal_render("reference"); }
   SECTION("opencl") {
     LS_SKIP_UNLESS(!ls::list_opencl_devices().empty(), "an OpenCL platform and device");
@@ -123,7 +121,7 @@ TEST_CASE("view: scripted screenshots equal render of the same camera and settin
 }
 
 TEST_CASE("view: the frame fills the window's free area with its aspect ratio, at two window sizes", "[view][cli]") {
-  LS_SKIP_UNLESS(have_xvfb(), "xvfb-run (Debian package xvfb)");
+  LS_SKIP_UNLESS(have_xvfb(), "Xvfb (Debian package xvfb)");
   const fs::path dir = scratch() / "fill";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -237,12 +235,12 @@ TEST_CASE("view: no display, a bad script or a bad setting get one line and exit
   };
   for (const auto& [command, mentions] : cases) check_refused(command, mentions);
   // A screenshot that cannot be written ends the run in its window (which needs Xvfb).
-  LS_SKIP_UNLESS(have_xvfb(), "xvfb-run (Debian package xvfb)");
+  LS_SKIP_UNLESS(have_xvfb(), "Xvfb (Debian package xvfb)");
   std::ofstream(dir / "nowhere.txt") << "screenshot " << (dir / "no_folder" / "x.png").string() << "\n";
-  check_refused(xvfb_run() + bin + " view cornell --size 32x32 --script " + (dir / "nowhere.txt").string(),
+  check_refused(with_xvfb() + bin + " view cornell --size 32x32 --script " + (dir / "nowhere.txt").string(),
                 "does not exist");
   // So does a window too small for the panel and a frame.
   std::ofstream(dir / "small.txt") << "window 200 300\n";
-  check_refused(xvfb_run() + bin + " view cornell --size 32x32 --script " + (dir / "small.txt").string(),
+  check_refused(with_xvfb() + bin + " view cornell --size 32x32 --script " + (dir / "small.txt").string(),
                 "the window must be at least");
 }
