@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -29,6 +30,8 @@
 #include "common/host_memory.h"
 
 namespace ls {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the fill reads bytes as the bits of little-endian words");
 
 LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers& grid, ShaftClipStats* stats,
                                   uint32_t min_candidates) {
@@ -63,7 +66,7 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
   uint32_t done = 0;
-  std::vector<uint8_t> row(shafts);    // one candidate's shafts: row[s] = 1 when it intersects shaft s
+  std::vector<uint8_t> row(shafts + 8);  // one candidate's shafts: row[s] = 1 when it intersects shaft s
   std::vector<uint32_t> cursor;        // pass 4: where shaft s's next candidate goes
   std::vector<int32_t> member;         // the shafts of every candidate of the voxel, candidate after candidate,
   std::vector<uint32_t> member_end;    // candidate c's from member_end[c - 1] (0 for c = 0) to member_end[c]
@@ -89,11 +92,17 @@ LineSpaceBuffers build_line_space(const GridScene& scene, const VoxelGridBuffers
       b = ls_subl(b, lo);
       t = ls_subl(t, lo);
       clipper.intersecting_shafts_relative(a, b, t, row.data(), stats);
-      for (int32_t s = 0; s < shafts; ++s)
-        if (row[s]) {
-          counts[s]++;
-          member.push_back(s);
+      // Its shafts, read from row[] 8 entries at a time (each 0 or 1, most 0;
+      // row has room for a whole last word): a set byte is a set bit.
+      for (int32_t s = 0; s < shafts; s += 8) {
+        uint64_t word;
+        std::memcpy(&word, &row[s], 8);
+        for (; word != 0; word &= word - 1) {
+          const int32_t hit = s + __builtin_ctzll(word) / 8;  // little-endian: byte k holds bit 8 k
+          counts[hit]++;
+          member.push_back(hit);
         }
+      }
       member_end.push_back(static_cast<uint32_t>(member.size()));
     }
 

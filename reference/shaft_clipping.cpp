@@ -189,8 +189,10 @@ void ShaftClipper::add_hull(const ls_vec3l v[8], std::map<std::tuple<ls_i64, ls_
   }
   boxes_.push_back(box);
   for (int q = hull.begin; q < hull.end; ++q) plane_ids_.push_back(planes_[q].distinct);
-  for (int i = 0; i < 8; ++i)
-    for (int k = 0; k < 3; ++k) corners_.push_back(static_cast<uint8_t>(ls_compl(v[i], k) / size));
+  for (int i = 0; i < 8; ++i) {
+    const ls_i64 x = v[i].x / size, y = v[i].y / size, z = v[i].z / size;
+    corner_points_.push_back(static_cast<uint16_t>((x * (n_ + 1) + y) * (n_ + 1) + z));
+  }
   // The hull's edge directions as corner pairs, one pair parallel to each
   // (from the prepared record of the separating-axis test, which is not
   // kept: 1.2 KB a hull). A parallel pair gives the same axis up to scale.
@@ -229,6 +231,14 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
     throw std::invalid_argument("ShaftClipper: more patches than the opposite pairs' integer bounds allow");
   const int count = ls_shaft_count(patches);
   const ls_vec3l origin = ls_v3l(0, 0, 0);
+  // The voxel's patch lattice, numbered as corner_points_ reads it (with
+  // N <= LS_OPPOSITE_MAX_PATCHES = 24, at most 25^3 points: 16-bit numbers).
+  static_assert((LS_OPPOSITE_MAX_PATCHES + 1) * (LS_OPPOSITE_MAX_PATCHES + 1) * (LS_OPPOSITE_MAX_PATCHES + 1) <= 65536,
+                "lattice point numbers are 16 bits");
+  const ls_i64 size = voxel_units / patches;
+  for (int x = 0; x <= patches; ++x)
+    for (int y = 0; y <= patches; ++y)
+      for (int z = 0; z <= patches; ++z) lattice_.push_back(ls_v3l(x * size, y * size, z * size));
   // The hulls: the 15 N^4 shafts (hull id = shaft id), then the blocks of
   // levels 1..L (common/portable/shaft_blocks.h; level 0's blocks are the shafts).
   levels_ = ls_block_levels(patches);
@@ -264,19 +274,34 @@ ShaftClipper::ShaftClipper(int patches, int64_t voxel_units) : n_(patches), unit
   opposite_shafts_ = 0;
   for (int pair = 0; pair < LS_FACE_PAIRS; ++pair) opposite_shafts_ += ls_face_pair_is_opposite(pair) * n_ * n_ * n_ * n_;
   // Each shaft's phase and odd coordinates (common/portable/shaft_blocks.h, LINES OF SHAFTS).
+  for (int axis = 0; axis < 4; ++axis) axis_stride_[axis] = ls_shaft_axis_stride(patches, axis);
   for (int s = 0; s < count; ++s) {
     Lines l{};
-    int coord[4];
-    l.phase = static_cast<uint8_t>(ls_shaft_odd_axes(s, patches, coord, l.stride));
-    for (int i = 0; i < l.phase; ++i) l.coord[i] = static_cast<uint8_t>(coord[i]);
+    int coord[4], stride[4];
+    l.phase = static_cast<uint8_t>(ls_shaft_odd_axes(s, patches, coord, stride));
+    for (int i = 0; i < l.phase; ++i) {
+      l.coord[i] = static_cast<uint8_t>(coord[i]);
+      int axis = 0;  // the axis of that stride (N >= 2 here: the strides 1, N, N^2, N^3 differ)
+      while (axis_stride_[axis] != stride[i]) ++axis;
+      l.axes |= static_cast<uint8_t>(axis << (2 * i));
+    }
     shaft_lines_.push_back(l);
   }
 }
 
 void ShaftClipper::corners(int hull, ls_vec3l out[8]) const {
-  const uint8_t* k = &corners_[static_cast<size_t>(hull) * 24];
-  const ls_i64 size = units_ / n_;
-  for (int i = 0; i < 8; ++i) out[i] = ls_v3l(k[3 * i] * size, k[3 * i + 1] * size, k[3 * i + 2] * size);
+  const uint16_t* k = &corner_points_[static_cast<size_t>(hull) * 8];
+  for (int i = 0; i < 8; ++i) out[i] = lattice_[k[i]];
+}
+
+void ShaftClipper::corner_sides(int hull, const Triangle& t, PlaneDistances* table, ls_i64 side[8]) const {
+  // The triangle's plane at every lattice point, once per triangle.
+  if (!table->sides) {
+    table->sides.reset(new ls_i64[lattice_.size()]);
+    for (size_t i = 0; i < lattice_.size(); ++i) table->sides[i] = ls_dotl(t.normal, ls_subl(lattice_[i], t.a));
+  }
+  const uint16_t* k = &corner_points_[static_cast<size_t>(hull) * 8];
+  for (int m = 0; m < 8; ++m) side[m] = table->sides[k[m]];
 }
 
 // out[s] = 1 for every shaft s of block `block` of level `level`; returns how many.
@@ -291,7 +316,7 @@ int ShaftClipper::accept_block(int level, int block, uint8_t* out) const {
   return count;
 }
 
-int ShaftClipper::visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table,
+int ShaftClipper::visit_block(int level, int block, const Triangle& t, PlaneDistances* table,
                               uint8_t* out, std::vector<int>* open, ShaftClipStats* stats) const {
   if (level == 0) {  // a shaft: left open, decided after the walk in its phase
     out[block] = kOpen;
@@ -305,11 +330,19 @@ int ShaftClipper::visit_block(int level, int block, const Triangle& t, ls_vec3l 
   if (!decide(hull, t, table, nullptr)) return 0;
   ls_vec3l corners[8];
   this->corners(hull, corners);
-  if (ls_triangle_covers_block(t.a, t.b, t.c, normal, corners)) return accept_block(level, block, out);
+  bool covers;
+  if (table && !ls_is_zerol(t.normal)) {
+    ls_i64 side[8];
+    corner_sides(hull, t, table, side);
+    covers = ls_triangle_covers_block_sides(t.a, t.b, t.c, corners, side);
+  } else {
+    covers = ls_triangle_covers_block(t.a, t.b, t.c, t.normal, corners);
+  }
+  if (covers) return accept_block(level, block, out);
   int accepted = 0;
   const std::vector<int>& first = children_first_[level];
   for (int i = first[block]; i < first[block + 1]; ++i)
-    accepted += visit_block(level - 1, children_[i], t, normal, table, out, open, stats);
+    accepted += visit_block(level - 1, children_[i], t, table, out, open, stats);
   return accepted;
 }
 
@@ -368,7 +401,6 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
                                                ShaftClipStats* stats) const {
   std::fill(out, out + shaft_count(), uint8_t{0});
   const Triangle t = prepare(a, b, c);
-  const ls_vec3l normal = ls_crossl(ls_subl(b, a), ls_subl(c, a));
   // The triangle's vertices against the distinct planes (hulls share most of
   // their planes: 1,674 distinct planes for the 63,150 facets of the 9,375
   // shafts at N = 5, and the blocks' facets are among them), each computed
@@ -392,7 +424,7 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
     if (ls_face_pair_is_opposite(pair))
       row_hits += opposite_pair_shafts(pair, a, b, c, out, stats);
     else
-      block_hits += visit_block(levels_, pair, t, normal, table, out, open, stats);
+      block_hits += visit_block(levels_, pair, t, table, out, open, stats);
   }
   // The open shafts, phase after phase (common/portable/shaft_blocks.h, LINES OF
   // SHAFTS): a shaft between two hits of its line is a hit, one beyond a hit
@@ -406,7 +438,7 @@ int ShaftClipper::intersecting_shafts_relative(ls_vec3l a, ls_vec3l b, ls_vec3l 
       uint32_t sure_hit = 0, sure_miss = 0;
       const Lines& line = shaft_lines_[s];
       for (int i = 0; i < line.phase; ++i) {
-        const int coord = line.coord[i], stride = line.stride[i];
+        const int coord = line.coord[i], stride = axis_stride_[(line.axes >> (2 * i)) & 3];
         uint32_t hit[32];
         for (int u = 0; u < n_; u += 2) hit[u] = out[s + (u - coord) * stride];
         ls_line_inference(hit, n_, coord, &sure_hit, &sure_miss);
@@ -494,7 +526,13 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
   const ls_vec3l tn = t.normal;
   ls_i64 side[8];
   if (!ls_is_zerol(tn)) {
-    const int cut = ls_plane_cuts_points(tn, a, v, 8, side);
+    int cut;
+    if (table) {  // the corners' sides from the triangle's table of the lattice points
+      corner_sides(hull, t, table, side);
+      cut = ls_plane_cuts_sides(side, 8);
+    } else {
+      cut = ls_plane_cuts_points(tn, a, v, 8, side);
+    }
     if (cut < 0) {
       if (stats) stats->triangle_plane_rejects++;
       return false;
@@ -503,7 +541,7 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
       // Corners strictly on both sides: the triangle's plane cuts the
       // shaft's interior, no facet separated, so a triangle edge separates
       // the slice or nothing does (the slice test, shaft_predicates.h).
-      const bool separated = ls_triangle_edge_separates_slice(a, b, c, v, side, 8, edge_pairs_[hull]);
+      const bool separated = ls_triangle_edge_separates_slice(a, b, c, v, side, edge_pairs_[hull]);
       if (stats) ++(separated ? stats->slice_rejects : stats->slice_accepts);
       return !separated;
     }

@@ -181,13 +181,16 @@ class ShaftClipper {
   struct PlaneDistances {  // per triangle, for plane q of distinct_:
     std::unique_ptr<ls_i64[]> d;  // d[3 q .. 3 q + 2]: n . v - offset of a, b, c, once code[q] != 0
     std::vector<uint8_t> code;    // 0: not computed yet; else 8 | bit v for each vertex v strictly outside
+    // ... and the lattice points against the triangle's plane: sides[i] =
+    // normal . (lattice_[i] - a), all filled when a hull first needs them.
+    std::unique_ptr<ls_i64[]> sides;
   };
   bool decide(int hull, const Triangle& t, PlaneDistances* table, ShaftClipStats* stats) const;
   int accept_block(int level, int block, uint8_t* out) const;
   // The shafts of opposite face pair `pair`, a row at a time (common/portable/opposite_shafts.h): out[s] = kHit
   // for each hit; returns how many.
   int opposite_pair_shafts(int pair, ls_vec3l a, ls_vec3l b, ls_vec3l c, uint8_t* out, ShaftClipStats* stats) const;
-  int visit_block(int level, int block, const Triangle& t, ls_vec3l normal, PlaneDistances* table, uint8_t* out,
+  int visit_block(int level, int block, const Triangle& t, PlaneDistances* table, uint8_t* out,
                   std::vector<int>* open, ShaftClipStats* stats) const;  // returns the shafts accepted with blocks
 
   int n_;
@@ -214,19 +217,27 @@ class ShaftClipper {
   std::vector<int32_t> plane_ids_;    // the hulls' planes as numbers in distinct_
   std::vector<int> children_;         // the children of block b of level k >= 1: children_first_[k][b] ..
   std::vector<std::vector<int>> children_first_;  // .. children_first_[k][b + 1] (ls_block_children's order)
-  // 8 corners per hull (ls_shaft_vertices, ls_block_vertices), relative, in
-  // patch units (multiples of the patch size, 0..N: a byte each, so that all
-  // hulls' corners stay in the cache); corners() gives them in lattice units.
-  std::vector<uint8_t> corners_;
+  // Every hull corner (ls_shaft_vertices, ls_block_vertices) is a point of
+  // the voxel's patch lattice: relative to the voxel's corner, multiples of
+  // the patch size, 0..N per axis. lattice_ holds those (N + 1)^3 points in
+  // lattice units, point (x, y, z) at (x (N + 1) + y) (N + 1) + z; a hull's
+  // 8 corners are 8 numbers of them (2 bytes each, so that all hulls'
+  // corners stay in the cache); corners() gives them as points.
+  std::vector<ls_vec3l> lattice_;
+  std::vector<uint16_t> corner_points_;  // 8 per hull
   void corners(int hull, ls_vec3l out[8]) const;
+  // side[m] = the triangle's normal . (corner m - a) for the hull's corners,
+  // from the triangle's table (filled at its first use; normal not zero).
+  void corner_sides(int hull, const Triangle& t, PlaneDistances* table, ls_i64 side[8]) const;
   std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
   std::vector<uint64_t> edge_pairs_;   // per hull: bit 8 i + j (i < j) for each edge, corners i and j (the slice test)
   struct Lines {  // a shaft's phase and its odd coordinates among (ia, ja, ib, jb), common/portable/shaft_blocks.h
-    uint8_t phase;              // how many of the 4 coordinates are odd
-    uint8_t coord[4];           // coord[0 .. phase): the odd coordinates' values
-    int32_t stride[4];          // ... and the strides of the shaft id along their axes
+    uint8_t phase;     // how many of the 4 coordinates are odd
+    uint8_t coord[4];  // coord[0 .. phase): the odd coordinates' values
+    uint8_t axes;      // ... and their axes, 2 bits each (6 bytes a shaft, so that all stay in the cache)
   };
   std::vector<Lines> shaft_lines_;  // by shaft id
+  int32_t axis_stride_[4];          // the stride of the shaft id along each axis (ls_shaft_axis_stride)
 };
 
 }  // namespace ls

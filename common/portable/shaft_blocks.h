@@ -147,15 +147,16 @@ LS_FN ls_i32 ls_block_children(ls_i32 block, ls_i32 k, ls_i32 n, ls_i32* out) {
 // (which meets P only at c_ij) meets T: ls_line_meets_triangle. Exact int64
 // (the bound of ls_orientation_sign: block corners are lattice points of the
 // grid, as shaft corners are; h is below 3 * 2^61 likewise).
-LS_FN int ls_triangle_covers_block(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_vec3l normal, const ls_vec3l corners[8]) {
-  if (ls_is_zerol(normal)) return 0;
+// ls_triangle_covers_block_sides is the same test with h of the 8 corners
+// given (h[m] = normal . (corners[m] - a), normal not zero).
+LS_FN int ls_triangle_covers_block_sides(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l corners[8],
+                                         const ls_i64 h[8]) {
   int side[2];  // +1 / -1: all 4 corners of the tile strictly on that side; 0 otherwise
   for (int t = 0; t < 2; ++t) {
     int pos = 1, neg = 1;
     for (int m = 0; m < 4; ++m) {
-      ls_i64 h = ls_dotl(normal, ls_subl(corners[4 * t + m], a));
-      pos &= h > 0;
-      neg &= h < 0;
+      pos &= h[4 * t + m] > 0;
+      neg &= h[4 * t + m] < 0;
     }
     side[t] = pos ? 1 : (neg ? -1 : 0);
   }
@@ -164,6 +165,12 @@ LS_FN int ls_triangle_covers_block(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_vec3l 
     for (int j = 4; j < 8; ++j)
       if (!ls_line_meets_triangle(corners[i], corners[j], a, b, c)) return 0;
   return 1;
+}
+LS_FN int ls_triangle_covers_block(ls_vec3l a, ls_vec3l b, ls_vec3l c, ls_vec3l normal, const ls_vec3l corners[8]) {
+  if (ls_is_zerol(normal)) return 0;
+  ls_i64 h[8];
+  for (int m = 0; m < 8; ++m) h[m] = ls_dotl(normal, ls_subl(corners[m], a));
+  return ls_triangle_covers_block_sides(a, b, c, corners, h);
 }
 
 // ---------------------------------------------------------------------------

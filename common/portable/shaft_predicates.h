@@ -79,6 +79,13 @@ typedef uint64_t ls_u64;
 LS_FN ls_u64 ls_mul_hi_u64(ls_u64 a, ls_u64 b) { return (ls_u64)(((unsigned __int128)a * b) >> 64); }
 #endif
 
+// The index of the lowest set bit of m != 0.
+#ifdef __OPENCL_VERSION__
+LS_FN int ls_lowest_bit64(ls_u64 m) { return 63 - (int)clz(m & (0 - m)); }
+#else
+LS_FN int ls_lowest_bit64(ls_u64 m) { return __builtin_ctzll(m); }
+#endif
+
 // a * b < c * d, the products taken exactly (128 bits: high words, then low).
 LS_FN int ls_product_less(ls_u64 a, ls_u64 b, ls_u64 c, ls_u64 d) {
   ls_u64 h1 = ls_mul_hi_u64(a, b), h2 = ls_mul_hi_u64(c, d);
@@ -380,16 +387,19 @@ LS_FN int ls_line_meets_triangle(ls_vec3l p, ls_vec3l q, ls_vec3l a, ls_vec3l b,
 // -1 when all lie strictly on one side (the plane separates, case (ii)), 0
 // when the plane only touches the hull. Exact int64: for a triangle's normal
 // and lattice points, n . (p - a) is below 3 * 2^61 (P3).
-LS_FN int ls_plane_cuts_points(ls_vec3l n, ls_vec3l a, const ls_vec3l* p, int np, ls_i64* side) {
+LS_FN int ls_plane_cuts_sides(const ls_i64* side, int np) {  // the same, from side[] already known
   int above = 0, below = 0, on = 0;
   for (int m = 0; m < np; ++m) {
-    side[m] = ls_dotl(n, ls_subl(p[m], a));
     above |= side[m] > 0;
     below |= side[m] < 0;
     on |= side[m] == 0;
   }
   if (above && below) return 1;
   return on ? 0 : -1;
+}
+LS_FN int ls_plane_cuts_points(ls_vec3l n, ls_vec3l a, const ls_vec3l* p, int np, ls_i64* side) {
+  for (int m = 0; m < np; ++m) side[m] = ls_dotl(n, ls_subl(p[m], a));
+  return ls_plane_cuts_sides(side, np);
 }
 
 // THE SLICE TEST: the last step of a complete decision, once every facet of
@@ -416,30 +426,28 @@ LS_FN int ls_plane_cuts_points(ls_vec3l n, ls_vec3l a, const ls_vec3l* p, int np
 // side[m] = h(p[m]); edges: H's edges as point pairs, bit 8 i + j (i < j).
 // Exact int64: o is ls_orientation_sign's determinant.
 LS_FN int ls_triangle_edge_separates_slice(ls_vec3l a, ls_vec3l b, ls_vec3l c, const ls_vec3l* p,
-                                           const ls_i64* side, int np, ls_u64 edges) {
+                                           const ls_i64* side, ls_u64 edges) {
   ls_vec3l v[3];
   v[0] = a;
   v[1] = b;
   v[2] = c;
   int beyond = 7;  // bit e: every meeting point so far lies strictly beyond edge (v[e], v[e + 1])
-  for (int i = 0; i < np && beyond != 0; ++i) {
-    for (int j = i + 1; j < np && beyond != 0; ++j) {
-      if (((edges >> (8 * i + j)) & 1) == 0) continue;
-      int above, other;  // the edge's end with h > 0, and its other end (h <= 0)
-      if (side[i] > 0 && side[j] <= 0) {
-        above = i;
-        other = j;
-      } else if (side[j] > 0 && side[i] <= 0) {
-        above = j;
-        other = i;
-      } else {
-        continue;  // the edge does not meet P, or lies in it
-      }
-      const ls_vec3l pa = p[above], d = ls_subl(p[other], pa);
-      for (int e = 0; e < 3; ++e)
-        if ((beyond >> e) & 1)
-          if (ls_dotl(d, ls_crossl(ls_subl(v[e], pa), ls_subl(v[(e + 1) % 3], pa))) <= 0) beyond &= ~(1 << e);
+  for (ls_u64 m = edges; m != 0 && beyond != 0; m &= m - 1) {  // H's edges (i, j), bit 8 i + j
+    const int bit = ls_lowest_bit64(m), i = bit / 8, j = bit % 8;
+    int above, other;  // the edge's end with h > 0, and its other end (h <= 0)
+    if (side[i] > 0 && side[j] <= 0) {
+      above = i;
+      other = j;
+    } else if (side[j] > 0 && side[i] <= 0) {
+      above = j;
+      other = i;
+    } else {
+      continue;  // the edge does not meet P, or lies in it
     }
+    const ls_vec3l pa = p[above], d = ls_subl(p[other], pa);
+    for (int e = 0; e < 3; ++e)
+      if ((beyond >> e) & 1)
+        if (ls_dotl(d, ls_crossl(ls_subl(v[e], pa), ls_subl(v[(e + 1) % 3], pa))) <= 0) beyond &= ~(1 << e);
   }
   return beyond != 0;
 }
@@ -479,7 +487,7 @@ LS_FN int ls_triangle_overlaps_shaft_pre(const ls_tri_sat* t, const ls_shaft_sat
   if (!ls_is_zerol(t->n)) {
     ls_i64 side[8];
     const int cut = ls_plane_cuts_points(t->n, a, p, np, side);
-    if (cut > 0) return !ls_triangle_edge_separates_slice(a, b, c, p, side, np, s->edge_pairs);
+    if (cut > 0) return !ls_triangle_edge_separates_slice(a, b, c, p, side, s->edge_pairs);
     if (cut < 0) return 0;
   }
   // Left: a degenerate triangle, or a plane that touches the shaft without
