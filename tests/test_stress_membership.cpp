@@ -30,10 +30,10 @@ struct MembershipCounts {
   uint64_t pairs = 0, members = 0, cgal_checked = 0, mismatches = 0;
 };
 
-// Every (candidate, shaft) pair of every line space of `c` against the plain
+// Every (candidate, shaft) pair of every line space of the case against the plain
 // decision; CGAL on every `cgal_every`-th pair.
-void check_case(const ls::StressCase& c, uint64_t cgal_every, MembershipCounts& total) {
-  const ls::GridScene& scene = c.grid_scene;
+void check_case(const ls::StressCase& stress_case, uint64_t cgal_every, MembershipCounts& total) {
+  const ls::GridScene& scene = stress_case.grid_scene;
   const ls::VoxelGridBuffers grid = ls::voxelize(scene);
   const ls::LineSpaceBuffers built = ls::build_line_space(scene, grid);
   const ls_grid& g = scene.grid;
@@ -53,12 +53,12 @@ void check_case(const ls::StressCase& c, uint64_t cgal_every, MembershipCounts& 
           expected.clear();
           for (uint32_t i = grid.begin(v); i < grid.end(v); ++i) {
             const uint32_t t = grid.voxelCandList[i];
-            ls_vec3l a, b, cc;
-            scene.lattice_triangle(t, a, b, cc);
-            const bool in = ls_triangle_overlaps_shaft(a, b, cc, corners) != 0;
+            ls_vec3l a, b, c;
+            scene.lattice_triangle(t, a, b, c);
+            const bool in = ls_triangle_overlaps_shaft(a, b, c, corners) != 0;
             if (cgal_every > 0 && counts.pairs % cgal_every == 0) {
               ++counts.cgal_checked;
-              if (ls::triangle_intersects_shaft_clipped(a, b, cc, corners) != in) ++counts.mismatches;
+              if (ls::triangle_intersects_shaft_clipped(a, b, c, corners) != in) ++counts.mismatches;
             }
             ++counts.pairs;
             if (in) expected.push_back(t);
@@ -71,13 +71,13 @@ void check_case(const ls::StressCase& c, uint64_t cgal_every, MembershipCounts& 
           if (!same) {
             if (counts.mismatches < 3)
               std::printf("MISMATCH %s: voxel (%d, %d, %d) shaft %d: built %u candidates, plain decision %zu\n",
-                          c.name.c_str(), x, y, z, s, end - begin, expected.size());
+                          stress_case.name.c_str(), x, y, z, s, end - begin, expected.size());
             ++counts.mismatches;
           }
           counts.members += expected.size();
         }
       }
-  INFO(c.name << ": " << counts.pairs << " pairs, " << counts.members << " in their shaft, " << counts.cgal_checked
+  INFO(stress_case.name << ": " << counts.pairs << " pairs, " << counts.members << " in their shaft, " << counts.cgal_checked
               << " also clipped by CGAL");
   CHECK(counts.mismatches == 0);
   total.pairs += counts.pairs;
@@ -90,7 +90,7 @@ void check_all_cases(ls::StressSize size, uint64_t cgal_every) {
   const std::vector<ls::StressCase> cases = ls::make_stress_cases(size);
   REQUIRE(cases.size() >= 35);
   MembershipCounts total;
-  for (const ls::StressCase& c : cases) check_case(c, cgal_every, total);
+  for (const ls::StressCase& stress_case : cases) check_case(stress_case, cgal_every, total);
   std::printf("stress membership: %zu cases, %llu pairs, %llu in their shaft, %llu also clipped by CGAL, %llu mismatches\n",
               cases.size(), static_cast<unsigned long long>(total.pairs), static_cast<unsigned long long>(total.members),
               static_cast<unsigned long long>(total.cgal_checked), static_cast<unsigned long long>(total.mismatches));
