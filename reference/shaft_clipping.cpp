@@ -294,7 +294,13 @@ void ShaftClipper::corners(int hull, ls_vec3l out[8]) const {
   for (int i = 0; i < 8; ++i) out[i] = lattice_[k[i]];
 }
 
-void ShaftClipper::corner_sides(int hull, const Triangle& t, PlaneDistances* table, ls_i64 side[8]) const {
+void ShaftClipper::corner_sides(int hull, const Triangle& t, PlaneDistances* table, const ls_vec3l corners[8],
+                                ls_i64 side[8]) const {
+  // Without a table (large N): the 8 corners alone.
+  if (!table) {
+    for (int m = 0; m < 8; ++m) side[m] = ls_dotl(t.normal, ls_subl(corners[m], t.a));
+    return;
+  }
   // The triangle's plane at every lattice point, once per triangle.
   if (!table->sides) {
     table->sides.reset(new ls_i64[lattice_.size()]);
@@ -330,15 +336,11 @@ int ShaftClipper::visit_block(int level, int block, const Triangle& t, PlaneDist
   if (!decide(hull, t, table, nullptr)) return 0;
   ls_vec3l corners[8];
   this->corners(hull, corners);
-  bool covers;
-  if (table && !ls_is_zerol(t.normal)) {
+  if (!ls_is_zerol(t.normal)) {
     ls_i64 side[8];
-    corner_sides(hull, t, table, side);
-    covers = ls_triangle_covers_block_sides(t.a, t.b, t.c, corners, side);
-  } else {
-    covers = ls_triangle_covers_block(t.a, t.b, t.c, t.normal, corners);
+    corner_sides(hull, t, table, corners, side);
+    if (ls_triangle_covers_block_sides(t.a, t.b, t.c, corners, side)) return accept_block(level, block, out);
   }
-  if (covers) return accept_block(level, block, out);
   int accepted = 0;
   const std::vector<int>& first = children_first_[level];
   for (int i = first[block]; i < first[block + 1]; ++i)
@@ -526,13 +528,8 @@ bool ShaftClipper::decide(int hull, const Triangle& t, PlaneDistances* table, Sh
   const ls_vec3l tn = t.normal;
   ls_i64 side[8];
   if (!ls_is_zerol(tn)) {
-    int cut;
-    if (table) {  // the corners' sides from the triangle's table of the lattice points
-      corner_sides(hull, t, table, side);
-      cut = ls_plane_cuts_sides(side, 8);
-    } else {
-      cut = ls_plane_cuts_points(tn, a, v, 8, side);
-    }
+    corner_sides(hull, t, table, v, side);
+    const int cut = ls_plane_cuts_sides(side, 8);
     if (cut < 0) {
       if (stats) stats->triangle_plane_rejects++;
       return false;

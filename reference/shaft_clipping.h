@@ -226,9 +226,11 @@ class ShaftClipper {
   std::vector<ls_vec3l> lattice_;
   std::vector<uint16_t> corner_points_;  // 8 per hull
   void corners(int hull, ls_vec3l out[8]) const;
-  // side[m] = the triangle's normal . (corner m - a) for the hull's corners,
-  // from the triangle's table (filled at its first use; normal not zero).
-  void corner_sides(int hull, const Triangle& t, PlaneDistances* table, ls_i64 side[8]) const;
+  // side[m] = the triangle's normal . (corners[m] - a) for the hull's corners:
+  // from the triangle's table when there is one (filled at its first use),
+  // else from the corners (normal not zero).
+  void corner_sides(int hull, const Triangle& t, PlaneDistances* table, const ls_vec3l corners[8],
+                    ls_i64 side[8]) const;
   std::vector<uint64_t> edge_masks_;   // per hull: bit 8 i + j (i < j) for a corner pair along each edge direction
   std::vector<uint64_t> edge_pairs_;   // per hull: bit 8 i + j (i < j) for each edge, corners i and j (the slice test)
   struct Lines {  // a shaft's phase and its odd coordinates among (ia, ja, ib, jb), common/portable/shaft_blocks.h

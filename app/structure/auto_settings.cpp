@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "common/grid_scene.h"
+#include "common/portable/compact_layout.h"
 
 namespace ls {
 namespace {
@@ -134,9 +135,13 @@ double predicted_grid_bytes(size_t triangles, const std::array<int, 3>& resoluti
 
 double compact_record_bytes_bound(double candidates, double shafts, double entries) {
   // The record | L | E | list number of each shaft | list starts | entries |
-  // with L distinct lists of E entries in all: L <= shafts and E <= entries.
-  auto width = [](double largest) { return largest < 256.0 ? 1.0 : (largest < 65536.0 ? 2.0 : 4.0); };
-  return 8.0 + shafts * width(shafts - 1.0) + shafts * width(entries) + entries * width(candidates - 1.0);
+  // (common/portable/compact_layout.h) with L distinct lists of E entries in
+  // all: L <= shafts and E <= entries.
+  auto width = [](double largest) {  // of an estimate, as the encoder's width of a count
+    return static_cast<double>(ls_narrow_width(static_cast<ls_u32>(std::clamp(largest, 0.0, 4294967295.0))));
+  };
+  return LS_COMPACT_HEADER_BYTES + shafts * width(shafts - 1.0) + shafts * width(entries) +
+         entries * width(candidates - 1.0);
 }
 
 double bytes_budget(size_t triangles) {
